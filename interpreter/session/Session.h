@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A Session is one interpreter run: the world, the robot, its action bank,
+// the mission queue, the clock and the trace. The prompt, `btsynth FILE...`
+// and `-e` all feed it source text through StatementRunner.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "interpreter/session/StatementRunner.h"
+
+namespace btsynth::interp {
+
+struct SessionOptions {
+  uint64_t seed = 1;               // --seed: the environment's choices (slippery cells)
+  bool timing = false;             // --timing: print how long each phase took
+  std::string tracePath;           // --trace FILE.jsonl ("" = no trace)
+  bool colour = false;             // diagnostics in colour (a terminal, no NO_COLOR)
+  std::string renderBackend = "auto";  // --render auto|osmesa|egl
+  bool interactive = false;        // at the prompt: progress on stderr, Ctrl-C cancels
+};
+
+class SessionState;   // everything a statement can change (interpreter/session/SessionState.h)
+
+class Session final : public StatementRunner {
+ public:
+  Session(SessionOptions options, std::ostream& out, std::ostream& err);
+  ~Session() override;
+
+  // Set when the session could not start (e.g. the trace file cannot be
+  // opened); the driver prints it and exits 1.
+  const std::optional<std::string>& startupError() const { return startup_error_; }
+
+  RunStatus runSource(const lang::SourceBuffer& source) override;
+  bool inputIncomplete(std::string_view text) const override;
+  std::vector<std::string> completions(std::string_view prefix) const override;
+  void requestCancel() override;
+
+ private:
+  std::unique_ptr<SessionState> state_;
+  std::optional<std::string> startup_error_;
+};
+
+}  // namespace btsynth::interp
