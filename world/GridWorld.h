@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The grid world and its abstraction, the paper's T_E = (S, A, delta, s0, Pi, L)
+// restricted to what geometry decides: which cells the robot may stand in and
+// which moves between neighbouring cells its swept footprint may make. FCL
+// collision geometry decides both (world/CollisionScene.h); the result is kept
+// in flat per-cell arrays (1.25 bytes a cell) and updated incrementally, only
+// in the window of cells an added or removed obstacle can reach.
+//
+// World frame: origin at the outer corner of cell (rows, 1), x along the
+// columns, y towards row 1, z up; the centre of (r, c) is ((c-0.5)s, (rows-r+0.5)s).
+//
+// Not thread-safe: const queries count narrow-phase calls.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "world/CollisionScene.h"
+#include "world/Grid.h"
+#include "world/Obstacle.h"
+
+namespace btsynth::world {
+
+class TransitionSystem;
+
+class GridWorld {
+ public:
+  // Every cell starts free with every in-grid move; asserts 1 <= rows, cols,
+  // rows*cols < 2^32, cellSize > 0, moves 4 or 8, robotRadius >= 0.
+  GridWorld(GridSpec spec, double robotRadius);
+  ~GridWorld();
+  GridWorld(GridWorld&&) noexcept;
+  GridWorld& operator=(GridWorld&&) noexcept;
+
+  // ---- The grid -------------------------------------------------------------
+  const GridSpec& spec() const { return spec_; }
+  double robotRadius() const { return robotRadius_; }
+  // The radius FCL sees: robotRadius plus the touching epsilon, so a footprint
+  // that only touches an obstacle counts as a collision.
+  double footprintRadius() const { return footprintRadius_; }
+  size_t cellCount() const { return cellCount_; }
+  int32_t rowOf(CellIndex c) const { return int32_t(c / uint32_t(spec_.cols)) + 1; }
+  int32_t colOf(CellIndex c) const { return int32_t(c % uint32_t(spec_.cols)) + 1; }
+  CellIndex indexOf(int32_t row, int32_t col) const {
+    return CellIndex(row - 1) * CellIndex(spec_.cols) + CellIndex(col - 1);
+  }
+  Eigen::Vector2d cellCentre(CellIndex c) const { return centreOf(rowOf(c), colOf(c)); }
+  // The cell holding `p`; cells are half-open [lo, hi) in x and y.
+  std::optional<CellIndex> cellAt(const Eigen::Vector2d& p) const;
+  // The neighbour in the grid, free or not; nullopt past the edge.
+  std::optional<CellIndex> neighbour(CellIndex c, Dir d) const;
+
+  // ---- Building -------------------------------------------------------------
+  // Ids are consecutive from obstacleSlots() and never reused.
+  ObstacleId addObstacle(const Obstacle& o);
+  // The same as adding one by one, but the broad phase is built in one go.
+  void addObstacles(const std::vector<Obstacle>& os);
+  // Re-queries only the cells and moves the obstacle could reach against the
+  // obstacles that remain; asserts `id` is alive.
+  void removeObstacle(ObstacleId id);
+  const Obstacle& obstacle(ObstacleId id) const { return obstacles_[id]; }
+  bool obstacleAlive(ObstacleId id) const { return id < alive_.size() && alive_[id] != 0; }
+  size_t obstacleSlots() const { return obstacles_.size(); }
+  void setSlippery(CellIndex c, bool slippery);
+
+  // ---- The abstraction ------------------------------------------------------
+  // The footprint at the cell's centre touches no obstacle.
+  bool isFree(CellIndex c) const { return (free_[c >> 6] >> (c & 63)) & 1u; }
+  // Bit dirBit(d): the move to that neighbour exists (both cells free, the
+  // swept footprint touches nothing). 0 on non-free cells; only the four low
+  // bits on a 4-move grid.
+  uint8_t moveMask(CellIndex c) const { return moves_[c]; }
+  // Only a flag here: the game solver applies its non-deterministic delta.
+  bool isSlippery(CellIndex c) const { return (slippery_[c >> 6] >> (c & 63)) & 1u; }
+  std::vector<CellIndex> blockedCells() const;   // sorted
+  // Bytes held by the per-cell arrays (free and slippery bitsets, move masks).
+  size_t abstractionBytes() const;
+
+  // ---- Queries during execution ---------------------------------------------
+  // The lowest-id obstacle the footprint centred at `centre` touches.
+  std::optional<ObstacleId> footprintCollision(const Eigen::Vector2d& centre) const;
+  // The footprint swept from a to b (a capsule) touches no obstacle.
+  bool sweptFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // FCL narrow-phase calls so far, building and querying alike.
+  uint64_t narrowPhaseQueries() const { return scene_.narrowPhaseQueries(); }
+
+ private:
+  friend class TransitionSystem;
+
+  // An inclusive rectangle of cells; empty when r0 > r1 or c0 > c1.
+  struct Window {
+    int32_t r0 = 1, r1 = 0, c0 = 1, c1 = 0;
+  };
+
+  Eigen::Vector2d centreOf(int32_t row, int32_t col) const {
+    return {(col - 0.5) * spec_.cellSize, (spec_.rows - row + 0.5) * spec_.cellSize};
+  }
+  Window cellsNear(const Aabb2& box, double pad) const;
+  void resetMoves();
+  void blockNear(ObstacleId id);
+  void reopenNear(const Aabb2& box);
+  void setFree(CellIndex c, bool on);
+  void setMove(CellIndex a, Dir d, bool on);
+
+  GridSpec spec_;
+  double robotRadius_;
+  double footprintRadius_;
+  size_t cellCount_;
+  size_t words_;                                  // 64-bit words per bitset
+  std::unique_ptr<uint64_t[]> free_;
+  std::unique_ptr<uint64_t[]> slippery_;
+  std::unique_ptr<uint8_t[]> moves_;
+  int64_t offset_[kDirCount];                     // index delta per direction
+  std::vector<Dir> halfDirs_;                     // each undirected move once
+  std::vector<Obstacle> obstacles_;
+  std::vector<Aabb2> bounds_;                     // exact 2-D bounds per obstacle
+  std::vector<uint8_t> alive_;
+  CollisionScene scene_;
+};
+
+}  // namespace btsynth::world
