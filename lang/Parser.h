@@ -16,6 +16,8 @@ namespace btsynth::lang {
 struct ParseLimits {
   uint32_t maxNesting = 256;       // parentheses / unary operators in a formula
   uint64_t maxNumberMagnitude = 1'000'000'000;  // integers and reals, in absolute value
+  uint32_t maxFormulaSize = 4096;  // atoms and operators in one formula (later passes recurse)
+  uint32_t maxErrors = 20;         // then one "too many errors" and the parser stops
 };
 
 struct ParseResult {
