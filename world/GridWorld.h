@@ -12,6 +12,7 @@
 // Not thread-safe: const queries count narrow-phase calls.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -63,7 +64,10 @@ class GridWorld {
   // Re-queries only the cells and moves the obstacle could reach against the
   // obstacles that remain; asserts `id` is alive.
   void removeObstacle(ObstacleId id);
-  const Obstacle& obstacle(ObstacleId id) const { return obstacles_[id]; }
+  const Obstacle& obstacle(ObstacleId id) const {
+    assert(id < obstacles_.size());
+    return obstacles_[id];
+  }
   bool obstacleAlive(ObstacleId id) const { return id < alive_.size() && alive_[id] != 0; }
   size_t obstacleSlots() const { return obstacles_.size(); }
   void setSlippery(CellIndex c, bool slippery);
