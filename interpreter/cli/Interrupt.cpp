@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/cli/Interrupt.h"
+
+#include <atomic>
+#include <cassert>
+
+#include "interpreter/session/StatementRunner.h"
+
+namespace btsynth::cli {
+namespace {
+
+// Only lock-free atomics may be touched from a signal handler.
+std::atomic<bool> g_pending{false};
+std::atomic<interp::StatementRunner*> g_target{nullptr};
+static_assert(std::atomic<bool>::is_always_lock_free);
+static_assert(std::atomic<interp::StatementRunner*>::is_always_lock_free);
+
+extern "C" void onSigint(int) {
+  g_pending.store(true);
+  if (interp::StatementRunner* r = g_target.load()) r->requestCancel();
+}
+
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  struct sigaction sa {};
+  sa.sa_handler = onSigint;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  sigaction(SIGINT, &sa, &previous_);
+  g_pending.store(false);
+}
+
+InterruptGuard::~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
+
+bool takeInterrupt() { return g_pending.exchange(false); }
+
+CancelScope::CancelScope(interp::StatementRunner& runner) {
+  [[maybe_unused]] interp::StatementRunner* old = g_target.exchange(&runner);
+  assert(old == nullptr && "CancelScopes do not nest");
+}
+
+CancelScope::~CancelScope() { g_target.store(nullptr); }
+
+}  // namespace btsynth::cli

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The help text: a topic for every statement of LANGUAGE.md and for
+// formulas, trace and cli, each with usage and examples, all in the index.
+#include "interpreter/cli/HelpText.h"
+
+#include <gtest/gtest.h>
+
+namespace btsynth::cli {
+namespace {
+
+const std::vector<std::string> kStatements = {
+    "world", "obstacle", "region", "slippery", "robot", "object", "fact",  "input", "action", "mission",
+    "run",   "step",     "set",    "show",     "export", "snapshot", "check", "load", "help",  "quit"};
+
+TEST(HelpText, EveryStatementHasATopicThatStartsWithItsUsage) {
+  for (const std::string& s : kStatements) {
+    std::optional<std::string> text = helpText(s);
+    ASSERT_TRUE(text.has_value()) << s;
+    // set's second form starts with `at`; its first line is still `set ...`.
+    EXPECT_TRUE(text->starts_with(s)) << s;
+    EXPECT_NE(text->find("Example"), std::string::npos) << s;
+    EXPECT_EQ(text->back(), '\n') << s;
+    EXPECT_EQ(text->find('\t'), std::string::npos) << s;
+  }
+}
+
+TEST(HelpText, ExamplesUseTheirOwnStatement) {
+  for (const std::string& s : kStatements) {
+    const std::string text = *helpText(s);
+    const std::string examples = text.substr(text.find("Example"));
+    EXPECT_NE(examples.find("\n    " + s), std::string::npos) << s;
+  }
+}
+
+TEST(HelpText, OtherTopics) {
+  const std::string formulas = *helpText("formulas");
+  for (const char* form : {"G s", "G (q -> X s)", "G (q -> G s)", "F s", "G F s", "G (q -> F s)",
+                           "[] for G", "<> for F", "GF for G F", "□ ◇ ○ ¬ ∧ ∨ →"})
+    EXPECT_NE(formulas.find(form), std::string::npos) << form;
+  const std::string trace = *helpText("trace");
+  for (const char* ev : {"world", "mission", "winning", "start", "done", "action", "cell", "fact",
+                         "emit", "input", "collision", "error", "\"t\"", "\"ev\""})
+    EXPECT_NE(trace.find(ev), std::string::npos) << ev;
+  const std::string cli = *helpText("cli");
+  for (const char* item : {"--trace", "--seed", "--timing", "--render", "-e", "-i", "NO_COLOR",
+                           "XDG_STATE_HOME", "Ctrl-C", "Ctrl-D", "Tab"})
+    EXPECT_NE(cli.find(item), std::string::npos) << item;
+}
+
+TEST(HelpText, AliasesAndUnknownTopics) {
+  EXPECT_EQ(helpText("formula"), helpText("formulas"));
+  EXPECT_EQ(helpText("ltl"), helpText("formulas"));
+  EXPECT_EQ(helpText("options"), helpText("cli"));
+  EXPECT_FALSE(helpText("nope").has_value());
+  EXPECT_FALSE(helpText("").has_value());
+  EXPECT_FALSE(helpText("World").has_value());   // keywords are lower case
+}
+
+TEST(HelpText, TopicsAreSortedAndComplete) {
+  const auto& topics = helpTopics();
+  EXPECT_TRUE(std::is_sorted(topics.begin(), topics.end()));
+  EXPECT_EQ(topics.size(), kStatements.size() + 3);
+  for (std::string_view t : topics) EXPECT_TRUE(helpText(t).has_value()) << t;
+}
+
+TEST(HelpText, TheIndexListsEveryTopicOnItsOwnLine) {
+  const std::string index = helpIndex();
+  EXPECT_TRUE(index.starts_with("Statements (help NAME for details and examples):\n"));
+  for (std::string_view t : helpTopics())
+    EXPECT_NE(index.find("\n  " + std::string(t) + " "), std::string::npos) << t;
+  EXPECT_LT(index.find("\n  quit"), index.find("Other topics:\n"));
+  EXPECT_GT(index.find("\n  formulas"), index.find("Other topics:\n"));
+  EXPECT_EQ(index.find("  world     declare the grid"), index.find("\n") + 1);
+}
+
+}  // namespace
+}  // namespace btsynth::cli

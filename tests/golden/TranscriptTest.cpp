@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The golden runner's own parts: the subprocess, the args line, the
+// transcript format and the diff.
+#include "tests/golden/Transcript.h"
+
+#include <gtest/gtest.h>
+
+namespace btsynth::golden {
+namespace {
+
+using Strings = std::vector<std::string>;
+
+Strings args(std::string_view text) {
+  std::string error;
+  Strings a = argsFromScript(text, error);
+  EXPECT_EQ(error, "");
+  return a;
+}
+
+TEST(ArgsLine, SplitsLikeAShell) {
+  EXPECT_EQ(args("# args: --seed 3 --timing\nworld 3 by 3\n"), (Strings{"--seed", "3", "--timing"}));
+  EXPECT_EQ(args("# args:   -e 'show world'  -e \"a \\\"b\\\"\" x\\ y\n"),
+            (Strings{"-e", "show world", "-e", "a \"b\"", "x y"}));
+  EXPECT_EQ(args("# args: -e ''\r\n"), (Strings{"-e", ""}));
+  EXPECT_EQ(args("# args:\n"), Strings{});
+}
+
+TEST(ArgsLine, OnlyTheFirstLineCounts) {
+  EXPECT_EQ(args("world 3 by 3\n# args: --seed 3\n"), Strings{});
+  EXPECT_EQ(args("# a comment\n"), Strings{});
+  EXPECT_EQ(args(""), Strings{});
+}
+
+TEST(ArgsLine, UnterminatedQuote) {
+  std::string error;
+  EXPECT_EQ(argsFromScript("# args: -e 'oops\n", error), Strings{});
+  EXPECT_EQ(error, "unterminated ' in the '# args:' line");
+}
+
+TEST(Transcript, Format) {
+  ProcessResult r;
+  r.out = "a\nb\n";
+  r.err = "";
+  r.exited = true;
+  r.exitCode = 1;
+  EXPECT_EQ(renderTranscript(r), "--- stdout\na\nb\n--- stderr\n--- exit 1\n");
+  r.err = "no newline";
+  EXPECT_EQ(renderTranscript(r),
+            "--- stdout\na\nb\n--- stderr\nno newline\n--- no newline at end\n--- exit 1\n");
+  r.exited = false;
+  r.termSignal = 11;
+  EXPECT_EQ(renderTranscript(r).substr(renderTranscript(r).rfind("---")), "--- signal 11\n");
+  r.timedOut = true;
+  EXPECT_TRUE(renderTranscript(r).ends_with("--- timed out\n"));
+}
+
+TEST(Diff, EqualTextsHaveNoDiff) { EXPECT_EQ(diffLines("a\nb\n", "a\nb\n"), ""); }
+
+TEST(Diff, OneChangedLineWithContext) {
+  const std::string a = "1\n2\n3\n4\n5\n6\n7\n8\n9\n";
+  const std::string b = "1\n2\n3\n4\nFIVE\n6\n7\n8\n9\n";
+  EXPECT_EQ(diffLines(a, b),
+            "--- expected\n+++ received\n@@ -2,7 +2,7 @@\n 2\n 3\n 4\n-5\n+FIVE\n 6\n 7\n 8\n");
+}
+
+TEST(Diff, InsertionsAndDeletionsAlign) {
+  EXPECT_EQ(diffLines("a\nb\nc\n", "a\nx\nb\nc\n"),
+            "--- expected\n+++ received\n@@ -1,3 +1,4 @@\n a\n+x\n b\n c\n");
+  EXPECT_EQ(diffLines("a\nb\nc\n", "a\nc\n"),
+            "--- expected\n+++ received\n@@ -1,3 +1,2 @@\n a\n-b\n c\n");
+}
+
+TEST(Diff, DistantChangesMakeSeparateHunks) {
+  std::string a, b;
+  for (int i = 1; i <= 20; ++i) {
+    a += std::to_string(i) + "\n";
+    b += (i == 2 || i == 18 ? "x" : std::to_string(i)) + "\n";
+  }
+  EXPECT_EQ(diffLines(a, b),
+            "--- expected\n+++ received\n"
+            "@@ -1,5 +1,5 @@\n 1\n-2\n+x\n 3\n 4\n 5\n"
+            "@@ -15,6 +15,6 @@\n 15\n 16\n 17\n-18\n+x\n 19\n 20\n");
+}
+
+TEST(Diff, IsCutAfterMaxLines) {
+  std::string a, b;
+  for (int i = 0; i < 100; ++i) {
+    a += "a\n";
+    b += "b\n";
+  }
+  const std::string d = diffLines(a, b, 10);
+  EXPECT_TRUE(d.ends_with("... (diff cut here)\n"));
+  EXPECT_EQ(std::count(d.begin(), d.end(), '\n'), 11);
+}
+
+TEST(Process, CapturesBothStreamsAndTheExitCode) {
+  ProcessRequest req;
+  req.binary = "/bin/sh";
+  req.args = {"-c", "echo out; echo err >&2; pwd; echo \"$GOLDEN_X\"; exit 3"};
+  req.workingDirectory = "/usr";
+  req.extraEnv = {"GOLDEN_X=set"};
+  ProcessResult r = runProcess(req);
+  EXPECT_TRUE(r.exited);
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_EQ(r.out, "out\n/usr\nset\n");
+  EXPECT_EQ(r.err, "err\n");
+  EXPECT_FALSE(r.timedOut);
+}
+
+TEST(Process, StdinIsEmpty) {
+  ProcessRequest req;
+  req.binary = "/bin/cat";
+  ProcessResult r = runProcess(req);
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(Process, LargeOutputOnBothStreamsDoesNotDeadlock) {
+  ProcessRequest req;
+  req.binary = "/bin/sh";
+  req.args = {"-c", "head -c 300000 /dev/zero >&2; head -c 300000 /dev/zero"};
+  ProcessResult r = runProcess(req);
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out.size(), 300000u);
+  EXPECT_EQ(r.err.size(), 300000u);
+}
+
+TEST(Process, ATimeoutKills) {
+  ProcessRequest req;
+  req.binary = "/bin/sleep";
+  req.args = {"30"};
+  req.timeout = std::chrono::milliseconds(200);
+  const auto t0 = std::chrono::steady_clock::now();
+  ProcessResult r = runProcess(req);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_TRUE(r.timedOut);
+  EXPECT_FALSE(r.exited);
+  EXPECT_EQ(r.termSignal, 9);
+}
+
+TEST(Process, AMissingBinary) {
+  ProcessRequest req;
+  req.binary = "/nonexistent/btsynth";
+  ProcessResult r = runProcess(req);
+  EXPECT_EQ(r.spawnError, "No such file or directory");
+  EXPECT_TRUE(renderTranscript(r).ends_with("--- could not start: No such file or directory\n"));
+}
+
+}  // namespace
+}  // namespace btsynth::golden
