@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/EglBackend.h"
 
+#include "render/LoadError.h"
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <dlfcn.h>
@@ -104,7 +106,7 @@ EglBackend::~EglBackend() {
 
 std::string EglBackend::open(const std::string& library) {
   handle_ = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle_) return "cannot load " + library + ": " + dlerror();
+  if (!handle_) return loadError(library);
   // Never dlclose()d, as with OSMesa: Mesa does not survive unloading.
   auto sym = [this](auto& slot, const char* name) {
     slot = reinterpret_cast<std::remove_reference_t<decltype(slot)>>(dlsym(handle_, name));

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/OsmesaBackend.h"
 
+#include "render/LoadError.h"
+
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
@@ -43,7 +45,7 @@ class OsmesaBackend final : public GlBackend {
 std::string OsmesaBackend::open(const std::string& library) {
   // RTLD_LOCAL: Mesa's symbols must not satisfy lookups meant for other code.
   handle_ = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle_) return "cannot load " + library + ": " + dlerror();
+  if (!handle_) return loadError(library);
   // The library is deliberately never dlclose()d: Mesa does not survive being
   // unloaded while its threads and atexit handlers are registered.
   createContextExt_ = reinterpret_cast<decltype(createContextExt_)>(

@@ -136,12 +136,17 @@ std::vector<Point2> circle(Point2 centre, double radius, int sides) {
 
 // What the legend lists, in this order; only kinds the scene shows appear.
 enum class LegendKind {
-  Obstacle, Blocked, Slippery, Restricted, Target, Region, Object, Robot, Planned, Trajectory
+  Obstacle, Blocked, Slippery, Restricted, Target, Region, Object, Robot, Planned, Trajectory,
+  Winning
 };
 
-struct LegendEntry {
+// A legend item and where it went: `lines` tall, at `line` of `column`.
+struct LegendBlock {
   LegendKind kind;
   std::string label;
+  int lines = 1;
+  int column = 0;
+  int line = 0;
 };
 
 class ScenePainter {
@@ -150,9 +155,13 @@ class ScenePainter {
       : s_(scene), out_(scene.width, scene.height, kBackground) {}
 
   DrawList paint();
+  PaintLayout layoutSummary() const;
 
  private:
   void layout();
+  void finishLayout();
+  Projection projectInto(Viewport world) const;
+  int flowLegend(int columns);
   void ground();
   void solids();
   void labels();
@@ -190,10 +199,12 @@ class ScenePainter {
   int titleScale_ = 1;
   int legendScale_ = 1;
   int labelScale_ = 1;
-  float titleHeight_ = 0;
+  Viewport world_;
+  std::string title_;        // fitted to the width
   bool showLegend_ = false;
   float legendX0_ = 0, legendY0_ = 0, legendW_ = 0, legendH_ = 0;
-  std::vector<LegendEntry> entries_;
+  float legendColumnW_ = 0, legendColumnGap_ = 0;
+  std::vector<LegendBlock> blocks_;
   float cellPx_ = 0;
 };
 
@@ -354,12 +365,60 @@ void ScenePainter::labelAt(float x, float y, const std::string& text, int scale,
   out_.text(std::floor(x), std::floor(y), text, scale, colour);
 }
 
+// The longest prefix of `text` that fits in `maxWidth` pixels, with "..." when
+// something had to go.
+std::string fitText(const std::string& text, int scale, int maxWidth) {
+  if (textWidth(text, scale) <= maxWidth) return text;
+  int room = std::max(0, (maxWidth / scale + 1) / kGlyphAdvance - 3);   // glyphs beside "..."
+  std::size_t end = 0;
+  for (int glyphs = 0; end < text.size() && glyphs < room; ++glyphs) {
+    ++end;   // past the lead byte, then its continuation bytes
+    while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
+  }
+  return text.substr(0, end) + "...";
+}
+
+Projection ScenePainter::projectInto(Viewport world) const {
+  if (!oblique_) return Projection::top(s_, world);
+  double maxH = 0.0;
+  for (const SceneObstacle& o : s_.obstacles) maxH = std::max(maxH, obstacleHeight(o));
+  for (const SceneRobot& r : s_.robots) maxH = std::max(maxH, robotHeight(r) + objectSide());
+  return Projection::oblique(s_, world, maxH);
+}
+
+// Lays the legend's blocks into `columns` columns, top to bottom, never
+// splitting a block; returns the lines per column.
+int ScenePainter::flowLegend(int columns) {
+  int total = 0, tallest = 0;
+  for (const LegendBlock& b : blocks_) {
+    total += b.lines;
+    tallest = std::max(tallest, b.lines);
+  }
+  for (int perColumn = std::max(tallest, (total + columns - 1) / columns);; ++perColumn) {
+    int column = 0, line = 0;
+    for (LegendBlock& b : blocks_) {
+      if (line + b.lines > perColumn) {
+        ++column;
+        line = 0;
+      }
+      b.column = column;
+      b.line = line;
+      line += b.lines;
+    }
+    if (column < columns) return perColumn;
+  }
+}
+
 void ScenePainter::layout() {
   int unit = std::min(s_.width, s_.height);
   margin_ = std::max(6, unit / 60);
+  oblique_ = s_.view == View::Oblique;
+  // The title shrinks, then is cut, to fit the width.
   titleScale_ = std::clamp(unit / 250, 1, 4);
-  legendScale_ = std::clamp(unit / 380, 1, 3);
-  titleHeight_ = s_.title.empty() ? 0.0f : float(margin_ + textHeight(titleScale_));
+  title_ = s_.title;
+  while (titleScale_ > 1 && textWidth(title_, titleScale_) > s_.width - 2 * margin_) --titleScale_;
+  title_ = fitText(title_, titleScale_, s_.width - 2 * margin_);
+  float top = title_.empty() ? float(margin_) : float(2 * margin_ + textHeight(titleScale_));
 
   // Legend entries for what the scene actually shows.
   bool anyBlockedFree = false;
@@ -378,47 +437,79 @@ void ScenePainter::layout() {
     return std::any_of(s_.robots.begin(), s_.robots.end(),
                        [&](const SceneRobot& r) { return (r.*member).size() >= 2; });
   };
-  if (!s_.obstacles.empty()) entries_.push_back({LegendKind::Obstacle, "obstacle"});
-  if (anyBlockedFree) entries_.push_back({LegendKind::Blocked, "blocked cell"});
-  if (any(s_.slippery)) entries_.push_back({LegendKind::Slippery, "slippery"});
-  if (hasRegion(RegionKind::Restricted)) entries_.push_back({LegendKind::Restricted, "restricted zone"});
-  if (hasRegion(RegionKind::Target)) entries_.push_back({LegendKind::Target, "target"});
-  if (hasRegion(RegionKind::Other)) entries_.push_back({LegendKind::Region, "region"});
-  if (!s_.objects.empty()) entries_.push_back({LegendKind::Object, "object"});
-  if (!s_.robots.empty()) entries_.push_back({LegendKind::Robot, "robot"});
-  if (robotsHave(&SceneRobot::plannedPath)) entries_.push_back({LegendKind::Planned, "planned path"});
-  if (robotsHave(&SceneRobot::trajectory)) entries_.push_back({LegendKind::Trajectory, "trajectory"});
+  auto entry = [this](LegendKind k, const char* label) { blocks_.push_back({k, label, 1}); };
+  if (!s_.obstacles.empty()) entry(LegendKind::Obstacle, "obstacle");
+  if (anyBlockedFree) entry(LegendKind::Blocked, "blocked cell");
+  if (any(s_.slippery)) entry(LegendKind::Slippery, "slippery");
+  if (hasRegion(RegionKind::Restricted)) entry(LegendKind::Restricted, "restricted zone");
+  if (hasRegion(RegionKind::Target)) entry(LegendKind::Target, "target");
+  if (hasRegion(RegionKind::Other)) entry(LegendKind::Region, "region");
+  if (!s_.objects.empty()) entry(LegendKind::Object, "object");
+  if (!s_.robots.empty()) entry(LegendKind::Robot, "robot");
+  if (robotsHave(&SceneRobot::plannedPath)) entry(LegendKind::Planned, "planned path");
+  if (robotsHave(&SceneRobot::trajectory)) entry(LegendKind::Trajectory, "trajectory");
+  if (!s_.winningLayer.empty())   // header, ramp, ramp ends, "not in W"
+    blocks_.push_back({LegendKind::Winning,
+                       s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName, 4});
 
-  int ls = legendScale_;
-  int textW = 0;
-  for (const LegendEntry& e : entries_) textW = std::max(textW, textWidth(e.label, ls));
-  int lines = static_cast<int>(entries_.size());
-  if (!s_.winningLayer.empty()) {
-    std::string header = s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName;
-    textW = std::max({textW, textWidth(header, ls) - 12 * ls, textWidth("not in W", ls)});
-    lines += 4;   // header, ramp, ramp ends, "not in W"
-  }
-  legendW_ = float(2 * 5 * ls + 8 * ls + 4 * ls + textW);
-  legendH_ = float(2 * 5 * ls + lines * 11 * ls);
-  float top = titleHeight_ > 0 ? titleHeight_ + margin_ : float(margin_);
-  legendX0_ = float(s_.width - margin_) - legendW_;
-  legendY0_ = top;
-  // A legend that would crowd out the world or not fit is left out.
-  showLegend_ = s_.showLegend && lines > 0 && legendW_ <= 0.45f * s_.width &&
-                legendY0_ + legendH_ <= float(s_.height - margin_);
+  int ls = legendScale_ = std::clamp(unit / 300, 1, 3);
+  int textW = textWidth("not in W", ls);
+  for (const LegendBlock& b : blocks_)
+    textW = std::max(textW, b.kind == LegendKind::Winning ? textWidth(b.label, ls) - 12 * ls
+                                                          : textWidth(b.label, ls));
+  legendColumnW_ = float(12 * ls + textW);   // swatch, gap, text
+  float pad = float(5 * ls), gap = float(10 * ls), lineH = float(11 * ls);
 
-  Viewport world{double(margin_), double(top),
-                 double(showLegend_ ? legendX0_ - margin_ : float(s_.width - margin_)),
-                 double(s_.height - margin_)};
-  oblique_ = s_.view == View::Oblique;
-  if (oblique_) {
-    double maxH = 0.0;
-    for (const SceneObstacle& o : s_.obstacles) maxH = std::max(maxH, obstacleHeight(o));
-    for (const SceneRobot& r : s_.robots) maxH = std::max(maxH, robotHeight(r) + objectSide());
-    proj_ = Projection::oblique(s_, world, maxH);
+  Viewport full{double(margin_), double(top), double(s_.width - margin_),
+                double(s_.height - margin_)};
+  proj_ = projectInto(full);
+  world_ = full;
+  showLegend_ = false;
+  if (!s_.showLegend || blocks_.empty()) return finishLayout();
+
+  // Beside the world in one column, or below it in as many as fit: whichever
+  // leaves the world bigger.
+  int rightLines = flowLegend(1);
+  float rightW = 2 * pad + legendColumnW_, rightH = 2 * pad + rightLines * lineH;
+  bool rightFits = rightW <= 0.45f * s_.width && top + rightH <= float(s_.height - margin_);
+  int belowColumns = std::max(
+      1, static_cast<int>((s_.width - 2 * margin_ - 2 * pad + gap) / (legendColumnW_ + gap)));
+  int belowLines = flowLegend(belowColumns);
+  int usedColumns = 1;
+  for (const LegendBlock& b : blocks_) usedColumns = std::max(usedColumns, b.column + 1);
+  float belowW = 2 * pad + usedColumns * legendColumnW_ + (usedColumns - 1) * gap;
+  float belowH = 2 * pad + belowLines * lineH;
+  bool belowFits = belowW <= float(s_.width - 2 * margin_) &&
+                   belowH <= 0.45f * float(s_.height - margin_ - top);
+
+  Viewport besideWorld{full.x0, full.y0, full.x1 - rightW - margin_, full.y1};
+  Viewport belowWorld{full.x0, full.y0, full.x1, full.y1 - belowH - margin_};
+  double besideScale = rightFits ? projectInto(besideWorld).scale() : 0.0;
+  double belowScale = belowFits ? projectInto(belowWorld).scale() : 0.0;
+  if (besideScale <= 0.0 && belowScale <= 0.0) return finishLayout();
+  showLegend_ = true;
+  legendColumnGap_ = gap;
+  if (besideScale >= belowScale) {
+    flowLegend(1);
+    legendW_ = rightW;
+    legendH_ = rightH;
+    legendX0_ = float(s_.width - margin_) - rightW;
+    legendY0_ = top;
+    world_ = besideWorld;
+    proj_ = projectInto(besideWorld);
   } else {
-    proj_ = Projection::top(s_, world);
+    flowLegend(belowColumns);
+    legendW_ = belowW;
+    legendH_ = belowH;
+    legendX0_ = float(margin_);
+    legendY0_ = float(s_.height - margin_) - belowH;
+    world_ = belowWorld;
+    proj_ = projectInto(belowWorld);
   }
+  finishLayout();
+}
+
+void ScenePainter::finishLayout() {
   cellPx_ = static_cast<float>(proj_.scale() * s_.cellSize);
   labelScale_ = std::clamp(static_cast<int>(cellPx_ / 28.0f), 1, 3);
 }
@@ -587,8 +678,7 @@ void ScenePainter::labels() {
       labelAt(c.x + radius + 2 * ls, c.y - h / 2, name, ls, kRobotEdge);
     }
   }
-  if (!s_.title.empty())
-    out_.text(float(margin_), float(margin_) / 2.0f + 1.0f, s_.title, titleScale_, kText);
+  if (!title_.empty()) out_.text(float(margin_), float(margin_), title_, titleScale_, kText);
 }
 
 void ScenePainter::legend() {
@@ -599,9 +689,10 @@ void ScenePainter::legend() {
   float x0 = legendX0_, y0 = legendY0_;
   out_.rect(x0, y0, x0 + legendW_, y0 + legendH_, kLegendEdge);
   out_.rect(x0 + 1, y0 + 1, x0 + legendW_ - 1, y0 + legendH_ - 1, kLegendFill);
-  float x = x0 + pad, y = y0 + pad;
-  float tx = x + sw + float(4 * ls);
-  for (const LegendEntry& e : entries_) {
+  for (const LegendBlock& e : blocks_) {
+    float x = x0 + pad + e.column * (legendColumnW_ + legendColumnGap_);
+    float y = y0 + pad + e.line * lineH;
+    float tx = x + sw + float(4 * ls);
     float sx0 = x, sy0 = y + ls * 0.5f, sx1 = x + sw, sy1 = sy0 + sw;
     float cx = (sx0 + sx1) / 2, cy = (sy0 + sy1) / 2;
     switch (e.kind) {
@@ -641,29 +732,42 @@ void ScenePainter::legend() {
       case LegendKind::Trajectory:
         out_.segment({sx0, cy, 0}, {sx1, cy, 0}, float(ls) * 2.0f, kTrajectory);
         break;
+      case LegendKind::Winning: {
+        out_.text(x, y + ls, e.label, ls, kText);
+        y += lineH;
+        // One box per layer, the same colours as the cells.
+        int top = std::max(0, maxLayer());
+        float barW = legendColumnW_;
+        for (int layer = 0; layer <= top; ++layer) {
+          float bx0 = x + barW * layer / (top + 1), bx1 = x + barW * (layer + 1) / (top + 1);
+          out_.rect(std::floor(bx0), y + ls, std::floor(bx1), y + ls + sw, rampColour(layer, top));
+        }
+        y += lineH;
+        std::string first = "\u03930", last = "\u0393" + std::to_string(top);
+        out_.text(x, y + ls, first, ls, kText);
+        out_.text(x + barW - float(textWidth(last, ls)), y + ls, last, ls, kText);
+        y += lineH;
+        out_.rect(x, y + ls * 0.5f, x + sw, y + ls * 0.5f + sw, kLegendEdge);
+        out_.rect(x + ls, y + ls * 1.5f, x + sw - ls, y + ls * 0.5f + sw - ls, kNotWinning);
+        out_.text(tx, y + ls, "not in W", ls, kText);
+        continue;
+      }
     }
     out_.text(tx, y + ls, e.label, ls, kText);
-    y += lineH;
   }
-  if (s_.winningLayer.empty()) return;
-  std::string header = s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName;
-  out_.text(x, y + ls, header, ls, kText);
-  y += lineH;
-  // One box per layer, the same colours as the cells.
-  int top = std::max(0, maxLayer());
-  float barW = legendW_ - 2 * pad;
-  for (int layer = 0; layer <= top; ++layer) {
-    float bx0 = x + barW * layer / (top + 1), bx1 = x + barW * (layer + 1) / (top + 1);
-    out_.rect(std::floor(bx0), y + ls, std::floor(bx1), y + ls + sw, rampColour(layer, top));
+}
+
+PaintLayout ScenePainter::layoutSummary() const {
+  PaintLayout l;
+  l.world = world_;
+  l.pixelsPerMetre = proj_.scale();
+  l.title = title_;
+  l.legendShown = showLegend_;
+  if (showLegend_) {
+    l.legend = {legendX0_, legendY0_, legendX0_ + legendW_, legendY0_ + legendH_};
+    for (const LegendBlock& b : blocks_) l.legendLabels.push_back(b.label);
   }
-  y += lineH;
-  std::string first = "\u03930", last = "\u0393" + std::to_string(top);
-  out_.text(x, y + ls, first, ls, kText);
-  out_.text(x + barW - float(textWidth(last, ls)), y + ls, last, ls, kText);
-  y += lineH;
-  out_.rect(x, y + ls * 0.5f, x + sw, y + ls * 0.5f + sw, kLegendEdge);
-  out_.rect(x + ls, y + ls * 1.5f, x + sw - ls, y + ls * 0.5f + sw - ls, kNotWinning);
-  out_.text(tx, y + ls, "not in W", ls, kText);
+  return l;
 }
 
 DrawList ScenePainter::paint() {
@@ -733,7 +837,9 @@ PaintResult paintScene(const Scene& scene) {
   PaintResult result;
   result.error = validateScene(scene);
   if (!result.error.empty()) return result;
-  result.drawList = ScenePainter(scene).paint();
+  ScenePainter painter(scene);
+  result.drawList = painter.paint();
+  result.layout = painter.layoutSummary();
   result.ok = true;
   return result;
 }

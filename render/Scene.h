@@ -41,6 +41,28 @@ struct SceneObstacle {
   double yawDeg = 0.0;        // Box: counter-clockwise, seen from above
   double radius = 0.0;        // Cylinder
   double height = 0.0;        // extrusion in the 3-D view; 0 = 0.6 cell sides
+
+  static SceneObstacle atCell(Cell c) {
+    SceneObstacle o;
+    o.cell = c;
+    return o;
+  }
+  static SceneObstacle box(Point2 centre, double sizeX, double sizeY, double yawDeg = 0.0) {
+    SceneObstacle o;
+    o.shape = ObstacleShape::Box;
+    o.centre = centre;
+    o.sizeX = sizeX;
+    o.sizeY = sizeY;
+    o.yawDeg = yawDeg;
+    return o;
+  }
+  static SceneObstacle cylinder(Point2 centre, double radius) {
+    SceneObstacle o;
+    o.shape = ObstacleShape::Cylinder;
+    o.centre = centre;
+    o.radius = radius;
+    return o;
+  }
 };
 
 // Restricted zones are drawn red and hatched (the mission keeps out of them);
