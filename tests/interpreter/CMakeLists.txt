@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# One folder per interpreter area, each with its own test executable.
+add_subdirectory(check)
