@@ -43,8 +43,11 @@ int main(int argc, char** argv) {
   cli::DriverRequest request;
   request.stdinIsTerminal = ::isatty(STDIN_FILENO) == 1;
   request.stdinFd = STDIN_FILENO;
+  // With stdout redirected (btsynth > log), prompt and echo go to the
+  // terminal on stderr, as a shell's do, and the log gets only the output.
   request.makeLineReader = [] {
-    return std::make_unique<cli::ReadlineLineReader>(stdin, stdout,
+    FILE* echo = ::isatty(STDOUT_FILENO) == 1 ? stdout : stderr;
+    return std::make_unique<cli::ReadlineLineReader>(stdin, echo,
                                                     cli::historyPathFromEnvironment());
   };
   // The last line of defence: a bug must not end in an uncaught-exception

@@ -19,8 +19,11 @@ using namespace btsynth;
 int main(int argc, char** argv) {
   cli::DriverRequest request;
   request.stdinIsTerminal = ::isatty(STDIN_FILENO) == 1;
+  // With stdout redirected (btsynth > log), prompt and echo go to the
+  // terminal on stderr, as a shell's do, and the log gets only the output.
   request.makeLineReader = [] {
-    return std::make_unique<cli::ReadlineLineReader>(stdin, stdout,
+    FILE* echo = ::isatty(STDOUT_FILENO) == 1 ? stdout : stderr;
+    return std::make_unique<cli::ReadlineLineReader>(stdin, echo,
                                                     cli::historyPathFromEnvironment());
   };
   auto start = [](const cli::CommandLine&, bool) {

@@ -319,6 +319,19 @@ TEST_F(FakePrompt, TabCompletesFromTheRunner) {
   EXPECT_EQ(p.wait(), 0);
 }
 
+TEST_F(FakePrompt, WithStdoutRedirectedThePromptGoesToStderr) {
+  const fs::path log = home_ / "out.log";
+  PtyProcess p("/bin/sh", {"-c", "exec " + binary() + " > " + log.string()}, env());
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("hello\r");
+  EXPECT_SEES(p, "btsynth> ");
+  p.send(kCtrlD);
+  EXPECT_EQ(p.wait(), 0);
+  EXPECT_EQ(p.output().find("ran: hello"), std::string::npos) << p.output();
+  EXPECT_EQ(slurp(log),
+            "btsynth 0.1.0 - 'help' lists the statements, 'quit' or Ctrl-D leaves.\nran: hello\n");
+}
+
 TEST_F(FakePrompt, DashIRunsTheFileThenPrompts) {
   const fs::path script = home_ / "w.bts";
   std::ofstream(script) << "from file";
