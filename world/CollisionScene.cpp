@@ -122,8 +122,10 @@ struct CollisionScene::Impl {
     q.a = a;
     q.b = b;
     q.bounds = Aabb2{a.cwiseMin(b), a.cwiseMax(b)}.inflated(radius_);
-    // Grid moves come in two lengths; share their geometry.
-    const double tol = 1e-12 * cellSize_;
+    // Grid moves come in two lengths; share their geometry. A centre far from
+    // the origin carries rounding of a few ulps of its coordinates, so match
+    // lengths to that and no looser: other segments get their own capsule.
+    const double tol = 1e-15 * (a.lpNorm<Eigen::Infinity>() + b.lpNorm<Eigen::Infinity>() + cellSize_);
     if (std::abs(len - cellSize_) <= tol) {
       q.geometry = capsuleStraight_;
     } else if (std::abs(len - cellSize_ * std::sqrt(2.0)) <= tol) {
