@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "lang/Lexer.h"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -65,21 +66,29 @@ constexpr UnicodeOperator kUnicodeOperators[] = {
 class Lexer {
  public:
   Lexer(const SourceBuffer& source, const ParseLimits& limits)
-      : source_(source), text_(source.text()), limits_(limits) {}
+      : text_(source.text()), limits_(limits) {}
 
   std::vector<Token> run();
+  std::vector<std::string> takeValues() { return std::move(values_); }
   bool endedInString() const { return ended_in_string_; }
 
  private:
-  const SourceBuffer& source_;
   std::string_view text_;
   const ParseLimits& limits_;
   size_t pos_ = 0;
+  // Where the current line starts: tokens come in order and no token spans
+  // a line break, so locations need no search.
+  uint32_t line_ = 1;
+  size_t line_start_ = 0;
   bool ended_in_string_ = false;
   std::vector<Token> tokens_;
+  std::vector<std::string> values_{std::string()};
 
   Token& push(TokenKind kind, size_t begin, size_t end);
-  void pushError(size_t begin, size_t end, std::string message);
+  void pushWithValue(TokenKind kind, size_t begin, size_t end, std::string value);
+  void pushError(size_t begin, size_t end, std::string message) {
+    pushWithValue(TokenKind::Error, begin, end, std::move(message));
+  }
   // Why the byte at `at` cannot start a token; `length` gets its extent.
   std::string badCharacter(size_t at, size_t& length) const;
   void lexComment();
@@ -92,16 +101,23 @@ class Lexer {
 Token& Lexer::push(TokenKind kind, size_t begin, size_t end) {
   Token t;
   t.kind = kind;
-  t.offset = begin;
+  t.offset = static_cast<uint32_t>(begin);
   t.text = text_.substr(begin, end - begin);
-  t.range.begin = source_.locationOf(begin);
-  t.range.end = source_.locationOf(end > begin ? end - 1 : begin);
+  size_t last = end > begin ? end - 1 : begin;
+  t.range.begin = {line_, static_cast<uint32_t>(begin - line_start_ + 1)};
+  t.range.end = {line_, static_cast<uint32_t>(last - line_start_ + 1)};
+  t.lineStart = tokens_.empty() || tokens_.back().kind == TokenKind::Newline;
+  if (kind == TokenKind::Newline) {
+    ++line_;
+    line_start_ = end;
+  }
   tokens_.push_back(std::move(t));
   return tokens_.back();
 }
 
-void Lexer::pushError(size_t begin, size_t end, std::string message) {
-  push(TokenKind::Error, begin, end).value = std::move(message);
+void Lexer::pushWithValue(TokenKind kind, size_t begin, size_t end, std::string value) {
+  push(kind, begin, end).value = static_cast<uint32_t>(values_.size());
+  values_.push_back(std::move(value));
 }
 
 std::string Lexer::badCharacter(size_t at, size_t& length) const {
@@ -126,6 +142,10 @@ std::string Lexer::badCharacter(size_t at, size_t& length) const {
 }
 
 std::vector<Token> Lexer::run() {
+  // At most one token per byte, plus End. Reserving only costs address
+  // space (pages are touched as tokens arrive) and saves the copies of
+  // growing; past 4M tokens the vector grows as usual.
+  tokens_.reserve(std::min<size_t>(text_.size() + 1, size_t{1} << 22));
   // A byte order mark is an encoding artefact, not text.
   if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
   while (pos_ < text_.size()) {
@@ -223,7 +243,7 @@ void Lexer::lexNumber() {
   Token& t = push(TokenKind::Number, begin, pos_);
   t.number = value;
   t.whole = value == std::trunc(value);
-  t.suffix = text_.substr(numberEnd, pos_ - numberEnd);
+  t.suffixLength = static_cast<uint32_t>(pos_ - numberEnd);
 }
 
 // string ::= '"' {character | '\"' | '\\'} '"'    -- on one line
@@ -303,7 +323,7 @@ void Lexer::lexString() {
     pushError(problemAt, problemAt + problemLength, std::move(problem));
     return;
   }
-  push(TokenKind::String, begin, pos_).value = std::move(value);
+  pushWithValue(TokenKind::String, begin, pos_, std::move(value));
 }
 
 // Operators and punctuation, ASCII and Unicode; anything else is an error.
@@ -371,32 +391,31 @@ bool continuesLine(const Token& t, bool inFormula) {
 
 }  // namespace
 
-LexResult lex(const SourceBuffer& source, const ParseLimits& limits, LexMode mode) {
-  Lexer lexer(source, limits);
-  std::vector<Token> raw = lexer.run();
-
-  LexResult result;
-  result.tokens.reserve(raw.size());
-  constexpr size_t kNone = static_cast<size_t>(-1);
+std::vector<uint32_t> joinLines(const std::vector<Token>& raw, uint32_t from, LexMode mode,
+                                bool* incomplete) {
+  std::vector<uint32_t> stream;
+  stream.reserve(raw.size() - from);
+  constexpr uint32_t kNone = static_cast<uint32_t>(-1);
   size_t depth = 0;
-  size_t last = kNone;            // the statement's last token so far
+  uint32_t last = kNone;          // the statement's last token so far
   bool missionStatement = false;
   bool inFormula = mode == LexMode::Formula;
-  for (Token& t : raw) {
+  for (uint32_t i = from; i < raw.size(); ++i) {
+    const Token& t = raw[i];
     if (t.kind == TokenKind::Newline) {
       bool continued = mode == LexMode::Formula || depth > 0 ||
-                       (last != kNone && continuesLine(result.tokens[last], inFormula));
+                       (last != kNone && continuesLine(raw[last], inFormula));
       if (continued) continue;
-      result.tokens.push_back(std::move(t));
+      stream.push_back(i);
       last = kNone;
       missionStatement = false;
       inFormula = false;
       continue;
     }
     if (t.kind == TokenKind::End) {
-      result.incomplete = depth > 0 || lexer.endedInString() ||
-                          (last != kNone && continuesLine(result.tokens[last], inFormula));
-      result.tokens.push_back(std::move(t));
+      if (incomplete)
+        *incomplete = depth > 0 || (last != kNone && continuesLine(raw[last], inFormula));
+      stream.push_back(i);
       break;
     }
     if (last == kNone && t.kind == TokenKind::Identifier && t.text == "mission")
@@ -404,9 +423,20 @@ LexResult lex(const SourceBuffer& source, const ParseLimits& limits, LexMode mod
     if (missionStatement && t.kind == TokenKind::Colon) inFormula = true;
     if (t.kind == TokenKind::LParen || t.kind == TokenKind::LBrace) ++depth;
     if ((t.kind == TokenKind::RParen || t.kind == TokenKind::RBrace) && depth > 0) --depth;
-    result.tokens.push_back(std::move(t));
-    last = result.tokens.size() - 1;
+    stream.push_back(i);
+    last = i;
   }
+  return stream;
+}
+
+LexResult lex(const SourceBuffer& source, const ParseLimits& limits, LexMode mode) {
+  Lexer lexer(source, limits);
+  LexResult result;
+  assert(source.text().size() < UINT32_MAX && "offsets are 32-bit");
+  result.raw = lexer.run();
+  result.values = lexer.takeValues();
+  result.stream = joinLines(result.raw, 0, mode, &result.incomplete);
+  result.incomplete = result.incomplete || lexer.endedInString();
   return result;
 }
 

@@ -1,28 +1,35 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "lang/ParseContext.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace btsynth::lang {
 
-ParseContext::ParseContext(const SourceBuffer& source, std::vector<Token> tokens,
+ParseContext::ParseContext(const SourceBuffer& source, LexResult lexed, LexMode mode,
                            const ParseLimits& limits, Diagnostics& diagnostics)
-    : source_(source), tokens_(std::move(tokens)), limits_(limits), diagnostics_(diagnostics) {
-  assert(!tokens_.empty() && tokens_.back().kind == TokenKind::End);
+    : source_(source),
+      raw_(std::move(lexed.raw)),
+      values_(std::move(lexed.values)),
+      stream_(std::move(lexed.stream)),
+      mode_(mode),
+      limits_(limits),
+      diagnostics_(diagnostics) {
+  assert(!stream_.empty() && raw_[stream_.back()].kind == TokenKind::End);
 }
 
 const Token& ParseContext::peek(size_t ahead) const {
   size_t i = pos_ + ahead;
-  return i < tokens_.size() ? tokens_[i] : tokens_.back();
+  return raw_[i < stream_.size() ? stream_[i] : stream_.back()];
 }
 
 const Token& ParseContext::previous() const {
   assert(pos_ > 0);
-  return tokens_[pos_ - 1];
+  return tokenAt(pos_ - 1);
 }
 
 const Token& ParseContext::advance() {
-  const Token& t = tokens_[pos_];
+  const Token& t = tokenAt(pos_);
   if (t.kind != TokenKind::End) ++pos_;
   return t;
 }
@@ -57,14 +64,39 @@ bool ParseContext::atStatementEnd() const {
   return check(TokenKind::Newline) || check(TokenKind::End);
 }
 
-void ParseContext::skipStatement() {
-  while (!atStatementEnd()) advance();
-  accept(TokenKind::Newline);
+void ParseContext::skipStatement(size_t start) {
+  const auto& keywords = statementKeywords();
+  for (size_t i = std::max(pos_, start + 1);; ++i) {
+    const Token& t = tokenAt(i);
+    if (t.kind == TokenKind::End) {
+      pos_ = i;
+      return;
+    }
+    if (t.kind == TokenKind::Newline) {
+      pos_ = i + 1;
+      return;
+    }
+    // `at(R, p)` opening a line is an atom, not the `at` statement.
+    bool keyword = t.lineStart && t.kind == TokenKind::Identifier &&
+                   tokenAt(i + 1).kind != TokenKind::LParen &&
+                   std::find(keywords.begin(), keywords.end(), t.text) != keywords.end();
+    if (keyword) {
+      std::vector<uint32_t> rest = joinLines(raw_, stream_[i], mode_);
+      stream_.resize(i);
+      stream_.insert(stream_.end(), rest.begin(), rest.end());
+      pos_ = i;
+      return;
+    }
+  }
 }
 
 SourceRange ParseContext::hereRange() const {
   const Token& t = peek();
-  if ((t.kind == TokenKind::Newline || t.kind == TokenKind::End) && pos_ > 0) {
+  // A missing token is missing where the text stopped: after the previous
+  // token, also when the statement ran on into the next line.
+  bool stopped = t.kind == TokenKind::Newline || t.kind == TokenKind::End ||
+                 (pos_ > 0 && t.range.begin.line > previous().range.end.line);
+  if (stopped && pos_ > 0) {
     SourceLoc after = previous().range.end;
     ++after.col;
     return {after, after};
@@ -96,12 +128,12 @@ void ParseContext::failAt(SourceRange range, std::string message) {
 }
 
 void ParseContext::failHere(std::string message) {
-  if (check(TokenKind::Error)) failAt(peek().range, peek().value);
+  if (check(TokenKind::Error)) failAt(peek().range, valueOf(peek()));
   failAt(hereRange(), std::move(message));
 }
 
 void ParseContext::failHere(std::string message, SourceRange noteRange, std::string note) {
-  if (check(TokenKind::Error)) failAt(peek().range, peek().value);
+  if (check(TokenKind::Error)) failAt(peek().range, valueOf(peek()));
   Diagnostic d = Diagnostic::error(hereRange(), std::move(message));
   d.withNote(noteRange, std::move(note));
   fail(std::move(d));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lang/Diagnostic.h"
+#include "lang/Lexer.h"
 #include "lang/Parser.h"
 #include "lang/Token.h"
 
@@ -20,8 +21,8 @@ struct SyntaxError {};
 
 class ParseContext {
  public:
-  ParseContext(const SourceBuffer& source, std::vector<Token> tokens, const ParseLimits& limits,
-               Diagnostics& diagnostics);
+  ParseContext(const SourceBuffer& source, LexResult lexed, LexMode mode,
+               const ParseLimits& limits, Diagnostics& diagnostics);
 
   const SourceBuffer& source() const { return source_; }
   const ParseLimits& limits() const { return limits_; }
@@ -30,7 +31,9 @@ class ParseContext {
   const Token& previous() const;   // the last consumed token
   bool atStart() const { return pos_ == 0; }
   size_t position() const { return pos_; }
-  const Token& tokenAt(size_t index) const { return tokens_[index]; }
+  const Token& tokenAt(size_t index) const { return raw_[stream_[index]]; }
+  // A String's contents or an Error's message.
+  const std::string& valueOf(const Token& t) const { return values_[t.value]; }
   const Token& advance();
   bool check(TokenKind kind) const { return peek().kind == kind; }
   bool checkWord(std::string_view word) const;
@@ -41,11 +44,16 @@ class ParseContext {
   bool atStatementEnd() const;     // a Newline or the End
   bool atInputEnd() const { return check(TokenKind::End); }
 
-  // Skips the rest of the statement (after an error) and its Newline.
-  void skipStatement();
+  // After an error in the statement that began at token `start`: skips to
+  // the next statement. That is the next Newline, or sooner, a line that an
+  // unclosed '(' joined to this statement and that starts with a statement
+  // keyword: then the line rule restarts there. Valid text never gets here,
+  // so the guess cannot change what a correct script means.
+  void skipStatement(size_t start);
 
   // Where an error about the next token points: at the token, or just past
-  // the previous token when the statement ended there.
+  // the previous token when the statement ended there or the next token is
+  // on a later line.
   SourceRange hereRange() const;
   // "'x'" for a token as written; "end of line", "end of input" for the ends.
   std::string describe(const Token& t) const;
@@ -59,7 +67,10 @@ class ParseContext {
 
  private:
   const SourceBuffer& source_;
-  std::vector<Token> tokens_;
+  std::vector<Token> raw_;
+  std::vector<std::string> values_;
+  std::vector<uint32_t> stream_;   // the statement stream, as indexes into raw_
+  LexMode mode_;
   const ParseLimits& limits_;
   Diagnostics& diagnostics_;
   size_t pos_ = 0;

@@ -132,9 +132,10 @@ Name StatementParser::expectName(std::string message) {
 
 std::string StatementParser::expectPath(std::string message, SourceRange& range) {
   const Token& t = cx_.expect(TokenKind::String, std::move(message));
-  if (t.value.empty()) cx_.failAt(t.range, "the file name is empty");
+  const std::string& path = cx_.valueOf(t);
+  if (path.empty()) cx_.failAt(t.range, "the file name is empty");
   range = t.range;
-  return t.value;
+  return path;
 }
 
 bool StatementParser::expectBool(const Name& after) {
@@ -150,9 +151,9 @@ double StatementParser::expectPositive(std::string_view option) {
 }
 
 void StatementParser::acceptSeconds(const Token& number) {
-  if (!number.suffix.empty()) {
-    if (!isSecondsWord(number.suffix))
-      cx_.failAt(number.range, "unknown time unit " + quote(number.suffix) +
+  if (!number.suffix().empty()) {
+    if (!isSecondsWord(number.suffix()))
+      cx_.failAt(number.range, "unknown time unit " + quote(number.suffix()) +
                                    "; times are in seconds ('s')");
     return;
   }
@@ -475,8 +476,8 @@ StatementBody StatementParser::parseRun() {
   RunStmt r;
   if (cx_.atStatementEnd()) return r;
   const Token& n = cx_.expect(TokenKind::Number, "expected a number after 'run'");
-  std::string_view number = n.text.substr(0, n.text.size() - n.suffix.size());
-  std::string_view unit = n.suffix;
+  std::string_view number = n.digits();
+  std::string_view unit = n.suffix();
   SourceRange unitRange = n.range;
   if (unit.empty()) {
     if (!cx_.check(TokenKind::Identifier))
@@ -657,17 +658,18 @@ ParseResult parse(const SourceBuffer& source, const ParseLimits& limits) {
   ParseResult result;
   LexResult lexed = lex(source, limits, LexMode::Script);
   result.incomplete = lexed.incomplete;
-  ParseContext cx(source, std::move(lexed.tokens), limits, result.diagnostics);
+  ParseContext cx(source, std::move(lexed), LexMode::Script, limits, result.diagnostics);
   StatementParser parser(cx);
   uint32_t errors = 0;
   while (!cx.atInputEnd()) {
     if (cx.accept(TokenKind::Newline)) continue;
+    size_t start = cx.position();
     try {
       result.statements.push_back(parser.parseStatement());
     } catch (const SyntaxError&) {
       // Resynchronise at the next statement: one error per statement, so a
       // mistake never cascades into errors about what follows it.
-      cx.skipStatement();
+      cx.skipStatement(start);
       if (++errors > limits.maxErrors) {
         result.diagnostics.back() = Diagnostic::error(
             {}, "too many errors (more than " + std::to_string(limits.maxErrors) +
@@ -682,7 +684,7 @@ ParseResult parse(const SourceBuffer& source, const ParseLimits& limits) {
 FormulaParseResult parseFormula(const SourceBuffer& source, const ParseLimits& limits) {
   FormulaParseResult result;
   LexResult lexed = lex(source, limits, LexMode::Formula);
-  ParseContext cx(source, std::move(lexed.tokens), limits, result.diagnostics);
+  ParseContext cx(source, std::move(lexed), LexMode::Formula, limits, result.diagnostics);
   try {
     result.formula = parseFormulaToEnd(cx);
   } catch (const SyntaxError&) {

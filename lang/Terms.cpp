@@ -5,9 +5,9 @@ namespace btsynth::lang {
 
 const Token& expectNumber(ParseContext& cx, std::string message) {
   const Token& t = cx.expect(TokenKind::Number, std::move(message));
-  if (!t.suffix.empty())
-    cx.failAt(t.range, "unexpected '" + std::string(t.suffix) + "' after the number '" +
-                           std::string(t.text.substr(0, t.text.size() - t.suffix.size())) + "'");
+  if (t.suffixLength > 0)
+    cx.failAt(t.range, "unexpected '" + std::string(t.suffix()) + "' after the number '" +
+                           std::string(t.digits()) + "'");
   return t;
 }
 
@@ -74,7 +74,7 @@ Atom parseAtom(ParseContext& cx) {
   const Token& head = cx.advance();
   Atom atom;
   // A quoted name is Spot's way to write an atom that looks like an operator.
-  atom.predicate.text = head.kind == TokenKind::String ? head.value : std::string(head.text);
+  atom.predicate.text = head.kind == TokenKind::String ? cx.valueOf(head) : std::string(head.text);
   atom.predicate.range = head.range;
   atom.range = head.range;
   if (atom.predicate.text.empty()) cx.failAt(head.range, "an atom needs a name");

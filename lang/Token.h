@@ -33,15 +33,22 @@ enum class TokenKind : uint8_t {
 
 const char* tokenKindName(TokenKind kind);
 
+// Kept small (56 bytes): a file of a million tokens must lex quickly.
 struct Token {
   TokenKind kind = TokenKind::End;
-  std::string_view text;     // the bytes as written (a view into the buffer)
-  size_t offset = 0;         // of text in the buffer
-  SourceRange range;         // first to last byte
-  double number = 0;         // Number
-  bool whole = false;        // Number: an integral value
-  std::string_view suffix;   // Number: the word glued to it ("s" in "40s"), part of text
-  std::string value;         // String: contents; Error: message
+  bool whole = false;          // Number: an integral value
+  bool lineStart = false;      // the first token on its source line
+  uint32_t offset = 0;         // of text in the buffer
+  std::string_view text;       // the bytes as written (a view into the buffer)
+  SourceRange range;           // first to last byte
+  double number = 0;           // Number
+  uint32_t suffixLength = 0;   // Number: the word glued to it ("s" in "40s")
+  uint32_t value = 0;          // String, Error: index of its text in LexResult::values
+
+  // Number: the glued word, part of `text`; empty for most numbers.
+  std::string_view suffix() const { return text.substr(text.size() - suffixLength); }
+  // Number: the digits without the suffix.
+  std::string_view digits() const { return text.substr(0, text.size() - suffixLength); }
 };
 
 }  // namespace btsynth::lang
