@@ -15,19 +15,19 @@ class GlBackend {
  public:
   virtual ~GlBackend() = default;
 
-  virtual const char* name() const = 0;           // "osmesa", "egl"
+  virtual const char* name() const = 0;  // "osmesa", "egl"
   // Makes the context current on the calling thread with a width x height
   // RGBA8 colour target and a depth buffer; "" or why not.
   virtual std::string bind(int width, int height) = 0;
   // Leaves no context current, so another thread or back end can take over.
   virtual void unbind() = 0;
   virtual const GlApi& gl() const = 0;
-  virtual const std::string& renderer() const = 0;   // GL_RENDERER, e.g. "llvmpipe (...)"
+  virtual const std::string& renderer() const = 0;  // GL_RENDERER, e.g. "llvmpipe (...)"
 };
 
 struct BackendOpenResult {
   std::unique_ptr<GlBackend> backend;
-  std::string error;       // "cannot load libOSMesa.so.8: ..." when backend is null
+  std::string error;  // "cannot load libOSMesa.so.8: ..." when backend is null
 };
 
 }  // namespace btsynth::render

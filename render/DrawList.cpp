@@ -81,7 +81,10 @@ void DrawListBuilder::text(float x, float y, std::string_view utf8, int scale, R
     for (int col = 0; col < kGlyphWidth; ++col) {
       int row = 0;
       while (row < kGlyphHeight) {
-        if (!glyphPixel(glyph, col, row)) { ++row; continue; }
+        if (!glyphPixel(glyph, col, row)) {
+          ++row;
+          continue;
+        }
         int end = row;
         while (end < kGlyphHeight && glyphPixel(glyph, col, end)) ++end;
         rect(penX + col * s, y + row * s, penX + (col + 1) * s, y + end * s, colour);
@@ -92,6 +95,8 @@ void DrawListBuilder::text(float x, float y, std::string_view utf8, int scale, R
   }
 }
 
-DrawList DrawListBuilder::take() { return std::exchange(list_, DrawList{list_.width, list_.height, list_.background, {}}); }
+DrawList DrawListBuilder::take() {
+  return std::exchange(list_, DrawList{list_.width, list_.height, list_.background, {}});
+}
 
 }  // namespace btsynth::render

@@ -25,14 +25,14 @@ struct Vertex {
 };
 
 enum class DepthMode {
-  None,     // overlays (labels, legend): no depth test, no depth writes
-  Ground,   // the 3-D view's ground: always drawn, writes depth for the solids
-  Solid,    // extruded obstacles and robots: nearest surface wins
+  None,    // overlays (labels, legend): no depth test, no depth writes
+  Ground,  // the 3-D view's ground: always drawn, writes depth for the solids
+  Solid,   // extruded obstacles and robots: nearest surface wins
 };
 
 struct DrawPass {
   DepthMode depth = DepthMode::None;
-  std::vector<Vertex> triangles;      // three vertices per triangle
+  std::vector<Vertex> triangles;  // three vertices per triangle
 };
 
 struct DrawList {

@@ -38,7 +38,8 @@ std::string eglErrorName(EGLint code) {
 bool hasExtension(const char* list, std::string_view name) {
   if (!list) return false;
   std::string_view all(list);
-  for (std::size_t pos = 0; (pos = all.find(name, pos)) != std::string_view::npos; pos += name.size()) {
+  for (std::size_t pos = 0; (pos = all.find(name, pos)) != std::string_view::npos;
+       pos += name.size()) {
     bool startOk = pos == 0 || all[pos - 1] == ' ';
     bool endOk = pos + name.size() == all.size() || all[pos + name.size()] == ' ';
     if (startOk && endOk) return true;
@@ -61,7 +62,9 @@ class EglBackend final : public GlBackend {
   static void* lookup(const char* name, void* self) {
     return reinterpret_cast<void*>(static_cast<EglBackend*>(self)->getProcAddress_(name));
   }
-  std::string failure(const char* what) const { return std::string(what) + " failed: " + eglErrorName(getError_()); }
+  std::string failure(const char* what) const {
+    return std::string(what) + " failed: " + eglErrorName(getError_());
+  }
 
   void* handle_ = nullptr;
   EGLDisplay display_ = EGL_NO_DISPLAY;
@@ -99,7 +102,7 @@ class EglBackend final : public GlBackend {
 EglBackend::~EglBackend() {
   if (context_ != EGL_NO_CONTEXT) {
     makeCurrent_(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    destroyContext_(display_, context_);   // takes the framebuffer with it
+    destroyContext_(display_, context_);  // takes the framebuffer with it
   }
   if (initialized_) terminate_(display_);
 }
@@ -137,8 +140,8 @@ std::string EglBackend::open(const std::string& library) {
   // With no surface the config matters only for compatibility; prefer none.
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!hasExtension(ext, "EGL_KHR_no_config_context")) {
-    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE,
-                              EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint attribs[] = {EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                              EGL_NONE};
     EGLint count = 0;
     if (!chooseConfig_(display_, attribs, &config, 1, &count) || count < 1)
       return "EGL has no config for desktop OpenGL";
@@ -200,7 +203,7 @@ std::string EglBackend::bind(int width, int height) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "framebuffer %dx%d incomplete (status 0x%04X)", width, height,
                   static_cast<unsigned>(status));
-    fbWidth_ = fbHeight_ = 0;   // rebuild next time
+    fbWidth_ = fbHeight_ = 0;  // rebuild next time
     return buf;
   }
   return "";

@@ -129,7 +129,11 @@ std::u32string decodeUtf8(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {
     auto b = static_cast<unsigned char>(text[i]);
-    int extra = b < 0x80 ? 0 : (b >> 5) == 0x6 ? 1 : (b >> 4) == 0xE ? 2 : (b >> 3) == 0x1E ? 3 : -1;
+    int extra = b < 0x80           ? 0
+                : (b >> 5) == 0x6  ? 1
+                : (b >> 4) == 0xE  ? 2
+                : (b >> 3) == 0x1E ? 3
+                                   : -1;
     if (extra < 0 || i + extra >= text.size()) {  // bad lead byte or cut short
       out.push_back(U'\uFFFD');
       ++i;
@@ -139,7 +143,10 @@ std::u32string decodeUtf8(std::string_view text) {
     bool ok = true;
     for (int k = 1; k <= extra; ++k) {
       auto c = static_cast<unsigned char>(text[i + k]);
-      if ((c >> 6) != 0x2) { ok = false; break; }
+      if ((c >> 6) != 0x2) {
+        ok = false;
+        break;
+      }
       cp = (cp << 6) | (c & 0x3F);
     }
     if (!ok) {

@@ -13,7 +13,7 @@ namespace btsynth::render {
 
 inline constexpr int kGlyphWidth = 5;
 inline constexpr int kGlyphHeight = 7;
-inline constexpr int kGlyphAdvance = 6;   // one blank column between glyphs
+inline constexpr int kGlyphAdvance = 6;  // one blank column between glyphs
 
 // Five columns, left to right; bit 0 of each is the top row.
 using Glyph = std::array<std::uint8_t, kGlyphWidth>;

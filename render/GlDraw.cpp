@@ -18,7 +18,8 @@ std::string glErrorText(GLenum code, const char* stage) {
 
 GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list) {
   GlDrawResult result;
-  while (gl.GetError() != GL_NO_ERROR) {}   // stale errors are not this frame's
+  while (gl.GetError() != GL_NO_ERROR) {
+  }  // stale errors are not this frame's
 
   gl.Viewport(0, 0, list.width, list.height);
   gl.MatrixMode(GL_PROJECTION);

@@ -14,7 +14,7 @@ namespace btsynth::render {
 
 struct GlDrawResult {
   bool ok = false;
-  std::string error;      // "GL error 0x0505 while drawing"
+  std::string error;  // "GL error 0x0505 while drawing"
   Image image;
 };
 

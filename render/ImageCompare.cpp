@@ -12,8 +12,8 @@ CompareResult compareImages(const Image& expected, const Image& actual,
   CompareResult result;
   if (expected.width != actual.width || expected.height != actual.height) {
     result.error = "image sizes differ: expected " + std::to_string(expected.width) + "x" +
-                   std::to_string(expected.height) + ", got " + std::to_string(actual.width) +
-                   "x" + std::to_string(actual.height);
+                   std::to_string(expected.height) + ", got " + std::to_string(actual.width) + "x" +
+                   std::to_string(actual.height);
     return result;
   }
   result.pixelCount = static_cast<std::size_t>(expected.width) * expected.height;
@@ -24,8 +24,8 @@ CompareResult compareImages(const Image& expected, const Image& actual,
   for (int y = 0; y < expected.height; ++y) {
     for (int x = 0; x < expected.width; ++x) {
       Rgba e = expected.at(x, y), a = actual.at(x, y);
-      int delta = std::max({std::abs(e.r - a.r), std::abs(e.g - a.g), std::abs(e.b - a.b),
-                            std::abs(e.a - a.a)});
+      int delta = std::max(
+          {std::abs(e.r - a.r), std::abs(e.g - a.g), std::abs(e.b - a.b), std::abs(e.a - a.a)});
       result.maxChannelDelta = std::max(result.maxChannelDelta, delta);
       Rgba mark;
       if (delta > options.channelTolerance) {
@@ -34,8 +34,8 @@ CompareResult compareImages(const Image& expected, const Image& actual,
       } else if (delta > 0) {
         mark = {255, 220, 0, 255};
       } else {
-        auto luma = static_cast<std::uint8_t>(
-            192 + (static_cast<int>(e.r) * 3 + e.g * 6 + e.b) / 10 / 4);
+        auto luma =
+            static_cast<std::uint8_t>(192 + (static_cast<int>(e.r) * 3 + e.g * 6 + e.b) / 10 / 4);
         mark = {luma, luma, luma, 255};
       }
       result.diff.set(x, y, mark);
@@ -48,9 +48,9 @@ CompareResult compareImages(const Image& expected, const Image& actual,
 std::string describeComparison(const CompareResult& result, const CompareOptions& options) {
   if (!result.error.empty()) return result.error;
   return std::to_string(result.differingPixels) + " of " + std::to_string(result.pixelCount) +
-         " pixels differ by more than " + std::to_string(options.channelTolerance) +
-         " (at most " + std::to_string(result.allowedPixels) +
-         " may), largest channel difference " + std::to_string(result.maxChannelDelta);
+         " pixels differ by more than " + std::to_string(options.channelTolerance) + " (at most " +
+         std::to_string(result.allowedPixels) + " may), largest channel difference " +
+         std::to_string(result.maxChannelDelta);
 }
 
 }  // namespace btsynth::render

@@ -13,15 +13,15 @@
 namespace btsynth::render {
 
 struct CompareOptions {
-  int channelTolerance = 2;           // |expected - actual| <= 2 is equal
+  int channelTolerance = 2;             // |expected - actual| <= 2 is equal
   double maxDifferingFraction = 0.001;  // at most 0.1 % of pixels may differ
 };
 
 struct CompareResult {
   bool match = false;
-  std::string error;                  // set when the sizes differ
+  std::string error;  // set when the sizes differ
   std::size_t differingPixels = 0;
-  std::size_t allowedPixels = 0;      // floor(pixels * maxDifferingFraction)
+  std::size_t allowedPixels = 0;  // floor(pixels * maxDifferingFraction)
   std::size_t pixelCount = 0;
   int maxChannelDelta = 0;
   // Same size as the inputs: differing pixels red, pixels off by no more than

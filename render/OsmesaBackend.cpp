@@ -37,7 +37,7 @@ class OsmesaBackend final : public GlBackend {
   void (*destroyContext_)(OSMesaContext) = nullptr;
   GLboolean (*makeCurrent_)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
   OSMESAproc (*getProcAddress_)(const char*) = nullptr;
-  std::vector<std::uint8_t> buffer_;   // OSMesa renders straight into this
+  std::vector<std::uint8_t> buffer_;  // OSMesa renders straight into this
   GlApi gl_;
   std::string renderer_;
 };
@@ -48,8 +48,8 @@ std::string OsmesaBackend::open(const std::string& library) {
   if (!handle_) return loadError(library);
   // The library is deliberately never dlclose()d: Mesa does not survive being
   // unloaded while its threads and atexit handlers are registered.
-  createContextExt_ = reinterpret_cast<decltype(createContextExt_)>(
-      dlsym(handle_, "OSMesaCreateContextExt"));
+  createContextExt_ =
+      reinterpret_cast<decltype(createContextExt_)>(dlsym(handle_, "OSMesaCreateContextExt"));
   destroyContext_ =
       reinterpret_cast<decltype(destroyContext_)>(dlsym(handle_, "OSMesaDestroyContext"));
   makeCurrent_ = reinterpret_cast<decltype(makeCurrent_)>(dlsym(handle_, "OSMesaMakeCurrent"));

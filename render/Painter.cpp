@@ -79,8 +79,7 @@ bool inGrid(const Scene& s, Cell c) {
 }
 
 // Sutherland-Hodgman against the half-plane nx*x + ny*y <= d.
-std::vector<Point2> clipHalfPlane(const std::vector<Point2>& poly, double nx, double ny,
-                                  double d) {
+std::vector<Point2> clipHalfPlane(const std::vector<Point2>& poly, double nx, double ny, double d) {
   std::vector<Point2> out;
   for (std::size_t i = 0; i < poly.size(); ++i) {
     Point2 a = poly[i], b = poly[(i + 1) % poly.size()];
@@ -100,7 +99,9 @@ std::vector<Point2> obstacleOutline(const Scene& s, const SceneObstacle& o) {
   switch (o.shape) {
     case ObstacleShape::Cell: {
       double x0 = (o.cell.col - 1) * s.cellSize, y0 = (s.rows - o.cell.row) * s.cellSize;
-      out = {{x0, y0}, {x0 + s.cellSize, y0}, {x0 + s.cellSize, y0 + s.cellSize},
+      out = {{x0, y0},
+             {x0 + s.cellSize, y0},
+             {x0 + s.cellSize, y0 + s.cellSize},
              {x0, y0 + s.cellSize}};
       break;
     }
@@ -136,7 +137,16 @@ std::vector<Point2> circle(Point2 centre, double radius, int sides) {
 
 // What the legend lists, in this order; only kinds the scene shows appear.
 enum class LegendKind {
-  Obstacle, Blocked, Slippery, Restricted, Target, Region, Object, Robot, Planned, Trajectory,
+  Obstacle,
+  Blocked,
+  Slippery,
+  Restricted,
+  Target,
+  Region,
+  Object,
+  Robot,
+  Planned,
+  Trajectory,
   Winning
 };
 
@@ -200,7 +210,7 @@ class ScenePainter {
   int legendScale_ = 1;
   int labelScale_ = 1;
   Viewport world_;
-  std::string title_;        // fitted to the width
+  std::string title_;  // fitted to the width
   bool showLegend_ = false;
   float legendX0_ = 0, legendY0_ = 0, legendW_ = 0, legendH_ = 0;
   float legendColumnW_ = 0, legendColumnGap_ = 0;
@@ -248,8 +258,7 @@ void ScenePainter::lineGround(Point2 a, Point2 b, float width, Rgba colour) {
   out_.segment(proj_.apply(a), proj_.apply(b), width, colour);
 }
 
-void ScenePainter::polyline(const std::vector<Point2>& pts, float width, Rgba colour,
-                            bool dashed) {
+void ScenePainter::polyline(const std::vector<Point2>& pts, float width, Rgba colour, bool dashed) {
   if (!dashed) {
     for (std::size_t i = 1; i < pts.size(); ++i) lineGround(pts[i - 1], pts[i], width, colour);
     return;
@@ -257,7 +266,7 @@ void ScenePainter::polyline(const std::vector<Point2>& pts, float width, Rgba co
   // Dashes are laid in screen space and the phase carries across vertices, so
   // the pattern does not restart at every cell centre.
   const float on = 2.5f * width, off = 1.5f * width;
-  float phase = 0.0f;   // distance into the current on+off period
+  float phase = 0.0f;  // distance into the current on+off period
   for (std::size_t i = 1; i < pts.size(); ++i) {
     ScreenPoint a = proj_.apply(pts[i - 1]), b = proj_.apply(pts[i]);
     float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
@@ -304,8 +313,8 @@ void ScenePainter::hatch(Cell c) {
   for (int i = 0; i < 10; ++i) {
     // Band between the lines (x - x0) - (y - y0) = k and = k + band.
     double base = -sz + i * spacing + x0 - y0;
-    std::vector<Point2> poly = clipHalfPlane(square, -1.0, 1.0, -base);    // x - y >= base
-    poly = clipHalfPlane(poly, 1.0, -1.0, base + band);                    // x - y <= base+band
+    std::vector<Point2> poly = clipHalfPlane(square, -1.0, 1.0, -base);  // x - y >= base
+    poly = clipHalfPlane(poly, 1.0, -1.0, base + band);                  // x - y <= base+band
     if (poly.size() >= 3) fillGround(poly, kZoneLine);
   }
 }
@@ -329,7 +338,7 @@ void ScenePainter::outlineRegion(const SceneRegion& region, float width, Rgba co
   for (Cell c : region.cells) cells.insert({c.row, c.col});
   // Only edges between a member and a non-member: the union's boundary.
   for (auto [row, col] : cells) {
-    std::vector<Point2> q = cellSquare({row, col});   // SW, SE, NE, NW
+    std::vector<Point2> q = cellSquare({row, col});  // SW, SE, NE, NW
     if (!cells.count({row + 1, col})) lineGround(q[0], q[1], width, colour);
     if (!cells.count({row, col + 1})) lineGround(q[1], q[2], width, colour);
     if (!cells.count({row - 1, col})) lineGround(q[2], q[3], width, colour);
@@ -345,7 +354,7 @@ void ScenePainter::prism(const std::vector<Point2>& outline, double base, double
     Point2 a = outline[i], b = outline[(i + 1) % outline.size()];
     double ex = b.x - a.x, ey = b.y - a.y, len = std::hypot(ex, ey);
     if (len <= 0) continue;
-    double facing = std::max(0.0, (ey * lx - ex * ly) / len);   // outward normal (ey, -ex)
+    double facing = std::max(0.0, (ey * lx - ex * ly) / len);  // outward normal (ey, -ex)
     Rgba c = shaded(side, 0.55 + 0.45 * facing);
     ScreenPoint a0 = proj_.apply(a, base), b0 = proj_.apply(b, base);
     ScreenPoint a1 = proj_.apply(a, top), b1 = proj_.apply(b, top);
@@ -369,10 +378,11 @@ void ScenePainter::labelAt(float x, float y, const std::string& text, int scale,
 // something had to go.
 std::string fitText(const std::string& text, int scale, int maxWidth) {
   if (textWidth(text, scale) <= maxWidth) return text;
-  int room = std::max(0, (maxWidth / scale + 1) / kGlyphAdvance - 3);   // glyphs beside "..."
+  int room = (maxWidth / scale + 1) / kGlyphAdvance - 3;  // glyphs beside "..."
+  if (room <= 0) return "";
   std::size_t end = 0;
   for (int glyphs = 0; end < text.size() && glyphs < room; ++glyphs) {
-    ++end;   // past the lead byte, then its continuation bytes
+    ++end;  // past the lead byte, then its continuation bytes
     while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
   }
   return text.substr(0, end) + "...";
@@ -419,6 +429,10 @@ void ScenePainter::layout() {
   while (titleScale_ > 1 && textWidth(title_, titleScale_) > s_.width - 2 * margin_) --titleScale_;
   title_ = fitText(title_, titleScale_, s_.width - 2 * margin_);
   float top = title_.empty() ? float(margin_) : float(2 * margin_ + textHeight(titleScale_));
+  if (top - margin_ > 0.5f * float(s_.height - 2 * margin_)) {  // the world comes first
+    title_.clear();
+    top = float(margin_);
+  }
 
   // Legend entries for what the scene actually shows.
   bool anyBlockedFree = false;
@@ -432,7 +446,9 @@ void ScenePainter::layout() {
     return std::any_of(s_.regions.begin(), s_.regions.end(),
                        [k](const SceneRegion& g) { return g.kind == k; });
   };
-  auto any = [](const std::vector<bool>& v) { return std::find(v.begin(), v.end(), true) != v.end(); };
+  auto any = [](const std::vector<bool>& v) {
+    return std::find(v.begin(), v.end(), true) != v.end();
+  };
   auto robotsHave = [&](auto member) {
     return std::any_of(s_.robots.begin(), s_.robots.end(),
                        [&](const SceneRobot& r) { return (r.*member).size() >= 2; });
@@ -448,16 +464,17 @@ void ScenePainter::layout() {
   if (!s_.robots.empty()) entry(LegendKind::Robot, "robot");
   if (robotsHave(&SceneRobot::plannedPath)) entry(LegendKind::Planned, "planned path");
   if (robotsHave(&SceneRobot::trajectory)) entry(LegendKind::Trajectory, "trajectory");
-  if (!s_.winningLayer.empty())   // header, ramp, ramp ends, "not in W"
+  if (!s_.winningLayer.empty())  // header, ramp, ramp ends, "not in W"
     blocks_.push_back({LegendKind::Winning,
-                       s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName, 4});
+                       s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName,
+                       4});
 
   int ls = legendScale_ = std::clamp(unit / 300, 1, 3);
   int textW = textWidth("not in W", ls);
   for (const LegendBlock& b : blocks_)
     textW = std::max(textW, b.kind == LegendKind::Winning ? textWidth(b.label, ls) - 12 * ls
                                                           : textWidth(b.label, ls));
-  legendColumnW_ = float(12 * ls + textW);   // swatch, gap, text
+  legendColumnW_ = float(12 * ls + textW);  // swatch, gap, text
   float pad = float(5 * ls), gap = float(10 * ls), lineH = float(11 * ls);
 
   Viewport full{double(margin_), double(top), double(s_.width - margin_),
@@ -479,8 +496,8 @@ void ScenePainter::layout() {
   for (const LegendBlock& b : blocks_) usedColumns = std::max(usedColumns, b.column + 1);
   float belowW = 2 * pad + usedColumns * legendColumnW_ + (usedColumns - 1) * gap;
   float belowH = 2 * pad + belowLines * lineH;
-  bool belowFits = belowW <= float(s_.width - 2 * margin_) &&
-                   belowH <= 0.45f * float(s_.height - margin_ - top);
+  bool belowFits =
+      belowW <= float(s_.width - 2 * margin_) && belowH <= 0.45f * float(s_.height - margin_ - top);
 
   Viewport besideWorld{full.x0, full.y0, full.x1 - rightW - margin_, full.y1};
   Viewport belowWorld{full.x0, full.y0, full.x1, full.y1 - belowH - margin_};
@@ -585,8 +602,8 @@ void ScenePainter::solids() {
   double side = objectSide();
   auto objectSquare = [side](Point2 c) {
     double h = side / 2;
-    return std::vector<Point2>{{c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h},
-                               {c.x - h, c.y + h}};
+    return std::vector<Point2>{
+        {c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h}, {c.x - h, c.y + h}};
   };
   if (oblique_) {
     out_.setDepth(DepthMode::Solid);
@@ -612,7 +629,7 @@ void ScenePainter::solids() {
   for (const SceneObject& o : s_.objects) {
     std::vector<Point2> sq = objectSquare(objectCentre(o));
     fillGround(sq, kObjectEdge);
-    ScreenPoint a = proj_.apply(sq[3]), b = proj_.apply(sq[1]);   // NW and SE corners
+    ScreenPoint a = proj_.apply(sq[3]), b = proj_.apply(sq[1]);  // NW and SE corners
     out_.rect(a.x + edge, a.y + edge, b.x - edge, b.y - edge, kObject);
   }
 }
@@ -654,12 +671,13 @@ void ScenePainter::labels() {
     labelAt(nw.x + ls, nw.y + ls + slot * lineH, g.name, ls, colour);
   }
   for (const SceneObject& o : s_.objects) {
-    if (o.held) continue;   // its robot's label says enough
+    if (o.held) continue;  // its robot's label says enough
     Point2 c = objectCentre(o);
-    ScreenPoint below = oblique_ ? proj_.apply(c, objectSide() * 2.2)
-                                 : proj_.apply({c.x, c.y - objectSide() / 2});
+    ScreenPoint below =
+        oblique_ ? proj_.apply(c, objectSide() * 2.2) : proj_.apply({c.x, c.y - objectSide() / 2});
     float w = float(textWidth(o.name, ls));
-    labelAt(below.x - w / 2, oblique_ ? below.y - lineH : below.y + 2 * ls, o.name, ls, kObjectEdge);
+    labelAt(below.x - w / 2, oblique_ ? below.y - lineH : below.y + 2 * ls, o.name, ls,
+            kObjectEdge);
   }
   for (const SceneRobot& r : s_.robots) {
     std::string name = r.name;
@@ -785,8 +803,7 @@ std::string validateScene(const Scene& s) {
   auto grid = [&] { return std::to_string(s.rows) + "x" + std::to_string(s.cols) + " grid"; };
   if (s.rows < 1 || s.cols < 1)
     return "scene: the grid needs at least one row and one column, got " + grid();
-  if (!(s.cellSize > 0.0))
-    return "scene: the cell size must be positive";
+  if (!(s.cellSize > 0.0)) return "scene: the cell size must be positive";
   if (s.width < kMinImageSide || s.height < kMinImageSide || s.width > kMaxImageSide ||
       s.height > kMaxImageSide)
     return "scene: image size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
@@ -795,8 +812,8 @@ std::string validateScene(const Scene& s) {
   std::size_t cells = static_cast<std::size_t>(s.rows) * s.cols;
   auto layerSize = [&](const char* name, std::size_t n) -> std::string {
     if (n == 0 || n == cells) return "";
-    return std::string("scene: layer '") + name + "' has " + std::to_string(n) +
-           " cells, the " + grid() + " has " + std::to_string(cells);
+    return std::string("scene: layer '") + name + "' has " + std::to_string(n) + " cells, the " +
+           grid() + " has " + std::to_string(cells);
   };
   for (auto msg : {layerSize("blocked", s.blocked.size()), layerSize("slippery", s.slippery.size()),
                    layerSize("winning", s.winningLayer.size())})
@@ -824,12 +841,12 @@ std::string validateScene(const Scene& s) {
       if (!found)
         return "scene: object '" + o.name + "' is held by '" + o.holder + "', which is not a robot";
     } else if (!inGrid(s, o.cell)) {
-      return "scene: object '" + o.name + "' cell " + cellText(o.cell) + " is outside the " + grid();
+      return "scene: object '" + o.name + "' cell " + cellText(o.cell) + " is outside the " +
+             grid();
     }
   }
   for (const SceneRobot& r : s.robots)
-    if (!(r.radius > 0))
-      return "scene: robot '" + r.name + "' needs a positive radius";
+    if (!(r.radius > 0)) return "scene: robot '" + r.name + "' needs a positive radius";
   return "";
 }
 

@@ -19,17 +19,17 @@ inline constexpr int kMaxImageSide = 8192;
 
 // Where things went, for tests and for callers that annotate the image.
 struct PaintLayout {
-  Viewport world;                    // the rectangle the world was fitted into
+  Viewport world;  // the rectangle the world was fitted into
   double pixelsPerMetre = 0.0;
-  std::string title;                 // as drawn: shrunk, or cut with "..."
+  std::string title;  // as drawn: shrunk, or cut with "..."
   bool legendShown = false;
   Viewport legend;
-  std::vector<std::string> legendLabels;   // in drawing order
+  std::vector<std::string> legendLabels;  // in drawing order
 };
 
 struct PaintResult {
   bool ok = false;
-  std::string error;       // "scene: region 'RZ1' cell (8,2) is outside the 7x9 grid"
+  std::string error;  // "scene: region 'RZ1' cell (8,2) is outside the 7x9 grid"
   DrawList drawList;
   PaintLayout layout;
 };

@@ -32,8 +32,7 @@ std::string quoted(const std::string& path) { return "'" + path + "'"; }
 // Everything between setjmp and the last libpng call lives in this function
 // and only touches values set before setjmp, as the C rules for longjmp want.
 bool encode(std::FILE* file, const Image& image, PngErrorSink& sink) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError,
-                                            onPngWarning);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError, onPngWarning);
   if (!png) {
     std::snprintf(sink.message, sizeof sink.message, "out of memory");
     return false;
@@ -52,8 +51,8 @@ bool encode(std::FILE* file, const Image& image, PngErrorSink& sink) {
   // times quicker than libpng's defaults and the files are barely larger.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_level(png, 3);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
@@ -62,8 +61,7 @@ bool encode(std::FILE* file, const Image& image, PngErrorSink& sink) {
 }
 
 bool decode(std::FILE* file, Image& image, PngErrorSink& sink) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError,
-                                           onPngWarning);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError, onPngWarning);
   if (!png) {
     std::snprintf(sink.message, sizeof sink.message, "out of memory");
     return false;
@@ -117,9 +115,9 @@ PngWriteResult writePng(const std::string& path, const Image& image) {
   // A full disk shows up only when the buffered tail is flushed.
   bool closed = std::fclose(file) == 0;
   if (!encoded || !closed) {
-    result.error = "cannot write " + quoted(path) + ": " +
-                   (encoded ? std::strerror(errno) : sink.message);
-    std::remove(path.c_str());   // leave no truncated file behind
+    result.error =
+        "cannot write " + quoted(path) + ": " + (encoded ? std::strerror(errno) : sink.message);
+    std::remove(path.c_str());  // leave no truncated file behind
     return result;
   }
   result.ok = true;

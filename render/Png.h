@@ -12,12 +12,12 @@ namespace btsynth::render {
 
 struct PngWriteResult {
   bool ok = false;
-  std::string error;     // "cannot write 'x.png': Permission denied"
+  std::string error;  // "cannot write 'x.png': Permission denied"
 };
 
 struct PngReadResult {
   bool ok = false;
-  std::string error;     // "cannot read 'x.png': No such file or directory"
+  std::string error;  // "cannot read 'x.png': No such file or directory"
   Image image;
 };
 

@@ -9,8 +9,8 @@
 namespace btsynth::render {
 namespace {
 
-constexpr double kYawDeg = 20.0;         // turns the grid so both axes recede
-constexpr double kElevationDeg = 55.0;   // high enough to see into corridors
+constexpr double kYawDeg = 20.0;        // turns the grid so both axes recede
+constexpr double kElevationDeg = 55.0;  // high enough to see into corridors
 
 double degrees(double d) { return d * std::numbers::pi / 180.0; }
 
@@ -19,7 +19,8 @@ double degrees(double d) { return d * std::numbers::pi / 180.0; }
 Projection Projection::top(const Scene& scene, Viewport vp) {
   Projection p;
   double worldW = scene.cols * scene.cellSize, worldH = scene.rows * scene.cellSize;
-  p.scale_ = std::min((vp.x1 - vp.x0) / worldW, (vp.y1 - vp.y0) / worldH);
+  // A viewport squeezed to nothing still gets a positive scale, never a mirror.
+  p.scale_ = std::max(1e-6, std::min((vp.x1 - vp.x0) / worldW, (vp.y1 - vp.y0) / worldH));
   p.worldHeight_ = worldH;
   // Whole-pixel origin so cell edges land on the same pixels in every frame.
   p.originX_ = std::floor(vp.x0 + ((vp.x1 - vp.x0) - worldW * p.scale_) / 2.0);
@@ -43,17 +44,21 @@ Projection Projection::oblique(const Scene& scene, Viewport vp, double maxHeight
     for (double y : {0.0, worldH})
       for (double z : {0.0, maxHeight}) {
         ScreenPoint s = p.apply(x, y, z);
-        uMin = std::min(uMin, double(s.x)); uMax = std::max(uMax, double(s.x));
-        vMin = std::min(vMin, double(s.y)); vMax = std::max(vMax, double(s.y));
+        uMin = std::min(uMin, double(s.x));
+        uMax = std::max(uMax, double(s.x));
+        vMin = std::min(vMin, double(s.y));
+        vMax = std::max(vMax, double(s.y));
         double ry = p.sinYaw_ * x + p.cosYaw_ * y;
         double d = ry * p.cosElev_ - z * p.sinElev_;
-        dMin = std::min(dMin, d); dMax = std::max(dMax, d);
+        dMin = std::min(dMin, d);
+        dMax = std::max(dMax, d);
       }
-  p.scale_ = std::min((vp.x1 - vp.x0) / (uMax - uMin), (vp.y1 - vp.y0) / (vMax - vMin));
-  p.originX_ = std::floor(vp.x0 + ((vp.x1 - vp.x0) - (uMax - uMin) * p.scale_) / 2.0 -
-                          uMin * p.scale_);
-  p.originY_ = std::floor(vp.y0 + ((vp.y1 - vp.y0) - (vMax - vMin) * p.scale_) / 2.0 -
-                          vMin * p.scale_);
+  p.scale_ =
+      std::max(1e-6, std::min((vp.x1 - vp.x0) / (uMax - uMin), (vp.y1 - vp.y0) / (vMax - vMin)));
+  p.originX_ =
+      std::floor(vp.x0 + ((vp.x1 - vp.x0) - (uMax - uMin) * p.scale_) / 2.0 - uMin * p.scale_);
+  p.originY_ =
+      std::floor(vp.y0 + ((vp.y1 - vp.y0) - (vMax - vMin) * p.scale_) / 2.0 - vMin * p.scale_);
   // Pad the depth range so solids slightly outside the box stay unclipped.
   double pad = (dMax - dMin) * 0.25 + 1e-6;
   p.depthMin_ = dMin - pad;

@@ -30,8 +30,8 @@ class Projection {
  private:
   bool oblique_ = false;
   double scale_ = 1.0;
-  double originX_ = 0.0, originY_ = 0.0;   // screen position of the world origin
-  double worldHeight_ = 0.0;               // rows * cellSize, for the top view's flip
+  double originX_ = 0.0, originY_ = 0.0;  // screen position of the world origin
+  double worldHeight_ = 0.0;              // rows * cellSize, for the top view's flip
   double cosYaw_ = 1.0, sinYaw_ = 0.0, cosElev_ = 1.0, sinElev_ = 0.0;
   double depthMin_ = 0.0, depthSpan_ = 1.0;
 };

@@ -21,8 +21,8 @@ enum class Kind { Osmesa, Egl };
 const char* kindName(Kind k) { return k == Kind::Osmesa ? "osmesa" : "egl"; }
 
 std::string libraryFor(Kind k) {
-  const char* override = std::getenv(k == Kind::Osmesa ? "BTSYNTH_OSMESA_LIBRARY"
-                                                       : "BTSYNTH_EGL_LIBRARY");
+  const char* override =
+      std::getenv(k == Kind::Osmesa ? "BTSYNTH_OSMESA_LIBRARY" : "BTSYNTH_EGL_LIBRARY");
   if (override && *override) return override;
   return k == Kind::Osmesa ? kOsmesaLibrary : kEglLibrary;
 }

@@ -24,12 +24,12 @@ namespace btsynth::render {
 
 enum class BackendChoice { Auto, Osmesa, Egl };
 
-std::optional<BackendChoice> parseBackendChoice(std::string_view text);   // auto|osmesa|egl
+std::optional<BackendChoice> parseBackendChoice(std::string_view text);  // auto|osmesa|egl
 const char* backendChoiceName(BackendChoice choice);
 
 struct RenderRequest {
   Scene scene;
-  std::string path;                         // the PNG to write
+  std::string path;  // the PNG to write
   BackendChoice backend = BackendChoice::Auto;
 };
 
@@ -38,7 +38,7 @@ struct RenderResult {
   std::string error;        // "cannot write 'x.png': Permission denied"
   std::string backendUsed;  // "osmesa" or "egl"
   std::string renderer;     // GL_RENDERER of that back end, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  bool contextReused = false;   // the back end was already open in this process
+  bool contextReused = false;  // the back end was already open in this process
 };
 
 RenderResult renderToPng(const RenderRequest& request);
@@ -53,9 +53,9 @@ struct ImageRenderResult {
 ImageRenderResult renderToImage(const Scene& scene, BackendChoice backend = BackendChoice::Auto);
 
 struct BackendProbe {
-  std::string name;         // "osmesa", "egl"
+  std::string name;  // "osmesa", "egl"
   bool available = false;
-  std::string detail;       // the GL renderer, or why the back end cannot open
+  std::string detail;  // the GL renderer, or why the back end cannot open
 };
 
 // Opens (and keeps) each back end to see whether it works, in Auto's order.

@@ -34,13 +34,13 @@ enum class ObstacleShape { Cell, Box, Cylinder };
 // are drawn as they are, not as the cells they block.
 struct SceneObstacle {
   ObstacleShape shape = ObstacleShape::Cell;
-  Cell cell;                  // Cell: the whole cell
-  Point2 centre;              // Box, Cylinder: world metres
-  double sizeX = 0.0;         // Box: extent along its own x before yaw
+  Cell cell;           // Cell: the whole cell
+  Point2 centre;       // Box, Cylinder: world metres
+  double sizeX = 0.0;  // Box: extent along its own x before yaw
   double sizeY = 0.0;
-  double yawDeg = 0.0;        // Box: counter-clockwise, seen from above
-  double radius = 0.0;        // Cylinder
-  double height = 0.0;        // extrusion in the 3-D view; 0 = 0.6 cell sides
+  double yawDeg = 0.0;  // Box: counter-clockwise, seen from above
+  double radius = 0.0;  // Cylinder
+  double height = 0.0;  // extrusion in the 3-D view; 0 = 0.6 cell sides
 
   static SceneObstacle atCell(Cell c) {
     SceneObstacle o;
@@ -77,9 +77,9 @@ struct SceneRegion {
 
 struct SceneObject {
   std::string name;
-  bool held = false;          // held objects ride on the robot named by holder
+  bool held = false;  // held objects ride on the robot named by holder
   std::string holder;
-  Cell cell;                  // where it lies when not held
+  Cell cell;  // where it lies when not held
 };
 
 // A robot with the planned path ahead of it and the trajectory walked so far,
@@ -99,15 +99,15 @@ enum class View { Top, Oblique };
 struct Scene {
   int rows = 0;
   int cols = 0;
-  double cellSize = 1.0;      // metres
+  double cellSize = 1.0;  // metres
 
   // Per-cell layers, row-major: cell (r, c) is element (r-1)*cols + (c-1).
   // An empty vector means the layer is absent (nothing blocked, nothing
   // slippery, no winning set drawn).
-  std::vector<bool> blocked;          // the footprint at the centre collides
+  std::vector<bool> blocked;  // the footprint at the centre collides
   std::vector<bool> slippery;
   std::vector<std::int32_t> winningLayer;  // Γ layer of the cell; -1 = not in W
-  std::string winningName;            // e.g. "phi1", shown in the legend
+  std::string winningName;                 // e.g. "phi1", shown in the legend
 
   std::vector<SceneObstacle> obstacles;
   std::vector<SceneRegion> regions;
@@ -116,7 +116,7 @@ struct Scene {
 
   std::string title;
   View view = View::Top;
-  int width = 800;                    // image size in pixels
+  int width = 800;  // image size in pixels
   int height = 600;
   bool showLegend = true;
 

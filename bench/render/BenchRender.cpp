@@ -54,17 +54,23 @@ Scene scenario1() {
   s.height = 800;
   s.title = "Scenario 1: phi1 = G !RZ1 & G !RZ2 & F at(O, T)";
   s.blocked.assign(63, false);
-  for (Cell c : {Cell{2, 2}, {2, 3}, {2, 4}, {3, 2}, {3, 4}, {4, 2}, {4, 4}, {5, 4}, {5, 5},
-                 {5, 6}, {7, 5}}) {
+  for (Cell c : {Cell{2, 2},
+                 {2, 3},
+                 {2, 4},
+                 {3, 2},
+                 {3, 4},
+                 {4, 2},
+                 {4, 4},
+                 {5, 4},
+                 {5, 5},
+                 {5, 6},
+                 {7, 5}}) {
     s.obstacles.push_back(SceneObstacle::atCell(c));
     s.blocked[s.cellIndex(c)] = true;
   }
-  s.regions = {{"RZ1", {{5, 2}}, RegionKind::Restricted},
-               {"RZ2", {{4, 9}}, RegionKind::Restricted},
-               {"T", {{6, 9}}, RegionKind::Target},
-               {"p1", {{4, 3}}, RegionKind::Other},
-               {"p2", {{1, 3}}, RegionKind::Other},
-               {"p3", {{3, 8}}, RegionKind::Other}};
+  s.regions = {{"RZ1", {{5, 2}}, RegionKind::Restricted}, {"RZ2", {{4, 9}}, RegionKind::Restricted},
+               {"T", {{6, 9}}, RegionKind::Target},       {"p1", {{4, 3}}, RegionKind::Other},
+               {"p2", {{1, 3}}, RegionKind::Other},       {"p3", {{3, 8}}, RegionKind::Other}};
   std::vector<bool> bad = s.blocked;
   bad[s.cellIndex({5, 2})] = bad[s.cellIndex({4, 9})] = true;
   s.winningLayer = layersTo(s, {6, 9}, bad);
@@ -79,9 +85,9 @@ Scene scenario1() {
 void snapshot(benchmark::State& state, BackendChoice backend) {
   Scene scene = scenario1();
   std::string path = (keepDir.empty() ? std::string("/tmp") : keepDir) + "/scenario1_" +
-                     backendChoiceName(backend) + (keepDir.empty() ? "." + std::to_string(getpid()) : "") +
-                     ".png";
-  RenderResult first = renderToPng({scene, path, backend});   // opens the context
+                     backendChoiceName(backend) +
+                     (keepDir.empty() ? "." + std::to_string(getpid()) : "") + ".png";
+  RenderResult first = renderToPng({scene, path, backend});  // opens the context
   if (!first.ok) {
     state.SkipWithError(first.error.c_str());
     return;
@@ -125,10 +131,16 @@ void BM_PngWrite800(benchmark::State& state) {
 
 constexpr int kRepetitions = 9;
 
-BENCHMARK(BM_Snapshot800_Osmesa)->Unit(benchmark::kMillisecond)->Repetitions(kRepetitions)
-    ->ReportAggregatesOnly(true)->Iterations(5);
-BENCHMARK(BM_Snapshot800_Egl)->Unit(benchmark::kMillisecond)->Repetitions(kRepetitions)
-    ->ReportAggregatesOnly(true)->Iterations(5);
+BENCHMARK(BM_Snapshot800_Osmesa)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(kRepetitions)
+    ->ReportAggregatesOnly(true)
+    ->Iterations(5);
+BENCHMARK(BM_Snapshot800_Egl)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(kRepetitions)
+    ->ReportAggregatesOnly(true)
+    ->Iterations(5);
 BENCHMARK(BM_Paint800)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderNoPng800_Osmesa)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_PngWrite800)->Unit(benchmark::kMillisecond)->Iterations(20);

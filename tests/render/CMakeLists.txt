@@ -11,4 +11,6 @@ add_executable(render_tests
 target_link_libraries(render_tests PRIVATE btsynth_render GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   BTSYNTH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/render")
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+# LSAN_OPTIONS only matters in sanitizer builds: it silences Mesa's own leaks.
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

@@ -55,8 +55,8 @@ TEST(Font, GammaHasItsOwnGlyphAndUnknownsShowAsQuestionMark) {
 
 TEST(Font, DecodesUtf8AndReplacesMalformedBytes) {
   EXPECT_EQ(decodeUtf8("a\u0393b"), (std::u32string{U'a', U'\u0393', U'b'}));
-  EXPECT_EQ(decodeUtf8("\xCE"), (std::u32string{U'\uFFFD'}));          // cut short
-  EXPECT_EQ(decodeUtf8("\x80x"), (std::u32string{U'\uFFFD', U'x'}));   // stray continuation
+  EXPECT_EQ(decodeUtf8("\xCE"), (std::u32string{U'\uFFFD'}));         // cut short
+  EXPECT_EQ(decodeUtf8("\x80x"), (std::u32string{U'\uFFFD', U'x'}));  // stray continuation
 }
 
 TEST(Font, TextWidthCountsGlyphsNotBytes) {

@@ -40,9 +40,8 @@ std::string keep(const std::string& path, const Image& image) {
   }
   PngReadResult expected = readPng(golden);
   if (!expected.ok) {
-    return ::testing::AssertionFailure()
-           << expected.error << "; " << keep(received, image)
-           << " (run with UPDATE_GOLDEN=1 to accept it)";
+    return ::testing::AssertionFailure() << expected.error << "; " << keep(received, image)
+                                         << " (run with UPDATE_GOLDEN=1 to accept it)";
   }
   CompareResult cmp = compareImages(expected.image, image);
   if (cmp.match) {

@@ -35,10 +35,10 @@ TEST_F(GoldenImage, MissingGoldenFailsAndKeepsTheReceivedImage) {
   Image img(8, 8, {10, 20, 30, 255});
   ::testing::AssertionResult r = matchesGolden(img, "g", dir_);
   EXPECT_FALSE(r);
-  EXPECT_EQ(std::string(r.message()),
-            "cannot read '" + goldenPath("g", ".png", dir_) +
-                "': No such file or directory; wrote " + goldenPath("g", ".received.png", dir_) +
-                " (run with UPDATE_GOLDEN=1 to accept it)");
+  EXPECT_EQ(std::string(r.message()), "cannot read '" + goldenPath("g", ".png", dir_) +
+                                          "': No such file or directory; wrote " +
+                                          goldenPath("g", ".received.png", dir_) +
+                                          " (run with UPDATE_GOLDEN=1 to accept it)");
   EXPECT_TRUE(exists(goldenPath("g", ".received.png", dir_)));
 }
 
@@ -57,12 +57,13 @@ TEST_F(GoldenImage, MismatchLeavesReceivedAndDiffUntilItMatchesAgain) {
   Image img(8, 8, {10, 20, 30, 255});
   ASSERT_TRUE(writePng(goldenPath("g", ".png", dir_), img).ok);
   Image changed = img;
-  changed.set(3, 4, {200, 20, 30, 255});   // 1 of 64 pixels is over 0.1 %
+  changed.set(3, 4, {200, 20, 30, 255});  // 1 of 64 pixels is over 0.1 %
   ::testing::AssertionResult r = matchesGolden(changed, "g", dir_);
   EXPECT_FALSE(r);
   EXPECT_EQ(std::string(r.message()),
             "g: 1 of 64 pixels differ by more than 2 (at most 0 may), largest channel difference "
-            "190; wrote " + goldenPath("g", ".received.png", dir_) + "; wrote " +
+            "190; wrote " +
+                goldenPath("g", ".received.png", dir_) + "; wrote " +
                 goldenPath("g", ".diff.png", dir_) + " (UPDATE_GOLDEN=1 accepts the new image)");
   PngReadResult diff = readPng(goldenPath("g", ".diff.png", dir_));
   ASSERT_TRUE(diff.ok) << diff.error;
@@ -71,7 +72,7 @@ TEST_F(GoldenImage, MismatchLeavesReceivedAndDiffUntilItMatchesAgain) {
   ASSERT_TRUE(received.ok) << received.error;
   EXPECT_TRUE(received.image == changed);
 
-  EXPECT_TRUE(matchesGolden(img, "g", dir_));   // fixed: the leftovers go
+  EXPECT_TRUE(matchesGolden(img, "g", dir_));  // fixed: the leftovers go
   EXPECT_FALSE(exists(goldenPath("g", ".received.png", dir_)));
   EXPECT_FALSE(exists(goldenPath("g", ".diff.png", dir_)));
 }

@@ -33,7 +33,7 @@ TEST(ImageCompare, DeltaOfTwoEverywhereIsEqual) {
   EXPECT_TRUE(r.match);
   EXPECT_EQ(r.differingPixels, 0u);
   EXPECT_EQ(r.maxChannelDelta, 2);
-  EXPECT_EQ(r.diff.at(50, 50), (Rgba{255, 220, 0, 255}));   // within tolerance: yellow
+  EXPECT_EQ(r.diff.at(50, 50), (Rgba{255, 220, 0, 255}));  // within tolerance: yellow
 }
 
 TEST(ImageCompare, DeltaOfThreeCountsAsDifferent) {
@@ -42,9 +42,9 @@ TEST(ImageCompare, DeltaOfThreeCountsAsDifferent) {
   CompareResult r = compareImages(grey(), a);
   EXPECT_EQ(r.differingPixels, 1u);
   EXPECT_EQ(r.maxChannelDelta, 3);
-  EXPECT_TRUE(r.match);   // one pixel is within the 0.1 %
+  EXPECT_TRUE(r.match);  // one pixel is within the 0.1 %
   EXPECT_EQ(r.diff.at(0, 0), (Rgba{255, 0, 0, 255}));
-  EXPECT_EQ(r.diff.at(1, 0).r, r.diff.at(1, 0).g);   // untouched: grey
+  EXPECT_EQ(r.diff.at(1, 0).r, r.diff.at(1, 0).g);  // untouched: grey
 }
 
 TEST(ImageCompare, TenDifferingPixelsOfTenThousandMatch) {
@@ -84,7 +84,7 @@ TEST(ImageCompare, SizeMismatchIsAnError) {
 TEST(ImageCompare, ToleranceAndFractionAreOptions) {
   Image a = grey();
   bump(a, 2, 5);
-  CompareOptions strict{4, 0.0001};   // one pixel of 10 000
+  CompareOptions strict{4, 0.0001};  // one pixel of 10 000
   CompareResult r = compareImages(grey(), a, strict);
   EXPECT_EQ(r.allowedPixels, 1u);
   EXPECT_EQ(r.differingPixels, 2u);

@@ -31,10 +31,10 @@ TEST(Projection, TopViewCentresAWorldOfAnotherShape) {
   s.rows = 2;
   s.cols = 2;
   s.cellSize = 0.5;
-  Projection p = Projection::top(s, {10, 20, 410, 220});   // 400 x 200 px, world 1 x 1 m
+  Projection p = Projection::top(s, {10, 20, 410, 220});  // 400 x 200 px, world 1 x 1 m
   EXPECT_DOUBLE_EQ(p.scale(), 200.0);
   ScreenPoint origin = p.apply(0.0, 0.0);
-  EXPECT_FLOAT_EQ(origin.x, 110.0f);   // (400 - 200) / 2 to each side
+  EXPECT_FLOAT_EQ(origin.x, 110.0f);  // (400 - 200) / 2 to each side
   EXPECT_FLOAT_EQ(origin.y, 220.0f);
 }
 
@@ -45,11 +45,11 @@ TEST(Projection, ObliqueViewRecedesNorthAndRaisesHeight) {
   Viewport vp{0, 0, 800, 600};
   Projection p = Projection::oblique(s, vp, 0.6);
   ScreenPoint south = p.apply(4.5, 0.5), north = p.apply(4.5, 6.5);
-  EXPECT_LT(north.y, south.y);          // further away is higher on screen
-  EXPECT_GT(north.z, south.z);          // and deeper
+  EXPECT_LT(north.y, south.y);  // further away is higher on screen
+  EXPECT_GT(north.z, south.z);  // and deeper
   ScreenPoint ground = p.apply(4.5, 3.5, 0.0), raised = p.apply(4.5, 3.5, 0.6);
   EXPECT_LT(raised.y, ground.y);
-  EXPECT_LT(raised.z, ground.z);        // the top of a wall is nearer the camera
+  EXPECT_LT(raised.z, ground.z);  // the top of a wall is nearer the camera
   for (double x : {0.0, 9.0})
     for (double y : {0.0, 7.0})
       for (double z : {0.0, 0.6}) {
@@ -184,7 +184,7 @@ TEST(Painter, LegendSitsBesideOrBelowTheWorld) {
   s.cols = 6;
   PaintResult wide = paintScene(s);
   ASSERT_TRUE(wide.ok);
-  EXPECT_GT(wide.layout.legend.y0, wide.layout.world.y1);   // below
+  EXPECT_GT(wide.layout.legend.y0, wide.layout.world.y1);  // below
 
   Scene tall;
   tall.rows = 9;
@@ -209,6 +209,20 @@ TEST(Painter, LongTitlesShrinkThenAreCut) {
   s.title = "a very long title that cannot fit";
   // 100 px less two 6 px margins leave 88 px: 14 glyphs at scale 1, 11 and "...".
   EXPECT_EQ(paintScene(s).layout.title, "a very long...");
+}
+
+TEST(Painter, TinyImagesDropTheTitleBeforeTheWorld) {
+  Scene s;
+  s.rows = 1;
+  s.cols = 1;
+  s.width = 16;
+  s.height = 16;
+  s.title = "tiny";
+  PaintResult r = paintScene(s);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.layout.title, "");
+  EXPECT_FALSE(r.layout.legendShown);
+  EXPECT_DOUBLE_EQ(r.layout.pixelsPerMetre, 4.0);  // 16 px less two 6 px margins
 }
 
 }  // namespace

@@ -19,13 +19,14 @@ Image pattern(int w, int h) {
   Image img(w, h);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      img.set(x, y, {std::uint8_t(x * 37 + y), std::uint8_t(y * 91), std::uint8_t(x ^ y),
-                     std::uint8_t(255 - x)});
+      img.set(x, y,
+              {std::uint8_t(x * 37 + y), std::uint8_t(y * 91), std::uint8_t(x ^ y),
+               std::uint8_t(255 - x)});
   return img;
 }
 
 TEST(Png, RoundTripKeepsEveryPixelAndChannel) {
-  Image img = pattern(37, 23);   // odd sizes catch stride mistakes
+  Image img = pattern(37, 23);  // odd sizes catch stride mistakes
   std::string path = tempPath("roundtrip.png");
   PngWriteResult w = writePng(path, img);
   ASSERT_TRUE(w.ok) << w.error;
@@ -34,8 +35,8 @@ TEST(Png, RoundTripKeepsEveryPixelAndChannel) {
   EXPECT_EQ(r.image.width, 37);
   EXPECT_EQ(r.image.height, 23);
   EXPECT_EQ(r.image.at(0, 0), (Rgba{0, 0, 0, 255}));
-  EXPECT_EQ(r.image.at(36, 22), (Rgba{std::uint8_t(36 * 37 + 22), std::uint8_t(22 * 91),
-                                      std::uint8_t(36 ^ 22), 219}));
+  EXPECT_EQ(r.image.at(36, 22),
+            (Rgba{std::uint8_t(36 * 37 + 22), std::uint8_t(22 * 91), std::uint8_t(36 ^ 22), 219}));
   EXPECT_TRUE(r.image == img);
   std::remove(path.c_str());
 }
@@ -49,7 +50,8 @@ TEST(Png, WriteToMissingDirectoryIsAnError) {
 TEST(Png, WriteEmptyImageIsAnError) {
   PngWriteResult w = writePng(tempPath("empty.png"), Image());
   EXPECT_FALSE(w.ok);
-  EXPECT_EQ(w.error, "cannot write '" + tempPath("empty.png") + "': the image is empty or malformed");
+  EXPECT_EQ(w.error,
+            "cannot write '" + tempPath("empty.png") + "': the image is empty or malformed");
 }
 
 TEST(Png, ReadMissingFileIsAnError) {

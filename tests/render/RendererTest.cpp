@@ -47,9 +47,9 @@ std::string unavailable(const char* name) {
   return "no such back end";
 }
 
-#define SKIP_UNLESS_BACKEND(name)                                                         \
-  do {                                                                                    \
-    if (std::string why = unavailable(name); !why.empty())                                \
+#define SKIP_UNLESS_BACKEND(name)                                                              \
+  do {                                                                                         \
+    if (std::string why = unavailable(name); !why.empty())                                     \
       GTEST_SKIP() << "the " << (name) << " back end is unavailable on this machine: " << why; \
   } while (0)
 
@@ -85,7 +85,7 @@ TEST_P(Backends, ReusesTheContextAcrossFramesAndSizes) {
   Scene scene = goldenScene(View::Top);
   ImageRenderResult first = renderToImage(scene, GetParam());
   ASSERT_TRUE(first.status.ok) << first.status.error;
-  EXPECT_TRUE(first.status.contextReused);   // the probe opened it
+  EXPECT_TRUE(first.status.contextReused);  // the probe opened it
 
   Scene small = scene;
   small.width = 200;
@@ -104,14 +104,17 @@ TEST_P(Backends, ReusesTheContextAcrossFramesAndSizes) {
 TEST_P(Backends, UnwritablePathIsAnErrorValue) {
   const char* name = backendChoiceName(GetParam());
   SKIP_UNLESS_BACKEND(name);
-  RenderResult r = renderToPng({goldenScene(View::Top), "/nonexistent-btsynth-dir/x.png", GetParam()});
+  RenderResult r =
+      renderToPng({goldenScene(View::Top), "/nonexistent-btsynth-dir/x.png", GetParam()});
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error, "cannot write '/nonexistent-btsynth-dir/x.png': No such file or directory");
 }
 
 INSTANTIATE_TEST_SUITE_P(Render, Backends,
                          ::testing::Values(BackendChoice::Osmesa, BackendChoice::Egl),
-                         [](const auto& info) { return std::string(backendChoiceName(info.param)); });
+                         [](const auto& info) {
+                           return std::string(backendChoiceName(info.param));
+                         });
 
 TEST(Renderer, PermissionDeniedIsReportedAsSuch) {
   SKIP_UNLESS_BACKEND("osmesa");
@@ -216,6 +219,34 @@ TEST_F(NoBackEnd, ProbeSaysNone) {
             "file or directory)");
   EXPECT_EQ(probes[1].name, "egl");
   EXPECT_FALSE(probes[1].available);
+}
+
+// A library that loads but is not the one expected (zlib is always there, as
+// libpng needs it) is refused by its missing entry points.
+TEST(Renderer, LibraryWithoutTheEntryPointsIsRefused) {
+  setenv("BTSYNTH_OSMESA_LIBRARY", "libz.so.1", 1);
+  setenv("BTSYNTH_EGL_LIBRARY", "libz.so.1", 1);
+  RenderResult osmesa =
+      renderToPng({goldenScene(View::Top), tempPath("z.png"), BackendChoice::Osmesa});
+  RenderResult egl = renderToPng({goldenScene(View::Top), tempPath("z.png"), BackendChoice::Egl});
+  unsetenv("BTSYNTH_OSMESA_LIBRARY");
+  unsetenv("BTSYNTH_EGL_LIBRARY");
+  EXPECT_EQ(osmesa.error, "cannot render with osmesa: libz.so.1 lacks the OSMesa entry points");
+  EXPECT_EQ(egl.error, "cannot render with egl: libz.so.1 lacks the EGL 1.4 entry points");
+  EXPECT_FALSE(fileExists(tempPath("z.png")));
+}
+
+// Mesa 25.1 and later ship no OSMesa: Auto must carry on with EGL.
+TEST(Renderer, AutoFallsBackToEglWithoutOsmesa) {
+  SKIP_UNLESS_BACKEND("egl");
+  ImageRenderResult egl = renderToImage(goldenScene(View::Top), BackendChoice::Egl);
+  ASSERT_TRUE(egl.status.ok) << egl.status.error;
+  setenv("BTSYNTH_OSMESA_LIBRARY", "libbtsynth-missing-osmesa.so.8", 1);
+  ImageRenderResult r = renderToImage(goldenScene(View::Top), BackendChoice::Auto);
+  unsetenv("BTSYNTH_OSMESA_LIBRARY");
+  ASSERT_TRUE(r.status.ok) << r.status.error;
+  EXPECT_EQ(r.status.backendUsed, "egl");
+  EXPECT_TRUE(r.image == egl.image);
 }
 
 TEST(Renderer, ProbeListsWorkingBackEndsInAutoOrder) {

@@ -45,8 +45,8 @@ inline Scene goldenScene(View view) {
   s.title = view == View::Top ? "golden scene, top" : "golden scene, 3d";
   s.obstacles = {SceneObstacle::atCell({2, 2}), SceneObstacle::atCell({2, 3}),
                  SceneObstacle::atCell({4, 5}),
-                 SceneObstacle::box({1.5, 1.5}, 0.8, 0.3, 30.0),       // in cell (4,2)
-                 SceneObstacle::cylinder({5.5, 4.5}, 0.35)};            // in cell (1,6)
+                 SceneObstacle::box({1.5, 1.5}, 0.8, 0.3, 30.0),  // in cell (4,2)
+                 SceneObstacle::cylinder({5.5, 4.5}, 0.35)};      // in cell (1,6)
   s.blocked.assign(30, false);
   for (Cell c : {Cell{2, 2}, {2, 3}, {4, 5}, {4, 2}, {1, 6}}) s.blocked[s.cellIndex(c)] = true;
   s.slippery.assign(30, false);
