@@ -2,8 +2,7 @@
 #include "render/GlDraw.h"
 
 #include <cstdio>
-#include <cstring>
-#include <vector>
+#include <algorithm>
 
 namespace btsynth::render {
 namespace {
@@ -16,7 +15,7 @@ std::string glErrorText(GLenum code, const char* stage) {
 
 }  // namespace
 
-GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list) {
+GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list, Image& target) {
   GlDrawResult result;
   while (gl.GetError() != GL_NO_ERROR) {
   }  // stale errors are not this frame's
@@ -81,23 +80,24 @@ GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list) {
     return result;
   }
 
-  // GL reads bottom row first; the image wants the top row first.
-  std::vector<std::uint8_t> raw(static_cast<std::size_t>(list.width) * list.height * 4);
+  target.width = list.width;
+  target.height = list.height;
+  target.rgba.resize(static_cast<std::size_t>(list.width) * list.height * 4);
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, list.width, list.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+  gl.ReadPixels(0, 0, list.width, list.height, GL_RGBA, GL_UNSIGNED_BYTE, target.rgba.data());
   gl.Finish();
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
     result.error = glErrorText(e, "reading pixels");
     return result;
   }
-  result.image = Image(list.width, list.height);
+  // GL reads bottom row first; the image wants the top row first.
   std::size_t stride = static_cast<std::size_t>(list.width) * 4;
-  for (int y = 0; y < list.height; ++y) {
-    std::uint8_t* dst = result.image.rgba.data() + static_cast<std::size_t>(y) * stride;
-    std::memcpy(dst, raw.data() + static_cast<std::size_t>(list.height - 1 - y) * stride, stride);
-    // Blending leaves coverage in the alpha channel; a snapshot is opaque.
-    for (std::size_t x = 3; x < stride; x += 4) dst[x] = 255;
-  }
+  std::uint8_t* data = target.rgba.data();
+  for (int y = 0; y < list.height / 2; ++y)
+    std::swap_ranges(data + y * stride, data + (y + 1) * stride,
+                     data + (list.height - 1 - y) * stride);
+  // Blending leaves coverage in the alpha channel; a snapshot is opaque.
+  for (std::size_t i = 3; i < target.rgba.size(); i += 4) data[i] = 255;
   result.ok = true;
   return result;
 }

@@ -15,9 +15,10 @@ namespace btsynth::render {
 struct GlDrawResult {
   bool ok = false;
   std::string error;  // "GL error 0x0505 while drawing"
-  Image image;
 };
 
-GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list);
+// Reads into `target`, reusing its storage when the size is unchanged: fresh
+// multi-megabyte buffers cost more in page faults than the drawing itself.
+GlDrawResult drawWithGl(const GlApi& gl, const DrawList& list, Image& target);
 
 }  // namespace btsynth::render

@@ -33,6 +33,7 @@ std::string libraryFor(Kind k) {
 // Mesa tears itself down at exit.
 struct Registry {
   std::mutex mutex;
+  Image frame;  // reused by every frame, see drawWithGl
   std::map<std::string, std::unique_ptr<GlBackend>> open;
   std::map<std::string, std::string> failed;
 };
@@ -102,15 +103,16 @@ const char* backendChoiceName(BackendChoice choice) {
   return "auto";
 }
 
-ImageRenderResult renderToImage(const Scene& scene, BackendChoice choice) {
-  ImageRenderResult out;
+namespace {
+
+// Renders into the registry's frame. Caller holds the registry lock.
+RenderResult renderLocked(Registry& reg, const Scene& scene, BackendChoice choice) {
+  RenderResult out;
   PaintResult painted = paintScene(scene);
   if (!painted.ok) {
-    out.status.error = painted.error;
+    out.error = painted.error;
     return out;
   }
-  Registry& reg = registry();
-  std::lock_guard<std::mutex> lock(reg.mutex);
   std::string reasons;
   for (Kind kind : candidates(choice)) {
     auto note = [&](const std::string& why) {
@@ -126,7 +128,7 @@ ImageRenderResult renderToImage(const Scene& scene, BackendChoice choice) {
       note(e);
       continue;
     }
-    GlDrawResult drawn = drawWithGl(got.backend->gl(), painted.drawList);
+    GlDrawResult drawn = drawWithGl(got.backend->gl(), painted.drawList, reg.frame);
     // Released after every frame: the next one may come from another thread
     // or want the other back end, and EGL refuses a context current elsewhere.
     got.backend->unbind();
@@ -134,29 +136,41 @@ ImageRenderResult renderToImage(const Scene& scene, BackendChoice choice) {
       note(drawn.error);
       continue;
     }
-    out.status.ok = true;
-    out.status.backendUsed = got.backend->name();
-    out.status.renderer = got.backend->renderer();
-    out.status.contextReused = got.reused;
-    out.image = std::move(drawn.image);
+    out.ok = true;
+    out.backendUsed = got.backend->name();
+    out.renderer = got.backend->renderer();
+    out.contextReused = got.reused;
     return out;
   }
   if (choice == BackendChoice::Auto)
-    out.status.error = "cannot render: no rendering back end works (" + reasons + ")";
+    out.error = "cannot render: no rendering back end works (" + reasons + ")";
   else
-    out.status.error = "cannot render with " + reasons;
+    out.error = "cannot render with " + reasons;
+  return out;
+}
+
+}  // namespace
+
+ImageRenderResult renderToImage(const Scene& scene, BackendChoice choice) {
+  Registry& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  ImageRenderResult out;
+  out.status = renderLocked(reg, scene, choice);
+  if (out.status.ok) out.image = reg.frame;
   return out;
 }
 
 RenderResult renderToPng(const RenderRequest& request) {
-  ImageRenderResult rendered = renderToImage(request.scene, request.backend);
-  if (!rendered.status.ok) return rendered.status;
-  PngWriteResult written = writePng(request.path, rendered.image);
+  Registry& reg = registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  RenderResult status = renderLocked(reg, request.scene, request.backend);
+  if (!status.ok) return status;
+  PngWriteResult written = writePng(request.path, reg.frame);
   if (!written.ok) {
-    rendered.status.ok = false;
-    rendered.status.error = written.error;
+    status.ok = false;
+    status.error = written.error;
   }
-  return rendered.status;
+  return status;
 }
 
 std::vector<BackendProbe> probeBackends() {
