@@ -528,7 +528,7 @@ void ScenePainter::layout() {
 
 void ScenePainter::finishLayout() {
   cellPx_ = static_cast<float>(proj_.scale() * s_.cellSize);
-  labelScale_ = std::clamp(static_cast<int>(cellPx_ / 28.0f), 1, 3);
+  labelScale_ = std::clamp(static_cast<int>(cellPx_ / 24.0f), 1, 3);
 }
 
 void ScenePainter::ground() {
