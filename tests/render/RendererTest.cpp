@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(Render, Backends,
                          });
 
 TEST(Renderer, PermissionDeniedIsReportedAsSuch) {
-  SKIP_UNLESS_BACKEND("osmesa");
+  if (availableBackends() == "none") GTEST_SKIP() << "no rendering back end on this machine";
   // Root writes anywhere a mode allows, but not into sysfs; elsewhere a
   // read-only directory does it.
   std::string dir = tempPath("readonly");
@@ -131,7 +131,7 @@ TEST(Renderer, PermissionDeniedIsReportedAsSuch) {
     if (fd >= 0 || err != EACCES)
       GTEST_SKIP() << "running as root and " << path << " does not refuse with EACCES";
   }
-  RenderResult r = renderToPng({goldenScene(View::Top), path, BackendChoice::Osmesa});
+  RenderResult r = renderToPng({goldenScene(View::Top), path, BackendChoice::Auto});
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.error, "cannot write '" + path + "': Permission denied");
   if (geteuid() != 0) rmdir(dir.c_str());
