@@ -1,1 +1,44 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# The interpreter core (interpreter/README.md): model, synthesis, winning
+# sets, the BT engine, execution, the trace and the session that ties them.
+add_library(btsynth_interpreter STATIC
+  model/Model.cpp
+  model/Resolver.cpp
+  model/StateFormula.cpp
+  bt/Tree.cpp
+  bt/Engine.cpp
+  bt/Sequence.cpp
+  bt/ReactiveSequence.cpp
+  bt/SequenceWithMemory.cpp
+  bt/Fallback.cpp
+  bt/ReactiveFallback.cpp
+  bt/Condition.cpp
+  bt/Action.cpp
+  bt/OneTime.cpp
+  bt/Reaction.cpp
+  bt/TreePrinter.cpp
+  bt/TreeExport.cpp
+  synthesis/Ground.cpp
+  synthesis/BackChain.cpp
+  synthesis/MissionSynthesis.cpp
+  winning/Game.cpp
+  winning/Fixpoints.cpp
+  winning/WinningRegion.cpp
+  exec/Executor.cpp
+  trace/TraceWriter.cpp
+  session/Session.cpp
+  session/Declarations.cpp
+  session/Missions.cpp
+  session/Commands.cpp
+  session/Show.cpp
+  session/Snapshot.cpp
+)
+target_include_directories(btsynth_interpreter PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(btsynth_interpreter
+  PUBLIC btsynth_lang btsynth_world Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE btsynth_check btsynth_render btsynth_help)
+
+add_subdirectory(check)
+# The command line and the prompt (interpreter/cli/README.md). Last, so that
+# btsynth_interpreter exists when cli/ decides whether to build `btsynth`.
+add_subdirectory(cli)

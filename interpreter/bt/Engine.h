@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Ticks a Tree. Leaves call out to a Host (the executor) for conditions and
+// actions; the engine keeps each control node's running child and halts
+// actions that a tick no longer reaches (a reactive parent moved on).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "interpreter/bt/Status.h"
+#include "interpreter/bt/Tree.h"
+
+namespace btsynth::interp::bt {
+
+class Host {
+ public:
+  virtual ~Host() = default;
+  virtual bool condition(uint32_t id) = 0;
+  // `fresh`: the action was not running at the end of the previous tick.
+  virtual Status action(uint32_t id, bool fresh) = 0;
+  virtual void halt(uint32_t id) = 0;
+};
+
+class Engine {
+ public:
+  Engine(const Tree& tree, Host& host, size_t oneTimeFlags, size_t reactions);
+
+  Status tick();
+  // Forgets all progress (memory, flags kept): used when a mission restarts a cycle.
+  void resetCursors();
+
+  bool oneTime(uint32_t i) const { return one_time_[i]; }
+  bool pending(uint32_t i) const { return pending_[i]; }
+  void trigger(uint32_t i) { pending_[i] = 1; }
+  uint64_t visited() const { return visited_; }   // nodes ticked so far, for benchmarks
+
+  // The per-kind tick rules (one file each in bt/).
+  Status tickNode(NodeId n);
+  Status tickSequence(NodeId n, bool fresh);
+  Status tickReactiveSequence(NodeId n);
+  Status tickSequenceWithMemory(NodeId n);
+  Status tickFallback(NodeId n, bool fresh);
+  Status tickReactiveFallback(NodeId n);
+  Status tickCondition(NodeId n);
+  Status tickAction(NodeId n, bool fresh);
+  Status tickOneTime(NodeId n);
+  Status tickDisableOneTime(NodeId n);
+  Status tickNotTriggered(NodeId n);
+  Status tickAcknowledge(NodeId n);
+
+  const Tree& tree() const { return tree_; }
+  Host& host() { return host_; }
+  uint32_t& cursor(NodeId n) { return cursor_[n]; }
+
+ private:
+  const Tree& tree_;
+  Host& host_;
+  std::vector<uint32_t> cursor_;       // running / next child of control nodes
+  std::vector<uint32_t> last_tick_;    // epoch of the last tick that reached the node
+  std::vector<uint8_t> running_;       // action nodes RUNNING at the end of their last tick
+  std::vector<NodeId> running_list_;
+  std::vector<uint8_t> one_time_;
+  std::vector<uint8_t> pending_;
+  uint32_t epoch_ = 1;
+  uint64_t visited_ = 0;
+};
+
+}  // namespace btsynth::interp::bt

@@ -1,0 +1,430 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/exec/Executor.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "interpreter/winning/Fixpoints.h"
+
+namespace btsynth::interp {
+
+namespace {
+
+constexpr double kTickSeconds = 0.1;
+
+std::string timeText(uint64_t ticks) {
+  std::string s = std::to_string(ticks / 10) + "." + std::to_string(ticks % 10);
+  return "[" + std::string(s.size() < 7 ? 7 - s.size() : 0, ' ') + s + " s] ";
+}
+
+}  // namespace
+
+const char* missionStatusName(MissionRecord::Status s) {
+  switch (s) {
+    case MissionRecord::Status::Unrealizable: return "unrealizable";
+    case MissionRecord::Status::Queued: return "queued";
+    case MissionRecord::Status::Running: return "running";
+    case MissionRecord::Status::Done: return "done";
+    case MissionRecord::Status::Failed: return "failed";
+  }
+  return "?";
+}
+
+Executor::Executor(const Model& model, Symbols& symbols, TraceWriter& trace, std::ostream& out,
+                   uint64_t seed)
+    : model_(model), symbols_(symbols), trace_(trace), out_(out), rng_(seed) {}
+
+Executor::~Executor() = default;
+
+void Executor::setWorld(const world::GridWorld* world, const Game* game) {
+  world_ = world;
+  game_ = game;
+}
+
+std::string Executor::robotName() const { return model_.robot ? model_.robot->name : "?"; }
+std::string Executor::cellText(CellIndex c) const { return cellName(model_.grid, c); }
+
+void Executor::say(const std::string& line) { out_ << timeText(now_) << line << '\n'; }
+
+void Executor::placeRobot(CellIndex cell) {
+  robot_cell_ = cell;
+  robot_placed_ = true;
+  moving_ = false;
+  if (world_) pose_ = world_->cellCentre(cell);
+  trajectory_.assign(1, cell);
+  trace_.write(now_, "cell", {{"robot", robotName()},
+                              {"cell", TraceWriter::cell(int32_t(cell / model_.grid.cols + 1),
+                                                         int32_t(cell % model_.grid.cols + 1))}});
+}
+
+void Executor::placeObject(uint32_t object, CellIndex cell) {
+  if (objects_.size() <= object) objects_.resize(object + 1);
+  objects_[object] = cell;
+  trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")"},
+                              {"value", true}});
+}
+
+void Executor::setFact(uint32_t id, bool value) {
+  if (facts_.size() <= id) facts_.resize(symbols_.facts.size() > id ? symbols_.facts.size() : id + 1, 0);
+  if (bool(facts_[id]) == value) return;
+  facts_[id] = value;
+  trace_.write(now_, "fact", {{"fact", symbols_.facts.name(id)}, {"value", value}});
+}
+
+void Executor::setInput(uint32_t id, bool value) {
+  if (inputs_.size() <= id) inputs_.resize(id + 1, 0);
+  if (bool(inputs_[id]) == value) return;
+  inputs_[id] = value;
+  trace_.write(now_, "input", {{"name", symbols_.inputs.name(id)}, {"value", value}});
+}
+
+void Executor::scheduleInput(uint64_t tick, uint32_t input, bool value) {
+  auto it = std::upper_bound(scheduled_.begin(), scheduled_.end(), tick,
+                             [](uint64_t t, const auto& e) { return t < std::get<0>(e); });
+  scheduled_.insert(it, {tick, input, value});
+}
+
+std::optional<CellIndex> Executor::objectCell(uint32_t object) const {
+  return object < objects_.size() ? objects_[object] : std::nullopt;
+}
+
+bool Executor::event(uint32_t id) const {
+  return std::find(events_now_.begin(), events_now_.end(), id) != events_now_.end();
+}
+
+PlanState Executor::currentPrediction(size_t objectCount) const {
+  PlanState s;
+  s.robot = CellSet::single(restCell());
+  s.robotTerm = cellText(restCell());
+  s.objects.resize(objectCount);
+  for (size_t i = 0; i < objectCount && i < objects_.size(); ++i) {
+    if (!objects_[i]) continue;
+    s.objects[i] = {true, CellSet::single(*objects_[i]), cellText(*objects_[i])};
+  }
+  for (size_t i = 0; i < facts_.size(); ++i)
+    if (facts_[i]) s.facts.insert(static_cast<uint32_t>(i));
+  return s;
+}
+
+void Executor::enqueue(MissionRecord* m) { queue_.push_back(m); }
+
+// ---- Missions ---------------------------------------------------------------
+
+void Executor::startNextMission() {
+  active_ = queue_.front();
+  queue_.pop_front();
+  active_->status = MissionRecord::Status::Running;
+  active_->startTick = now_;
+  trace_.write(now_, "start", {{"mission", active_->name}});
+  say(active_->name + " starts");
+  runs_.assign(active_->synth.plan.actions.size(), {});
+  current_motion_ = -1;
+  if (active_->synth.tree.size() == 0) {
+    // Only G conjuncts: nothing to do but stay, which the winning set allows.
+    emitDone(*active_, "done");
+    return;
+  }
+  engine_ = std::make_unique<bt::Engine>(active_->synth.tree, static_cast<bt::Host&>(*this), active_->synth.oneTimeFlags,
+                                         active_->synth.reactions.size());
+}
+
+void Executor::emitDone(MissionRecord& m, const char* why) {
+  m.status = MissionRecord::Status::Done;
+  m.endTick = now_;
+  trace_.write(now_, "done", {{"mission", m.name}, {"cycles", m.cycles}});
+  say(m.name + " " + why + (m.recurring() ? " after " + std::to_string(m.cycles) +
+                                                 (m.cycles == 1 ? " cycle" : " cycles")
+                                           : std::string()));
+  if (active_ == &m) {
+    active_ = nullptr;
+    engine_.reset();
+  }
+}
+
+void Executor::finishPass(bt::Status s) {
+  MissionRecord& m = *active_;
+  if (s == bt::Status::Failure) {
+    m.status = MissionRecord::Status::Failed;
+    m.endTick = now_;
+    trace_.write(now_, "error", {{"message", m.name + " failed: its tree returned failure"}});
+    say(m.name + " FAILED: its tree returned failure");
+    active_ = nullptr;
+    engine_.reset();
+    return;
+  }
+  if (!m.hasGoals()) {
+    // Only reactions: it runs until another mission needs the robot.
+    if (!queue_.empty()) emitDone(m, "gives way");
+    return;
+  }
+  if (!m.recurring()) {
+    emitDone(m, "done");
+    return;
+  }
+  ++m.cycles;
+  ++cycles_this_run_;
+  say(m.name + " completes cycle " + std::to_string(m.cycles));
+  if (!queue_.empty()) emitDone(m, "gives way");
+}
+
+// ---- The tick ---------------------------------------------------------------
+
+void Executor::tickOnce() {
+  events_now_.clear();
+  while (!scheduled_.empty() && std::get<0>(scheduled_.front()) <= now_) {
+    auto [t, input, value] = scheduled_.front();
+    scheduled_.erase(scheduled_.begin());
+    setInput(input, value);
+  }
+  if (!active_ && !queue_.empty()) startNextMission();
+  if (active_ && engine_) {
+    for (size_t r = 0; r < active_->synth.reactions.size(); ++r)
+      if (active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this))
+        engine_->trigger(static_cast<uint32_t>(r));
+    const bool atRest = !moving_;
+    bt::Status s = engine_->tick();
+    if (active_ && atRest) enforceResponses(moving_);
+    if (s != bt::Status::Running && active_) finishPass(s);
+  }
+  // The physics of this tick: the robot moves from now to now + 0.1 s.
+  ++now_;
+  if (moving_) advanceMotion();
+}
+
+RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel, uint64_t tickCap) {
+  RunOutcome r;
+  cycles_this_run_ = 0;
+  const MissionRecord* first = active_ ? active_ : (queue_.empty() ? nullptr : queue_.front());
+  const uint64_t firstCycles = first ? first->cycles : 0;
+  for (;;) {
+    if (limit.kind == RunLimit::Kind::Ticks && r.ticks >= limit.amount) break;
+    if (limit.kind == RunLimit::Kind::Cycles && cycles_this_run_ >= limit.amount) break;
+    if (limit.kind == RunLimit::Kind::UntilDone) {
+      // Done when nothing is queued and the running mission (if any) has
+      // finished a full cycle since this run began, or only waits for
+      // triggers that nothing scheduled will raise.
+      if (queue_.empty()) {
+        if (!active_) break;
+        if (active_->recurring() && (active_ != first || active_->cycles > firstCycles)) break;
+        if (!active_->hasGoals() && scheduled_.empty() && !moving_) {
+          bool pending = false;
+          for (size_t i = 0; i < active_->synth.reactions.size(); ++i) pending |= engine_ && engine_->pending(uint32_t(i));
+          if (!pending && r.ticks > 0) break;
+        }
+      }
+    }
+    if (r.ticks >= tickCap) { r.capped = true; break; }
+    if (cancel.load(std::memory_order_relaxed)) { r.cancelled = true; break; }
+    tickOnce();
+    ++r.ticks;
+    if (afterTick) afterTick();
+  }
+  // A cancelled or bounded run may stop mid-move; the robot finishes the
+  // move at the next run, never teleports.
+  return r;
+}
+
+// ---- Leaves -------------------------------------------------------------------
+
+bool Executor::condition(uint32_t id) { return active_->synth.plan.conditions[id].eval(*this); }
+
+bt::Status Executor::action(uint32_t id, bool fresh) {
+  const GroundAction& a = active_->synth.plan.actions[id];
+  ActionRun& run = runs_[id];
+  if (collided_) {
+    collided_ = false;
+    run.started = false;
+    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"}});
+    say(a.label + " fails: the robot touched an obstacle");
+    return bt::Status::Failure;
+  }
+  if (moving_) return bt::Status::Running;   // an action starts only at a cell centre
+  if (!run.started) {
+    run.started = true;
+    run.since = now_;
+    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "start"}});
+    say(a.label + " starts");
+  }
+  if (a.isMotion()) {
+    if (a.motionTarget->contains(robot_cell_)) {
+      run.started = false;
+      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+      say(a.label + " succeeds at " + cellText(robot_cell_));
+      return bt::Status::Success;
+    }
+    const auto& w = active_->winning;
+    auto it = w.attractorOf.find(id);
+    int dir = it == w.attractorOf.end() ? -1 : strategyMove(*game_, w.attractors[it->second], robot_cell_);
+    if (dir < 0) {
+      run.started = false;
+      trace_.write(now_, "error", {{"message", robotName() + " is outside the winning set of " + a.label}});
+      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"}});
+      say(a.label + " fails: the robot is outside its winning set");
+      return bt::Status::Failure;
+    }
+    current_motion_ = static_cast<int>(id);
+    startMove(dir);
+    return bt::Status::Running;
+  }
+  if (now_ - run.since < a.durationTicks) return bt::Status::Running;
+  run.started = false;
+  applyEffects(a);
+  trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+  say(a.label + " succeeds");
+  return bt::Status::Success;
+}
+
+void Executor::halt(uint32_t id) {
+  ActionRun& run = runs_[id];
+  if (!run.started || !active_) return;
+  run.started = false;
+  const GroundAction& a = active_->synth.plan.actions[id];
+  // A move whose goal now holds (the robot arrived) ends in success even
+  // though the fallback's condition, not the action, noticed it first.
+  if (a.isMotion() && !moving_ && a.motionTarget->contains(robot_cell_)) {
+    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+    say(a.label + " succeeds at " + cellText(robot_cell_));
+    return;
+  }
+  trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"},
+                                {"halted", true}});
+  say(a.label + " is halted");
+}
+
+void Executor::applyEffects(const GroundAction& a) {
+  for (const auto& e : a.objectEffects) {
+    if (objects_.size() <= e.object) objects_.resize(e.object + 1);
+    auto& where = objects_[e.object];
+    const std::string name = symbols_.objects.name(e.object);
+    if (e.place) {
+      if (where) trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(*where) + ")"}, {"value", false}});
+      where = robot_cell_;
+      trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(robot_cell_) + ")"}, {"value", true}});
+    } else if (where && e.where.contains(*where)) {
+      trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(*where) + ")"}, {"value", false}});
+      where.reset();
+    }
+  }
+  for (auto [fact, value] : a.factEffects) setFact(fact, value);
+  for (uint32_t e : a.emits) {
+    events_now_.push_back(e);
+    trace_.write(now_, "emit", {{"event", symbols_.events.name(e)}});
+  }
+}
+
+// ---- Motion -------------------------------------------------------------------
+
+bool Executor::shieldAllows(CellIndex from, int dir) const {
+  if (!active_) return true;
+  const auto& items = active_->spec.items;
+  size_t k = 0;
+  for (const auto& item : items) {
+    if (item.kind != lang::ConjunctKind::NextResponse) continue;
+    const CellBits& answer = active_->winning.responseAnswers[k++];
+    if (!item.trigger.eval(*this)) continue;
+    if (game_->isSlippery(from)) {
+      bool all = true;
+      game_->forEachSuccessor(from, [&](CellIndex n) { all = all && answer.test(n); });
+      if (!all) return false;
+    } else if (!answer.test(game_->step(from, dir))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Executor::startMove(int dir) {
+  if (!shieldAllows(robot_cell_, dir)) {
+    // A next-step response is due: take the allowed move that the current
+    // strategy likes best, or stay if staying answers it.
+    int best = -1;
+    uint32_t bestLayer = kNoLayer;
+    const Attractor* attr = nullptr;
+    if (current_motion_ >= 0) {
+      auto it = active_->winning.attractorOf.find(uint32_t(current_motion_));
+      if (it != active_->winning.attractorOf.end()) attr = &active_->winning.attractors[it->second];
+    }
+    const uint8_t mask = game_->moveMask(robot_cell_);
+    for (int d = 0; d < game_->directions(); ++d) {
+      if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
+      uint32_t l = attr ? attr->layer[game_->step(robot_cell_, d)] : 0;
+      if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
+    }
+    if (best < 0) return;   // staying answers (the winning set guarantees one of the two)
+    dir = best;
+  }
+  const CellIndex from = robot_cell_;
+  const CellIndex intended = game_->step(from, dir);
+  CellIndex to = intended;
+  if (game_->isSlippery(from)) {
+    std::vector<CellIndex> outcomes;
+    game_->forEachSuccessor(from, [&](CellIndex n) { outcomes.push_back(n); });
+    to = outcomes[rng_() % outcomes.size()];
+  }
+  const auto& g = model_.grid;
+  auto cellJson = [&](CellIndex c) { return TraceWriter::cell(int32_t(c / g.cols + 1), int32_t(c % g.cols + 1)); };
+  trace_.write(now_, "move", {{"robot", robotName()}, {"from", cellJson(from)}, {"to", cellJson(to)},
+                              {"intended", cellJson(intended)}});
+  moving_ = true;
+  move_to_ = to;
+  move_from_ = world_->cellCentre(from);
+  move_target_ = world_->cellCentre(to);
+  move_length_ = (move_target_ - move_from_).norm();
+  move_done_ = 0;
+}
+
+void Executor::enforceResponses(bool movedThisTick) {
+  if (movedThisTick) return;
+  // The robot stays this step: that answers a due response only if its
+  // cell already satisfies it; otherwise it must move now.
+  size_t k = 0;
+  bool violated = false;
+  for (const auto& item : active_->spec.items) {
+    if (item.kind != lang::ConjunctKind::NextResponse) continue;
+    const CellBits& answer = active_->winning.responseAnswers[k++];
+    if (item.trigger.eval(*this) && !answer.test(robot_cell_)) violated = true;
+  }
+  if (!violated) return;
+  for (size_t id = 0; id < runs_.size(); ++id)
+    if (runs_[id].started && !active_->synth.plan.actions[id].isMotion()) halt(static_cast<uint32_t>(id));
+  const uint8_t mask = game_->moveMask(robot_cell_);
+  for (int d = 0; d < game_->directions(); ++d)
+    if ((mask & (1u << d)) && shieldAllows(robot_cell_, d)) {
+      say("a next-step response moves " + robotName() + " now");
+      startMove(d);
+      return;
+    }
+}
+
+void Executor::advanceMotion() {
+  const double speed = model_.robot ? model_.robot->speed : 1.0;
+  move_done_ += speed * kTickSeconds;
+  const bool arrived = move_done_ >= move_length_ - 1e-9;
+  pose_ = arrived ? move_target_ : move_from_ + (move_target_ - move_from_) * (move_done_ / move_length_);
+  if (auto hit = world_->footprintCollision(pose_)) {
+    trace_.write(now_, "collision", {{"robot", robotName()}, {"with", world_->obstacle(*hit).label}});
+    collided_ = true;
+  }
+  if (!arrived) return;
+  moving_ = false;
+  robot_cell_ = move_to_;
+  trajectory_.push_back(robot_cell_);
+  const auto& g = model_.grid;
+  trace_.write(now_, "cell", {{"robot", robotName()},
+                              {"cell", TraceWriter::cell(int32_t(robot_cell_ / g.cols + 1),
+                                                         int32_t(robot_cell_ % g.cols + 1))}});
+  // A move that reaches its target succeeds on arrival, before the next
+  // tick's conditions move on to the next action.
+  if (active_ && current_motion_ >= 0) {
+    ActionRun& run = runs_[size_t(current_motion_)];
+    const GroundAction& a = active_->synth.plan.actions[size_t(current_motion_)];
+    if (run.started && a.motionTarget->contains(robot_cell_)) {
+      run.started = false;
+      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+      say(a.label + " succeeds at " + cellText(robot_cell_));
+    }
+  }
+}
+
+}  // namespace btsynth::interp

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Executes missions (the paper's Algorithms 1 and 10): the queue of
+// realizable missions, each one's tree ticked every 0.1 s of simulated time,
+// the robot's continuous pose moved between cell centres and checked
+// against the FCL world every tick, slips drawn from a seeded generator,
+// and a shield that keeps next-step responses. Everything it does is
+// written to the trace.
+#pragma once
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "interpreter/bt/Engine.h"
+#include "interpreter/exec/Mission.h"
+#include "interpreter/model/Model.h"
+#include "interpreter/model/Symbols.h"
+#include "interpreter/trace/TraceWriter.h"
+#include "interpreter/winning/Game.h"
+
+namespace btsynth::interp {
+
+struct RunLimit {
+  enum class Kind { UntilDone, Ticks, Cycles } kind = Kind::UntilDone;
+  uint64_t amount = 0;
+};
+
+struct RunOutcome {
+  uint64_t ticks = 0;
+  bool capped = false;       // stopped by the tick cap
+  bool cancelled = false;    // Ctrl-C
+};
+
+class Executor final : private bt::Host, private WorldView {
+ public:
+  static constexpr uint64_t kDefaultTickCap = 1'000'000;   // 27.7 hours of simulated time
+
+  Executor(const Model& model, Symbols& symbols, TraceWriter& trace, std::ostream& out, uint64_t seed);
+  ~Executor() override;
+
+  // The world changed (built, or an obstacle added): later moves use it.
+  void setWorld(const world::GridWorld* world, const Game* game);
+  // The robot was declared: it stands at the centre of its cell.
+  void placeRobot(CellIndex cell);
+  void placeObject(uint32_t object, CellIndex cell);
+  void setFact(uint32_t fact, bool value);
+  void setInput(uint32_t input, bool value);
+  void scheduleInput(uint64_t tick, uint32_t input, bool value);
+
+  void enqueue(MissionRecord* m);
+  RunOutcome run(const RunLimit& limit, const std::atomic<bool>& cancel,
+                 uint64_t tickCap = kDefaultTickCap);
+  // Called after every tick of a run (animation frames).
+  std::function<void()> afterTick;
+  // The motion action that chose the robot's last move, or -1.
+  int currentMotion() const { return current_motion_; }
+
+  // What the planner starts the next declared mission from.
+  PlanState currentPrediction(size_t objectCount) const;
+  bool busy() const { return active_ != nullptr || !queue_.empty(); }
+  const MissionRecord* active() const { return active_; }
+  const std::deque<MissionRecord*>& queue() const { return queue_; }
+
+  uint64_t now() const { return now_; }
+  CellIndex robotCell() const override { return robot_cell_; }
+  bool moving() const { return moving_; }
+  // Where the robot will next be at rest: the end of a move in progress.
+  CellIndex restCell() const { return moving_ ? move_to_ : robot_cell_; }
+  Eigen::Vector2d robotPose() const { return pose_; }
+  std::optional<CellIndex> objectCell(uint32_t object) const override;
+  bool fact(uint32_t id) const override { return id < facts_.size() && facts_[id]; }
+  bool input(uint32_t id) const override { return id < inputs_.size() && inputs_[id]; }
+  bool event(uint32_t id) const override;
+  const std::vector<CellIndex>& trajectory() const { return trajectory_; }
+
+ private:
+  struct ActionRun {
+    bool started = false;
+    uint64_t since = 0;
+  };
+
+  void tickOnce();
+  void startNextMission();
+  void finishPass(bt::Status s);
+  void advanceMotion();
+  void startMove(int dir);
+  bool shieldAllows(CellIndex from, int dir) const;
+  void enforceResponses(bool movedThisTick);
+  void applyEffects(const GroundAction& a);
+  void emitDone(MissionRecord& m, const char* why);
+  void say(const std::string& line);
+  std::string robotName() const;
+  std::string cellText(CellIndex c) const;
+
+  // bt::Host
+  bool condition(uint32_t id) override;
+  bt::Status action(uint32_t id, bool fresh) override;
+  void halt(uint32_t id) override;
+
+  const Model& model_;
+  Symbols& symbols_;
+  TraceWriter& trace_;
+  std::ostream& out_;
+  std::mt19937_64 rng_;
+  const world::GridWorld* world_ = nullptr;
+  const Game* game_ = nullptr;
+
+  uint64_t now_ = 0;
+  CellIndex robot_cell_ = 0;
+  bool robot_placed_ = false;
+  bool moving_ = false;
+  CellIndex move_to_ = 0;
+  Eigen::Vector2d pose_{0, 0}, move_from_{0, 0}, move_target_{0, 0};
+  double move_length_ = 0, move_done_ = 0;
+  std::vector<CellIndex> trajectory_;
+  std::vector<std::optional<CellIndex>> objects_;
+  std::vector<uint8_t> facts_;
+  std::vector<uint8_t> inputs_;
+  std::vector<uint32_t> events_now_;
+  std::vector<std::tuple<uint64_t, uint32_t, bool>> scheduled_;   // sorted by tick, then order given
+
+  std::deque<MissionRecord*> queue_;
+  MissionRecord* active_ = nullptr;
+  std::unique_ptr<bt::Engine> engine_;
+  std::vector<ActionRun> runs_;
+  int current_motion_ = -1;          // the motion action that chose the last move
+  uint64_t cycles_this_run_ = 0;
+  bool collided_ = false;
+};
+
+}  // namespace btsynth::interp

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the declarations of a session build up: the grid, its obstacles,
+// regions and slippery cells, the robot, objects, initial facts, inputs and
+// the action bank. Plain data; statements validate against it first and
+// change it only once they cannot fail (docs/architecture.md).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "interpreter/model/CellSet.h"
+#include "lang/Ast.h"
+#include "world/GridWorld.h"
+
+namespace btsynth::interp {
+
+struct Region {
+  std::string name;
+  CellSet cells;
+  lang::SourceRange declared;
+};
+
+struct Robot {
+  std::string name;
+  CellIndex start = 0;        // the cell it was declared at
+  double radius = 0.3;        // metres
+  double speed = 1.0;         // metres per second
+  lang::SourceRange declared;
+};
+
+struct Object {
+  std::string name;
+  CellIndex start = 0;
+  lang::SourceRange declared;
+};
+
+// A parameter or a constant inside an action schema.
+struct SchemaTerm {
+  bool isParam = false;
+  size_t param = 0;           // isParam
+  std::string constant;       // a robot/object/region name, or a cell "(r,c)"
+};
+
+struct SchemaAtom {
+  std::string predicate;
+  std::vector<SchemaTerm> args;
+  bool bare = false;          // written without parentheses
+};
+
+struct SchemaLiteral {
+  bool negated = false;
+  SchemaAtom atom;
+};
+
+struct ActionSchema {
+  std::string name;
+  std::vector<std::string> params;
+  std::vector<SchemaLiteral> pre;
+  std::vector<SchemaLiteral> eff;
+  std::vector<SchemaAtom> emits;
+  uint32_t durationTicks = 0;  // `takes`, in ticks of 0.1 s
+  // The index into `eff` of `at(ROBOT, p)`, when this is a motion action.
+  std::optional<size_t> motionEffect;
+  lang::SourceRange declared;
+};
+
+struct Model {
+  bool hasWorld = false;
+  world::GridSpec grid;
+  std::vector<world::Obstacle> obstacles;       // in declaration order
+  std::map<std::string, Region> regions;
+  std::set<CellIndex> slippery;
+  std::optional<Robot> robot;
+  std::map<std::string, Object> objects;
+  std::set<std::string> initialFacts;           // ground atoms in canonical form
+  std::map<std::string, lang::SourceRange> inputs;
+  std::vector<ActionSchema> actions;
+
+  // Which kind of thing a name denotes, for "wrong kind" diagnostics.
+  enum class NameKind { None, Region, Robot, Object, Input, Action, Mission };
+  NameKind kindOf(const std::string& name) const;
+  const ActionSchema* action(const std::string& name) const;
+};
+
+const char* nameKindNoun(Model::NameKind k);    // "a region", "the robot", ...
+
+// "(r,c)", 1-based, the way atoms and the trace write cells.
+std::string cellName(const world::GridSpec& g, CellIndex c);
+
+}  // namespace btsynth::interp

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/model/Resolver.h"
+
+#include <charconv>
+
+namespace btsynth::interp {
+
+std::string atomText(const std::string& predicate, const std::vector<std::string>& args, bool bare) {
+  if (bare) return predicate;
+  std::string s = predicate + "(";
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (i) s += ", ";
+    s += args[i];
+  }
+  return s + ")";
+}
+
+std::optional<CellSet> Resolver::location(const std::string& term) const {
+  if (auto it = model_.regions.find(term); it != model_.regions.end()) return it->second.cells;
+  if (term.size() >= 5 && term.front() == '(' && term.back() == ')') {
+    int64_t r = 0, c = 0;
+    const char* p = term.data() + 1;
+    const char* end = term.data() + term.size() - 1;
+    auto a = std::from_chars(p, end, r);
+    if (a.ec != std::errc() || a.ptr == end || *a.ptr != ',') return std::nullopt;
+    auto b = std::from_chars(a.ptr + 1, end, c);
+    if (b.ec != std::errc() || b.ptr != end) return std::nullopt;
+    if (r < 1 || c < 1 || r > model_.grid.rows || c > model_.grid.cols) return std::nullopt;
+    return CellSet::single(static_cast<CellIndex>((r - 1) * model_.grid.cols + (c - 1)));
+  }
+  return std::nullopt;
+}
+
+std::string Resolver::termText(const lang::Term& t) const {
+  if (t.kind == lang::Term::Kind::Cell)
+    return "(" + std::to_string(t.cell.row) + "," + std::to_string(t.cell.col) + ")";
+  return t.name.text;
+}
+
+bool Resolver::isEventPredicate(const std::string& predicate, size_t arity) const {
+  for (const auto& a : model_.actions)
+    for (const auto& e : a.emits)
+      if (e.predicate == predicate && e.args.size() == arity) return true;
+  return false;
+}
+
+std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate,
+                                                    const std::vector<std::string>& args,
+                                                    bool bare) const {
+  AtomRef r;
+  r.text = atomText(predicate, args, bare);
+  r.predicate = predicate;
+  r.args = args;
+  const std::string robot = model_.robot ? model_.robot->name : std::string();
+  if (bare) {
+    if (auto it = model_.regions.find(predicate); it != model_.regions.end()) {
+      if (!model_.robot)
+        return "the region atom '" + predicate + "' reads the robot's cell, but no robot is declared";
+      r.kind = AtomRef::Kind::RobotIn;
+      r.cells = it->second.cells;
+      r.predicate = "at";
+      r.args = {robot, predicate};
+      return r;
+    }
+    if (model_.inputs.count(predicate)) {
+      r.kind = AtomRef::Kind::Input;
+      r.id = symbols_.inputs.intern(predicate);
+      return r;
+    }
+    if (isEventPredicate(predicate, 0)) {
+      r.kind = AtomRef::Kind::Event;
+      r.id = symbols_.events.intern(r.text);
+      return r;
+    }
+    bool known = model_.initialFacts.count(predicate) > 0;
+    for (const auto& a : model_.actions)
+      for (const auto& e : a.eff)
+        known = known || (e.atom.predicate == predicate && e.atom.args.empty());
+    if (!known)
+      return "unknown name '" + predicate + "': not a region, an input, a fact or an event";
+    r.kind = AtomRef::Kind::Fact;
+    r.id = symbols_.facts.intern(r.text);
+    return r;
+  }
+  if (predicate == "at" && args.size() == 2) {
+    auto where = location(args[1]);
+    if (!where) return "'" + args[1] + "' is not a region or a cell of the grid";
+    if (model_.robot && args[0] == robot) {
+      r.kind = AtomRef::Kind::RobotIn;
+      r.cells = *where;
+      return r;
+    }
+    if (model_.objects.count(args[0])) {
+      r.kind = AtomRef::Kind::ObjectIn;
+      r.id = symbols_.objects.intern(args[0]);
+      r.cells = *where;
+      return r;
+    }
+    return "at(" + args[0] + ", ...) needs the robot or an object first, and '" + args[0] + "' is " +
+           nameKindNoun(model_.kindOf(args[0]));
+  }
+  if (isEventPredicate(predicate, args.size())) {
+    r.kind = AtomRef::Kind::Event;
+    r.id = symbols_.events.intern(r.text);
+    return r;
+  }
+  r.kind = AtomRef::Kind::Fact;
+  r.id = symbols_.facts.intern(r.text);
+  return r;
+}
+
+std::variant<AtomRef, lang::Diagnostic> Resolver::atom(const lang::Atom& a) const {
+  std::vector<std::string> args;
+  for (const auto& t : a.args) {
+    if (t.kind == lang::Term::Kind::Cell) {
+      if (t.cell.row < 1 || t.cell.col < 1 || t.cell.row > model_.grid.rows ||
+          t.cell.col > model_.grid.cols)
+        return lang::Diagnostic::error(t.range, "cell " + termText(t) + " is outside the " +
+                                                    std::to_string(model_.grid.rows) + " by " +
+                                                    std::to_string(model_.grid.cols) + " grid");
+    } else {
+      auto k = model_.kindOf(t.name.text);
+      if (k == Model::NameKind::None)
+        return lang::Diagnostic::error(t.range, "unknown name '" + t.name.text + "'");
+      if (k != Model::NameKind::Region && k != Model::NameKind::Robot && k != Model::NameKind::Object)
+        return lang::Diagnostic::error(t.range, "'" + t.name.text + "' is " + nameKindNoun(k) +
+                                                    "; an atom's arguments are the robot, objects, "
+                                                    "regions and cells");
+    }
+    args.push_back(termText(t));
+  }
+  const bool bare = !a.hasParens && a.args.empty();
+  auto r = ground(a.predicate.text, args, bare);
+  if (auto* msg = std::get_if<std::string>(&r)) return lang::Diagnostic::error(a.range, *msg);
+  return std::get<AtomRef>(std::move(r));
+}
+
+std::optional<uint32_t> Resolver::buildFormula(const lang::Formula& f, StateFormula& out,
+                                               std::optional<lang::Diagnostic>& error) const {
+  using lang::FormulaOp;
+  auto kid = [&](size_t i) { return buildFormula(*f.kids[i], out, error); };
+  switch (f.op) {
+    case FormulaOp::True: { AtomRef t; t.kind = AtomRef::Kind::True; t.text = "true"; return out.addAtom(t); }
+    case FormulaOp::False: { AtomRef t; t.kind = AtomRef::Kind::False; t.text = "false"; return out.addAtom(t); }
+    case FormulaOp::Atom: {
+      auto r = atom(f.atom);
+      if (auto* d = std::get_if<lang::Diagnostic>(&r)) { error = *d; return std::nullopt; }
+      return out.addAtom(std::get<AtomRef>(std::move(r)));
+    }
+    case FormulaOp::Not: {
+      auto a = kid(0);
+      if (!a) return std::nullopt;
+      return out.addNot(*a);
+    }
+    case FormulaOp::And:
+    case FormulaOp::Or:
+    case FormulaOp::Implies:
+    case FormulaOp::Iff: {
+      auto a = kid(0);
+      if (!a) return std::nullopt;
+      auto b = kid(1);
+      if (!b) return std::nullopt;
+      if (f.op == FormulaOp::And) return out.addAnd(*a, *b);
+      if (f.op == FormulaOp::Or) return out.addOr(*a, *b);
+      if (f.op == FormulaOp::Implies) return out.addOr(out.addNot(*a), *b);
+      // a <-> b as (a & b) | (!a & !b); the kids are rebuilt for the second half.
+      auto a2 = kid(0);
+      auto b2 = kid(1);
+      if (!a2 || !b2) return std::nullopt;
+      return out.addOr(out.addAnd(*a, *b), out.addAnd(out.addNot(*a2), out.addNot(*b2)));
+    }
+    default:
+      error = lang::Diagnostic::error(f.opRange, "a temporal operator cannot appear inside a state formula");
+      return std::nullopt;
+  }
+}
+
+std::variant<StateFormula, lang::Diagnostic> Resolver::stateFormula(const lang::Formula& f) const {
+  StateFormula out;
+  std::optional<lang::Diagnostic> error;
+  auto root = buildFormula(f, out, error);
+  if (!root) return *error;
+  out.setRoot(*root);
+  out.text = lang::toSpotString(f);
+  return out;
+}
+
+}  // namespace btsynth::interp

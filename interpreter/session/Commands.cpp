@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The commands: run, step, set, check, load, help, export.
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "interpreter/bt/TreeExport.h"
+#include "interpreter/check/Trace.h"
+#include "interpreter/check/TraceCheck.h"
+#include "interpreter/cli/HelpText.h"
+#include "interpreter/session/SessionState.h"
+#include "lang/Parser.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+std::string seconds(uint64_t ticks) { return std::to_string(ticks / 10) + "." + std::to_string(ticks % 10) + " s"; }
+
+// A diagnostic that was already printed (by a nested `load`): it fails the
+// statement without printing anything more.
+Diagnostic alreadyReported() { return Diagnostic::error({}, ""); }
+
+std::optional<std::string> writeFile(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
+  f << text;
+  f.close();
+  if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
+  return std::nullopt;
+}
+
+}  // namespace
+
+void SessionState::runAndReport(const RunLimit& limit) {
+  traceWorldIfStale();
+  const uint64_t before = exec_->now();
+  RunOutcome r = exec_->run(limit, cancel_);
+  out_ << "ran " << r.ticks << (r.ticks == 1 ? " tick" : " ticks") << " to t=" << seconds(exec_->now())
+       << "; " << model_.robot->name << " at " << cellText(exec_->robotCell())
+       << (exec_->moving() ? " (moving to " + cellText(exec_->restCell()) + ")" : std::string()) << '\n';
+  if (r.capped)
+    out_ << "stopped at the tick cap (" << r.ticks << " ticks): 'run N s' runs further\n";
+  if (r.cancelled) out_ << "interrupted at t=" << seconds(exec_->now()) << "; the state is consistent\n";
+  (void)before;
+}
+
+StmtResult SessionState::doRun(const lang::Statement& s, const lang::RunStmt& r) {
+  if (auto e = needRobot(s)) return e;
+  RunLimit limit;
+  if (r.bound != lang::RunStmt::Bound::UntilDone) {
+    if (!(r.amount > 0) || !std::isfinite(r.amount) || r.amount > 1e9)
+      return Diagnostic::error(r.amountRange, "the amount must be more than 0 and at most 1000000000");
+  }
+  switch (r.bound) {
+    case lang::RunStmt::Bound::UntilDone:
+      if (!exec_->busy()) {
+        out_ << "nothing to run: no mission is queued or running\n";
+        return std::nullopt;
+      }
+      break;
+    case lang::RunStmt::Bound::Seconds:
+      limit = {RunLimit::Kind::Ticks, uint64_t(std::llround(r.amount * 10))};
+      if (limit.amount == 0) limit.amount = 1;
+      break;
+    case lang::RunStmt::Bound::Ticks:
+      if (r.amount != std::floor(r.amount))
+        return Diagnostic::error(r.amountRange, "a number of ticks is a whole number");
+      limit = {RunLimit::Kind::Ticks, uint64_t(r.amount)};
+      break;
+    case lang::RunStmt::Bound::Cycles: {
+      if (r.amount != std::floor(r.amount))
+        return Diagnostic::error(r.amountRange, "a number of cycles is a whole number");
+      bool recurring = exec_->active() && exec_->active()->recurring();
+      for (const auto* m : exec_->queue()) recurring = recurring || m->recurring();
+      if (!recurring)
+        return Diagnostic::error(s.range, "'run N cycles' needs a G F mission running or queued");
+      limit = {RunLimit::Kind::Cycles, uint64_t(r.amount)};
+      break;
+    }
+  }
+  runAndReport(limit);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doStep(const lang::Statement& s, const lang::StepStmt& st) {
+  if (auto e = needRobot(s)) return e;
+  if (st.ticks < 1 || st.ticks > 1'000'000'000)
+    return Diagnostic::error(s.range, "step takes between 1 and 1000000000 ticks");
+  runAndReport({RunLimit::Kind::Ticks, uint64_t(st.ticks)});
+  return std::nullopt;
+}
+
+StmtResult SessionState::doSet(const lang::Statement& s, const lang::SetStmt& st) {
+  if (auto e = needWorld(s)) return e;
+  if (!model_.inputs.count(st.name.text)) {
+    auto k = model_.kindOf(st.name.text);
+    return Diagnostic::error(st.name.range, "'" + st.name.text + "' is " + nameKindNoun(k) +
+                                                "; only inputs can be set (declare one with 'input " +
+                                                st.name.text + "')");
+  }
+  uint32_t id = symbols_.inputs.intern(st.name.text);
+  traceWorldIfStale();
+  if (!st.atSeconds) {
+    exec_->setInput(id, st.value);
+    return std::nullopt;
+  }
+  if (!(*st.atSeconds >= 0) || !std::isfinite(*st.atSeconds) || *st.atSeconds > 1e9)
+    return Diagnostic::error(s.range, "the time must be between 0 and 1000000000 seconds");
+  uint64_t tick = uint64_t(std::llround(*st.atSeconds * 10));
+  if (tick < exec_->now())
+    return Diagnostic::error(s.range, "t=" + seconds(tick) + " is in the past (now t=" + seconds(exec_->now()) + ")");
+  exec_->scheduleInput(tick, id, st.value);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doCheck(const lang::Statement& s, const lang::CheckStmt& c) {
+  MissionRecord* m = findMission(c.name.text);
+  if (!m) {
+    auto k = model_.kindOf(c.name.text);
+    return Diagnostic::error(c.name.range, k == Model::NameKind::None
+                                               ? "no mission named '" + c.name.text + "'"
+                                               : "'" + c.name.text + "' is " + nameKindNoun(k) + ", not a mission");
+  }
+  auto parsed = check::parseTraceLines(trace_.lines());
+  check::CheckReport report = check::checkMission(parsed.events, c.name.text);
+  out_ << report.text();
+  if (report.verdict == check::MissionVerdict::Violated)
+    return Diagnostic::error(s.range, "the executed run violates " + c.name.text);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doLoad(const lang::Statement& s, const lang::LoadStmt& l, bool& quit) {
+  namespace fs = std::filesystem;
+  if (load_depth_ >= limits_.maxLoadDepth)
+    return Diagnostic::error(s.range, "'load' nests more than " + std::to_string(limits_.maxLoadDepth) + " files deep");
+  fs::path p(l.path);
+  if (p.is_relative() && !load_stack_.empty()) p = fs::path(load_stack_.back()).parent_path() / p;
+  const std::string path = p.lexically_normal().string();
+  for (const auto& open : load_stack_)
+    if (open == path) return Diagnostic::error(l.pathRange, "'" + l.path + "' is already being loaded");
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) return Diagnostic::error(l.pathRange, "cannot load '" + l.path + "': it is a directory");
+  std::ifstream f(p, std::ios::binary);
+  if (!f) return Diagnostic::error(l.pathRange, "cannot load '" + l.path + "': " + std::strerror(errno));
+  std::string text;
+  char buf[65536];
+  while (f.read(buf, sizeof buf) || f.gcount()) {
+    text.append(buf, size_t(f.gcount()));
+    if (text.size() > limits_.maxFileBytes)
+      return Diagnostic::error(l.pathRange, "cannot load '" + l.path + "': larger than " +
+                                                std::to_string(limits_.maxFileBytes >> 20) + " MiB (the limit)");
+  }
+  lang::SourceBuffer source(path, std::move(text));
+  lang::ParseResult parsed = lang::parse(source);
+  if (!parsed.diagnostics.empty()) {
+    for (const auto& d : parsed.diagnostics) report(d, source);
+    return alreadyReported();
+  }
+  ++load_depth_;
+  load_stack_.push_back(path);
+  RunStatus st = runStatements(parsed.statements, source);
+  load_stack_.pop_back();
+  --load_depth_;
+  if (st == RunStatus::Quit) quit = true;
+  if (st == RunStatus::Error) return alreadyReported();
+  return std::nullopt;
+}
+
+StmtResult SessionState::doHelp(const lang::Statement& s, const lang::HelpStmt& h) {
+  if (!h.topic) {
+    out_ << cli::helpIndex();
+    return std::nullopt;
+  }
+  auto text = cli::helpText(h.topic->text);
+  if (!text) return Diagnostic::error(h.topic->range, "no help on '" + h.topic->text + "'; 'help' lists the topics");
+  out_ << *text;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportStmt& e) {
+  namespace fs = std::filesystem;
+  const std::string ext = fs::path(e.path).extension().string();
+  std::string text;
+  if (e.what == lang::ExportStmt::What::Bt) {
+    MissionRecord* m = e.name ? findMission(e.name->text) : nullptr;
+    if (!m) return Diagnostic::error(e.name ? e.name->range : s.range, "no mission named '" + (e.name ? e.name->text : "") + "'");
+    if (ext == ".xml") {
+      std::vector<bt::ActionInfo> infos;
+      for (const auto& a : m->synth.plan.actions) {
+        bt::ActionInfo info{model_.actions[a.schema].name, {}};
+        for (size_t i = 0; i < a.args.size(); ++i) info.ports.emplace_back(model_.actions[a.schema].params[i], a.args[i]);
+        infos.push_back(std::move(info));
+      }
+      text = bt::toBtCppXml(m->name, m->synth.tree, infos);
+    } else if (ext == ".dot") {
+      text = bt::toDot(m->name, m->synth.tree);
+    } else {
+      return Diagnostic::error(e.pathRange, "export bt writes .xml (BehaviorTree.CPP v4) or .dot (Graphviz), not '" +
+                                                ext + "'");
+    }
+  } else {
+    if (auto d = needWorld(s)) return d;
+    if (ext != ".json") return Diagnostic::error(e.pathRange, "export world writes .json");
+    traceWorldIfStale();
+    TraceWriter::Json j = TraceWriter::Json::object();
+    // The world trace line is the interchange format, plus the obstacles' geometry.
+    for (auto it = trace_.lines().rbegin(); it != trace_.lines().rend(); ++it) {
+      auto line = TraceWriter::Json::parse(*it);
+      if (line["ev"] == "world") { j = line; break; }
+    }
+    j.erase("t");
+    j.erase("ev");
+    TraceWriter::Json obs = TraceWriter::Json::array();
+    for (const auto& o : model_.obstacles) {
+      if (o.kind == world::Obstacle::Kind::Cell) obs.push_back({{"kind", "cell"}, {"cell", {o.row, o.col}}});
+      else if (o.kind == world::Obstacle::Kind::Box)
+        obs.push_back({{"kind", "box"}, {"x", o.x}, {"y", o.y}, {"width", o.width}, {"height", o.height}, {"yaw", o.yawDeg}});
+      else obs.push_back({{"kind", "cylinder"}, {"x", o.x}, {"y", o.y}, {"radius", o.radius}});
+    }
+    j["obstacles"] = std::move(obs);
+    text = j.dump(2) + "\n";
+  }
+  if (auto err = writeFile(e.path, text)) return Diagnostic::error(e.pathRange, *err);
+  out_ << "wrote " << e.path << '\n';
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp

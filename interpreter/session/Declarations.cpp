@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The declaration statements: world, obstacle, region, slippery, robot,
+// object, fact, input, action. Each checks everything before it changes
+// anything.
+#include <cmath>
+#include <sstream>
+
+#include "interpreter/session/SessionState.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+StmtResult SessionState::doWorld(const lang::Statement& s, const lang::WorldStmt& w) {
+  if (model_.hasWorld)
+    return Diagnostic::error(s.keywordRange, "the world is already declared (" +
+                                                 std::to_string(model_.grid.rows) + " by " +
+                                                 std::to_string(model_.grid.cols) +
+                                                 "); a session has one world");
+  if (w.rows < 1 || w.cols < 1)
+    return Diagnostic::error(s.range, "a world needs at least one row and one column");
+  const uint64_t cells = uint64_t(w.rows) * uint64_t(w.cols);
+  if (cells > limits_.maxCells)
+    return Diagnostic::error(s.range, "a " + std::to_string(w.rows) + " by " + std::to_string(w.cols) +
+                                          " grid has " + std::to_string(cells) + " cells; the limit is " +
+                                          std::to_string(limits_.maxCells));
+  if (!(w.cell > 0) || w.cell > 1000)
+    return Diagnostic::error(s.range, "the cell side must be more than 0 and at most 1000 metres");
+  if (w.moves != 4 && w.moves != 8) return Diagnostic::error(s.range, "'moves' must be 4 or 8");
+  model_.hasWorld = true;
+  model_.grid = world::GridSpec{int32_t(w.rows), int32_t(w.cols), w.cell, w.moves};
+  rebuildWorld();
+  return std::nullopt;
+}
+
+StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::ObstacleCellsStmt& o) {
+  if (auto e = needWorld(s)) return e;
+  auto cells = cellsOf(o.cells, limits_.maxObstacleCells, "obstacles");
+  if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
+  const auto& list = std::get<std::vector<CellIndex>>(cells);
+  uint64_t existing = 0;
+  for (const auto& ob : model_.obstacles) existing += ob.kind == world::Obstacle::Kind::Cell;
+  if (existing + list.size() > limits_.maxObstacleCells)
+    return Diagnostic::error(s.range, "more than " + std::to_string(limits_.maxObstacleCells) +
+                                          " obstacle cells in one world (the limit)");
+  for (CellIndex c : list) {
+    if (model_.robot && exec_->robotCell() == c)
+      return Diagnostic::error(s.range, "obstacle " + cellText(c) + " would cover the robot " + model_.robot->name);
+    for (const auto& [name, obj] : model_.objects)
+      if (exec_->objectCell(symbols_.objects.find(name)) == std::optional<CellIndex>(c))
+        return Diagnostic::error(s.range, "obstacle " + cellText(c) + " would cover the object " + name);
+  }
+  std::vector<world::Obstacle> added;
+  for (CellIndex c : list) {
+    world::Obstacle ob;
+    ob.kind = world::Obstacle::Kind::Cell;
+    ob.row = int32_t(c / model_.grid.cols + 1);
+    ob.col = int32_t(c % model_.grid.cols + 1);
+    ob.label = "obstacle " + cellText(c);
+    added.push_back(ob);
+  }
+  // An obstacle next to the robot can make its cell unusable for a wide
+  // footprint: try, and take it back if so.
+  std::vector<world::ObstacleId> ids;
+  for (const auto& ob : added) ids.push_back(world_->addObstacle(ob));
+  if (model_.robot && !world_->isFree(exec_->robotCell())) {
+    for (auto id : ids) world_->removeObstacle(id);
+    return Diagnostic::error(s.range, "these obstacles would touch the robot " + model_.robot->name +
+                                          "'s footprint at " + cellText(exec_->robotCell()));
+  }
+  model_.obstacles.insert(model_.obstacles.end(), added.begin(), added.end());
+  world_trace_stale_ = true;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doObstacleShape(const lang::Statement& s, const world::Obstacle& in) {
+  if (auto e = needWorld(s)) return e;
+  world::Obstacle o = in;
+  const double W = model_.grid.cols * model_.grid.cellSize, H = model_.grid.rows * model_.grid.cellSize;
+  if (o.kind == world::Obstacle::Kind::Box) {
+    if (!(o.width > 0) || !(o.height > 0))
+      return Diagnostic::error(s.range, "a box needs a positive size");
+    o.label = "box at " + number(o.x) + " " + number(o.y);
+  } else {
+    if (!(o.radius > 0)) return Diagnostic::error(s.range, "a cylinder needs a positive radius");
+    o.label = "cylinder at " + number(o.x) + " " + number(o.y);
+  }
+  const double reach = std::max({o.width, o.height, o.radius * 2});
+  if (o.x < -reach || o.y < -reach || o.x > W + reach || o.y > H + reach)
+    return Diagnostic::error(s.range, "this obstacle lies outside the world (" + number(W) + " by " +
+                                          number(H) + " metres, origin at the corner of cell (" +
+                                          std::to_string(model_.grid.rows) + ",1))");
+  auto id = world_->addObstacle(o);
+  if (model_.robot && !world_->isFree(exec_->robotCell())) {
+    world_->removeObstacle(id);
+    return Diagnostic::error(s.range, "this obstacle would touch the robot " + model_.robot->name +
+                                          "'s footprint at " + cellText(exec_->robotCell()));
+  }
+  model_.obstacles.push_back(o);
+  world_trace_stale_ = true;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doRegion(const lang::Statement& s, const lang::RegionStmt& r) {
+  if (auto e = needWorld(s)) return e;
+  if (auto e = checkNewName(r.name)) return e;
+  auto cells = cellsOf(r.cells, limits_.maxRegionCells, "a region");
+  if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
+  Region reg{r.name.text, CellSet(std::get<std::vector<CellIndex>>(std::move(cells))), r.name.range};
+  model_.regions.emplace(r.name.text, std::move(reg));
+  world_trace_stale_ = true;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doSlippery(const lang::Statement& s, const lang::SlipperyStmt& r) {
+  if (auto e = needWorld(s)) return e;
+  auto cells = cellsOf(r.cells, limits_.maxRegionCells, "slippery cells");
+  if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
+  for (CellIndex c : std::get<std::vector<CellIndex>>(cells)) {
+    model_.slippery.insert(c);
+    world_->setSlippery(c, true);
+  }
+  world_trace_stale_ = true;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt& r) {
+  if (auto e = needWorld(s)) return e;
+  if (model_.robot)
+    return Diagnostic::error(r.name.range, "a robot is already declared (" + model_.robot->name +
+                                               "); this version runs one robot per world");
+  if (auto e = checkNewName(r.name)) return e;
+  if (auto e = cellInGrid(r.at)) return e;
+  Robot robot{r.name.text, indexOf(r.at), r.radius.value_or(0.3), r.speed.value_or(1.0), r.name.range};
+  if (!(robot.radius > 0) || robot.radius > 100 * model_.grid.cellSize)
+    return Diagnostic::error(s.range, "the robot's radius must be more than 0 and at most 100 cells");
+  if (!(robot.speed > 0) || robot.speed > 1000)
+    return Diagnostic::error(s.range, "the robot's speed must be more than 0 and at most 1000 m/s");
+  // The abstraction depends on the footprint: build it for this radius and
+  // keep it only if the robot's cell is free.
+  auto previous = std::move(world_);
+  auto previousGame = std::move(game_);
+  model_.robot = robot;
+  rebuildWorld();
+  if (!world_->isFree(robot.start)) {
+    model_.robot.reset();
+    world_ = std::move(previous);
+    game_ = std::move(previousGame);
+    exec_->setWorld(world_.get(), game_.get());
+    return Diagnostic::error(r.at.range, "the robot " + robot.name + " at " + cellText(robot.start) +
+                                             " would stand in an obstacle (radius " + number(robot.radius) + " m)");
+  }
+  traceWorldIfStale();
+  exec_->placeRobot(robot.start);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doObject(const lang::Statement& s, const lang::ObjectStmt& o) {
+  if (auto e = needWorld(s)) return e;
+  if (auto e = checkNewName(o.name)) return e;
+  if (auto e = cellInGrid(o.at)) return e;
+  CellIndex c = indexOf(o.at);
+  if (!world_->isFree(c))
+    return Diagnostic::error(o.at.range, "the object " + o.name.text + " at " + cellText(c) + " would lie in an obstacle");
+  model_.objects.emplace(o.name.text, Object{o.name.text, c, o.name.range});
+  uint32_t id = symbols_.objects.intern(o.name.text);
+  traceWorldIfStale();
+  exec_->placeObject(id, c);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doFact(const lang::Statement& s, const lang::FactStmt& f) {
+  if (auto e = needWorld(s)) return e;
+  if (f.atom.predicate.text == "at")
+    return Diagnostic::error(f.atom.range, "places are not facts: put the robot or an object somewhere with "
+                                           "'robot NAME at CELL' or 'object NAME at CELL'");
+  if (model_.regions.count(f.atom.predicate.text) || model_.inputs.count(f.atom.predicate.text))
+    return Diagnostic::error(f.atom.predicate.range, "'" + f.atom.predicate.text + "' is " +
+                                                         nameKindNoun(model_.kindOf(f.atom.predicate.text)) +
+                                                         ", not a fact");
+  Resolver res(model_, symbols_);
+  // A new fact name is fine here: the statement is what declares it.
+  Model probe = model_;
+  probe.initialFacts.insert(f.atom.predicate.text);
+  Resolver probeRes(probe, symbols_);
+  auto r = probeRes.atom(f.atom);
+  if (auto* d = std::get_if<Diagnostic>(&r)) return *d;
+  const AtomRef& a = std::get<AtomRef>(r);
+  if (a.kind == AtomRef::Kind::Event)
+    return Diagnostic::error(f.atom.range, "'" + a.text + "' is an event (an action emits it); events "
+                                           "happen, they are not facts");
+  model_.initialFacts.insert(a.text);
+  fact_atoms_.emplace(a.id, a);
+  traceWorldIfStale();
+  exec_->setFact(a.id, true);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doInput(const lang::Statement& s, const lang::InputStmt& i) {
+  if (auto e = needWorld(s)) return e;
+  if (auto e = checkNewName(i.name)) return e;
+  model_.inputs.emplace(i.name.text, i.name.range);
+  symbols_.inputs.intern(i.name.text);
+  world_trace_stale_ = true;
+  return std::nullopt;
+}
+
+StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionStmt& a) {
+  if (auto e = needWorld(s)) return e;
+  if (auto e = checkNewName(a.name)) return e;
+  ActionSchema schema;
+  schema.name = a.name.text;
+  schema.declared = a.name.range;
+  for (const auto& p : a.params) {
+    for (const auto& q : schema.params)
+      if (q == p.text) return Diagnostic::error(p.range, "parameter '" + p.text + "' appears twice");
+    if (model_.kindOf(p.text) != Model::NameKind::None)
+      return Diagnostic::error(p.range, "parameter '" + p.text + "' hides " +
+                                            nameKindNoun(model_.kindOf(p.text)) + " of that name");
+    schema.params.push_back(p.text);
+  }
+  auto convert = [&](const lang::Atom& at, SchemaAtom& out) -> StmtResult {
+    out.predicate = at.predicate.text;
+    out.bare = !at.hasParens && at.args.empty();
+    if (model_.inputs.count(out.predicate) && out.bare)
+      return std::nullopt;   // an input in a precondition; effects are checked below
+    for (const auto& t : at.args) {
+      SchemaTerm st;
+      if (t.kind == lang::Term::Kind::Cell) {
+        if (auto e = cellInGrid(t.cell)) return e;
+        st.constant = cellText(indexOf(t.cell));
+      } else {
+        auto it = std::find(schema.params.begin(), schema.params.end(), t.name.text);
+        if (it != schema.params.end()) {
+          st.isParam = true;
+          st.param = size_t(it - schema.params.begin());
+        } else {
+          auto k = model_.kindOf(t.name.text);
+          if (k != Model::NameKind::Robot && k != Model::NameKind::Object && k != Model::NameKind::Region)
+            return Diagnostic::error(t.range, "'" + t.name.text + "' is neither a parameter of " + schema.name +
+                                                  " nor the robot, an object or a region");
+          st.constant = t.name.text;
+        }
+      }
+      out.args.push_back(std::move(st));
+    }
+    return std::nullopt;
+  };
+  for (const auto& l : a.pre) {
+    SchemaLiteral sl{l.negated, {}};
+    if (auto e = convert(l.atom, sl.atom)) return e;
+    schema.pre.push_back(std::move(sl));
+  }
+  const std::string robot = model_.robot ? model_.robot->name : std::string();
+  for (const auto& l : a.eff) {
+    SchemaLiteral sl{l.negated, {}};
+    if (auto e = convert(l.atom, sl.atom)) return e;
+    if (sl.atom.bare && model_.inputs.count(sl.atom.predicate))
+      return Diagnostic::error(l.range, "'" + sl.atom.predicate + "' is an input: only the environment changes it");
+    if (sl.atom.bare && model_.regions.count(sl.atom.predicate))
+      return Diagnostic::error(l.range, "write a move as at(" + (robot.empty() ? std::string("ROBOT") : robot) +
+                                            ", " + sl.atom.predicate + ")");
+    if (sl.atom.predicate == "at") {
+      if (sl.atom.args.size() != 2)
+        return Diagnostic::error(l.range, "at(...) takes two arguments: who and where");
+      const SchemaTerm& who = sl.atom.args[0];
+      if (!who.isParam && who.constant == robot) {
+        if (sl.negated)
+          return Diagnostic::error(l.range, "an effect cannot take the robot out of a place; move it somewhere instead");
+        if (schema.motionEffect)
+          return Diagnostic::error(l.range, "an action moves the robot to one place only");
+        schema.motionEffect = schema.eff.size();
+      }
+    }
+    schema.eff.push_back(std::move(sl));
+  }
+  for (const auto& e : a.emits) {
+    SchemaAtom sa;
+    if (auto d = convert(e, sa)) return d;
+    if (sa.predicate == "at")
+      return Diagnostic::error(e.range, "a place is not an event: use eff at(...) to move things");
+    if (sa.bare && (model_.inputs.count(sa.predicate) || model_.regions.count(sa.predicate)))
+      return Diagnostic::error(e.range, "'" + sa.predicate + "' is " + nameKindNoun(model_.kindOf(sa.predicate)) +
+                                            ", not an event");
+    schema.emits.push_back(std::move(sa));
+  }
+  // One predicate is either persistent (eff) or instantaneous (emits).
+  auto isEffPred = [&](const std::string& p, const ActionSchema& sc) {
+    for (const auto& l : sc.eff) if (l.atom.predicate == p) return true;
+    return false;
+  };
+  auto isEmitPred = [&](const std::string& p, const ActionSchema& sc) {
+    for (const auto& e : sc.emits) if (e.predicate == p) return true;
+    return false;
+  };
+  for (const auto& e : schema.emits) {
+    bool clash = isEffPred(e.predicate, schema);
+    for (const auto& other : model_.actions) clash = clash || isEffPred(e.predicate, other);
+    for (const auto& f : model_.initialFacts) clash = clash || f.rfind(e.predicate + "(", 0) == 0 || f == e.predicate;
+    if (clash)
+      return Diagnostic::error(a.name.range, "'" + e.predicate + "' is both an event (emits) and a fact (eff or fact)");
+  }
+  for (const auto& l : schema.eff)
+    for (const auto& other : model_.actions)
+      if (isEmitPred(l.atom.predicate, other))
+        return Diagnostic::error(a.name.range, "'" + l.atom.predicate + "' is an event of " + other.name +
+                                                   " and cannot also be an effect");
+  if (!(a.takes >= 0) || !std::isfinite(a.takes) || a.takes > 1e6)
+    return Diagnostic::error(a.takesRange.begin.valid() ? a.takesRange : s.range,
+                             "'takes' must be between 0 and 1000000 seconds");
+  schema.durationTicks = static_cast<uint32_t>(std::llround(a.takes * 10));
+  if (schema.motionEffect && schema.durationTicks)
+    return Diagnostic::error(a.takesRange, "a motion action takes as long as its path: drop 'takes'");
+  model_.actions.push_back(std::move(schema));
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp

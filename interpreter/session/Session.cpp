@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/session/Session.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include "interpreter/session/SessionState.h"
+#include "lang/Parser.h"
+
+namespace btsynth::interp {
+
+// ---- Session: the StatementRunner face -----------------------------------------
+
+Session::Session(SessionOptions options, std::ostream& out, std::ostream& err)
+    : state_(std::make_unique<SessionState>(std::move(options), out, err)) {
+  startup_error_ = state_->startupError;
+}
+Session::~Session() = default;
+RunStatus Session::runSource(const lang::SourceBuffer& source) { return state_->runSource(source); }
+bool Session::inputIncomplete(std::string_view text) const { return state_->inputIncomplete(text); }
+std::vector<std::string> Session::completions(std::string_view prefix) const {
+  return state_->completions(prefix);
+}
+void Session::requestCancel() { state_->requestCancel(); }
+
+// ---- SessionState ----------------------------------------------------------------
+
+SessionState::SessionState(SessionOptions options, std::ostream& out, std::ostream& err)
+    : options_(std::move(options)), out_(out), err_(err) {
+  if (!options_.tracePath.empty()) startupError = trace_.open(options_.tracePath);
+  exec_ = std::make_unique<Executor>(model_, symbols_, trace_, out_, options_.seed);
+}
+
+void SessionState::report(const lang::Diagnostic& d, const lang::SourceBuffer& source) {
+  out_.flush();
+  lang::DiagnosticStyle style;
+  style.colour = options_.colour;
+  err_ << lang::formatDiagnostic(d, source, style);
+  err_.flush();
+}
+
+RunStatus SessionState::runSource(const lang::SourceBuffer& source) {
+  cancel_.store(false);
+  lang::ParseResult parsed = lang::parse(source);
+  if (!parsed.diagnostics.empty()) {
+    // Nothing runs from a file with syntax errors: every error is reported
+    // at once, as a compiler would.
+    for (const auto& d : parsed.diagnostics) report(d, source);
+    return RunStatus::Error;
+  }
+  RunStatus s = runStatements(parsed.statements, source);
+  cancel_.store(false);
+  return s;
+}
+
+RunStatus SessionState::runStatements(const std::vector<lang::Statement>& stmts,
+                                      const lang::SourceBuffer& source) {
+  for (const auto& s : stmts) {
+    bool quit = false;
+    StmtResult r = execute(s, source, quit);
+    if (auto e = trace_.takeError()) {
+      out_.flush();
+      err_ << "btsynth: error: " << *e << '\n';
+    }
+    if (r) {
+      if (!r->message.empty()) report(*r, source);   // empty: a nested load already said it
+      out_.flush();
+      return RunStatus::Error;
+    }
+    if (quit) return RunStatus::Quit;
+  }
+  out_.flush();
+  return RunStatus::Ok;
+}
+
+StmtResult SessionState::execute(const lang::Statement& s, const lang::SourceBuffer& source, bool& quit) {
+  (void)source;
+  return std::visit(
+      [&](const auto& body) -> StmtResult {
+        using T = std::decay_t<decltype(body)>;
+        if constexpr (std::is_same_v<T, lang::WorldStmt>) return doWorld(s, body);
+        else if constexpr (std::is_same_v<T, lang::ObstacleCellsStmt>) return doObstacleCells(s, body);
+        else if constexpr (std::is_same_v<T, lang::ObstacleBoxStmt>) {
+          world::Obstacle o;
+          o.kind = world::Obstacle::Kind::Box;
+          o.x = body.x; o.y = body.y; o.width = body.width; o.height = body.height; o.yawDeg = body.yawDeg;
+          return doObstacleShape(s, o);
+        } else if constexpr (std::is_same_v<T, lang::ObstacleCylinderStmt>) {
+          world::Obstacle o;
+          o.kind = world::Obstacle::Kind::Cylinder;
+          o.x = body.x; o.y = body.y; o.radius = body.radius;
+          return doObstacleShape(s, o);
+        }
+        else if constexpr (std::is_same_v<T, lang::RegionStmt>) return doRegion(s, body);
+        else if constexpr (std::is_same_v<T, lang::SlipperyStmt>) return doSlippery(s, body);
+        else if constexpr (std::is_same_v<T, lang::RobotStmt>) return doRobot(s, body);
+        else if constexpr (std::is_same_v<T, lang::ObjectStmt>) return doObject(s, body);
+        else if constexpr (std::is_same_v<T, lang::FactStmt>) return doFact(s, body);
+        else if constexpr (std::is_same_v<T, lang::InputStmt>) return doInput(s, body);
+        else if constexpr (std::is_same_v<T, lang::ActionStmt>) return doAction(s, body);
+        else if constexpr (std::is_same_v<T, lang::MissionStmt>) return doMission(s, body);
+        else if constexpr (std::is_same_v<T, lang::RunStmt>) return doRun(s, body);
+        else if constexpr (std::is_same_v<T, lang::StepStmt>) return doStep(s, body);
+        else if constexpr (std::is_same_v<T, lang::SetStmt>) return doSet(s, body);
+        else if constexpr (std::is_same_v<T, lang::ShowStmt>) return doShow(s, body);
+        else if constexpr (std::is_same_v<T, lang::ExportStmt>) return doExport(s, body);
+        else if constexpr (std::is_same_v<T, lang::SnapshotStmt>) return doSnapshot(s, body);
+        else if constexpr (std::is_same_v<T, lang::CheckStmt>) return doCheck(s, body);
+        else if constexpr (std::is_same_v<T, lang::LoadStmt>) return doLoad(s, body, quit);
+        else if constexpr (std::is_same_v<T, lang::HelpStmt>) return doHelp(s, body);
+        else if constexpr (std::is_same_v<T, lang::QuitStmt>) { quit = true; return std::nullopt; }
+        else static_assert(sizeof(T) == 0, "a statement without a handler");
+      },
+      s.body);
+}
+
+bool SessionState::inputIncomplete(std::string_view text) const {
+  lang::SourceBuffer b("<stdin>", std::string(text));
+  return lang::parse(b).incomplete;
+}
+
+std::vector<std::string> SessionState::completions(std::string_view prefix) const {
+  std::vector<std::string> all;
+  for (auto k : lang::allKeywords()) all.emplace_back(k);
+  for (const auto& [n, r] : model_.regions) all.push_back(n);
+  if (model_.robot) all.push_back(model_.robot->name);
+  for (const auto& [n, o] : model_.objects) all.push_back(n);
+  for (const auto& [n, r] : model_.inputs) all.push_back(n);
+  for (const auto& a : model_.actions) all.push_back(a.name);
+  for (const auto& m : missions_) all.push_back(m->name);
+  std::vector<std::string> out;
+  for (auto& s : all)
+    if (s.compare(0, prefix.size(), prefix) == 0) out.push_back(std::move(s));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// ---- Helpers ---------------------------------------------------------------------
+
+StmtResult SessionState::needWorld(const lang::Statement& s) const {
+  if (model_.hasWorld) return std::nullopt;
+  return lang::Diagnostic::error(s.keywordRange, "no world yet: start with 'world ROWS by COLS'");
+}
+
+StmtResult SessionState::needRobot(const lang::Statement& s) const {
+  if (auto e = needWorld(s)) return e;
+  if (model_.robot) return std::nullopt;
+  return lang::Diagnostic::error(s.keywordRange, "no robot yet: declare one with 'robot NAME at (ROW,COL)'");
+}
+
+StmtResult SessionState::checkNewName(const lang::Name& n) const {
+  auto k = model_.kindOf(n.text);
+  for (const auto& m : missions_)
+    if (m->name == n.text) k = Model::NameKind::Mission;
+  if (k == Model::NameKind::None) {
+    for (auto kw : lang::allKeywords())
+      if (kw == n.text)
+        return lang::Diagnostic::error(n.range, "'" + n.text + "' is a keyword and cannot name anything");
+    return std::nullopt;
+  }
+  return lang::Diagnostic::error(n.range, "'" + n.text + "' is already declared as " + nameKindNoun(k));
+}
+
+std::optional<lang::Diagnostic> SessionState::cellInGrid(const lang::CellRef& c) const {
+  if (c.row >= 1 && c.col >= 1 && c.row <= model_.grid.rows && c.col <= model_.grid.cols)
+    return std::nullopt;
+  return lang::Diagnostic::error(c.range, "cell (" + std::to_string(c.row) + "," + std::to_string(c.col) +
+                                              ") is outside the " + std::to_string(model_.grid.rows) +
+                                              " by " + std::to_string(model_.grid.cols) + " grid");
+}
+
+CellIndex SessionState::indexOf(const lang::CellRef& c) const {
+  return static_cast<CellIndex>((c.row - 1) * model_.grid.cols + (c.col - 1));
+}
+
+std::variant<std::vector<CellIndex>, lang::Diagnostic> SessionState::cellsOf(
+    const std::vector<lang::CellItem>& items, uint64_t cap, const char* what) const {
+  std::vector<CellIndex> out;
+  uint64_t total = 0;
+  for (const auto& it : items) {
+    if (auto e = cellInGrid(it.first)) return *e;
+    if (auto e = cellInGrid(it.last)) return *e;
+    int64_t r0 = std::min(it.first.row, it.last.row), r1 = std::max(it.first.row, it.last.row);
+    int64_t c0 = std::min(it.first.col, it.last.col), c1 = std::max(it.first.col, it.last.col);
+    total += uint64_t(r1 - r0 + 1) * uint64_t(c1 - c0 + 1);
+    if (total > cap)
+      return lang::Diagnostic::error(it.range, std::string("too many cells for ") + what + ": more than " +
+                                                   std::to_string(cap) + " (the limit)");
+    for (int64_t r = r0; r <= r1; ++r)
+      for (int64_t c = c0; c <= c1; ++c)
+        out.push_back(static_cast<CellIndex>((r - 1) * model_.grid.cols + (c - 1)));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+MissionRecord* SessionState::findMission(const std::string& name) {
+  for (auto& m : missions_)
+    if (m->name == name) return m.get();
+  return nullptr;
+}
+
+void SessionState::rebuildWorld() {
+  const double radius = model_.robot ? model_.robot->radius : 0.3;
+  auto w = std::make_unique<world::GridWorld>(model_.grid, radius);
+  w->addObstacles(model_.obstacles);
+  for (CellIndex c : model_.slippery) w->setSlippery(c, true);
+  world_ = std::move(w);
+  game_ = std::make_unique<Game>(*world_);
+  exec_->setWorld(world_.get(), game_.get());
+  world_trace_stale_ = true;
+}
+
+void SessionState::traceWorldIfStale() {
+  if (!world_trace_stale_ || !world_) return;
+  world_trace_stale_ = false;
+  using Json = TraceWriter::Json;
+  const auto& g = model_.grid;
+  auto cellJson = [&](CellIndex c) { return TraceWriter::cell(int32_t(c / g.cols + 1), int32_t(c % g.cols + 1)); };
+  Json blocked = Json::array();
+  for (CellIndex c : world_->blockedCells()) blocked.push_back(cellJson(c));
+  Json regions = Json::object();
+  for (const auto& [name, r] : model_.regions) {
+    Json cells = Json::array();
+    for (CellIndex c : r.cells) cells.push_back(cellJson(c));
+    regions[name] = std::move(cells);
+  }
+  Json slippery = Json::array();
+  for (CellIndex c : model_.slippery) slippery.push_back(cellJson(c));
+  Json inputs = Json::array();
+  for (const auto& [n, r] : model_.inputs) inputs.push_back(n);
+  Json robots = Json::array();
+  if (model_.robot)
+    robots.push_back(Json{{"name", model_.robot->name}, {"radius", model_.robot->radius}, {"speed", model_.robot->speed}});
+  trace_.write(exec_->now(), "world",
+               {{"rows", g.rows}, {"cols", g.cols}, {"cell", g.cellSize}, {"moves", g.moves},
+                {"blocked", std::move(blocked)}, {"regions", std::move(regions)},
+                {"slippery", std::move(slippery)}, {"tick", 0.1}, {"inputs", std::move(inputs)},
+                {"robots", std::move(robots)}});
+}
+
+}  // namespace btsynth::interp

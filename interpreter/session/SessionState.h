@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Everything a statement can read or change, and the statement handlers.
+// Each handler validates first and changes state only once nothing can fail,
+// so a statement that fails changes nothing.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "interpreter/exec/Executor.h"
+#include "interpreter/exec/Mission.h"
+#include "interpreter/model/Model.h"
+#include "interpreter/model/Resolver.h"
+#include "interpreter/model/Symbols.h"
+#include "interpreter/session/Session.h"
+#include "interpreter/trace/TraceWriter.h"
+#include "interpreter/winning/Game.h"
+#include "lang/Ast.h"
+#include "lang/Diagnostic.h"
+#include "world/GridWorld.h"
+
+namespace btsynth::interp {
+
+// The outcome of one statement: nothing (success), or the diagnostic.
+using StmtResult = std::optional<lang::Diagnostic>;
+
+struct Limits {
+  uint64_t maxCells = 100'000'000;        // grid cells (10^4 x 10^4)
+  uint64_t maxObstacleCells = 1'000'000;  // whole-cell obstacles, each an FCL object
+  uint64_t maxRegionCells = 10'000'000;
+  int maxLoadDepth = 16;
+  uint64_t maxFileBytes = 16u << 20;
+};
+
+class SessionState {
+ public:
+  SessionState(SessionOptions options, std::ostream& out, std::ostream& err);
+
+  RunStatus runSource(const lang::SourceBuffer& source);
+  bool inputIncomplete(std::string_view text) const;
+  std::vector<std::string> completions(std::string_view prefix) const;
+  void requestCancel() { cancel_.store(true); }
+  std::optional<std::string> startupError;
+
+ private:
+  friend class StatementVisitor;
+
+  RunStatus runStatements(const std::vector<lang::Statement>& stmts, const lang::SourceBuffer& source);
+  StmtResult execute(const lang::Statement& s, const lang::SourceBuffer& source, bool& quit);
+  void report(const lang::Diagnostic& d, const lang::SourceBuffer& source);
+
+  // Declarations (Declarations.cpp).
+  StmtResult doWorld(const lang::Statement& s, const lang::WorldStmt& w);
+  StmtResult doObstacleCells(const lang::Statement& s, const lang::ObstacleCellsStmt& o);
+  StmtResult doObstacleShape(const lang::Statement& s, const world::Obstacle& o);
+  StmtResult doRegion(const lang::Statement& s, const lang::RegionStmt& r);
+  StmtResult doSlippery(const lang::Statement& s, const lang::SlipperyStmt& r);
+  StmtResult doRobot(const lang::Statement& s, const lang::RobotStmt& r);
+  StmtResult doObject(const lang::Statement& s, const lang::ObjectStmt& o);
+  StmtResult doFact(const lang::Statement& s, const lang::FactStmt& f);
+  StmtResult doInput(const lang::Statement& s, const lang::InputStmt& i);
+  StmtResult doAction(const lang::Statement& s, const lang::ActionStmt& a);
+  // Missions (Missions.cpp).
+  StmtResult doMission(const lang::Statement& s, const lang::MissionStmt& m);
+  // Commands (Commands.cpp).
+  StmtResult doRun(const lang::Statement& s, const lang::RunStmt& r);
+  StmtResult doStep(const lang::Statement& s, const lang::StepStmt& r);
+  StmtResult doSet(const lang::Statement& s, const lang::SetStmt& r);
+  StmtResult doCheck(const lang::Statement& s, const lang::CheckStmt& c);
+  StmtResult doLoad(const lang::Statement& s, const lang::LoadStmt& l, bool& quit);
+  StmtResult doHelp(const lang::Statement& s, const lang::HelpStmt& h);
+  StmtResult doExport(const lang::Statement& s, const lang::ExportStmt& e);
+  // Looking (Show.cpp, Snapshot.cpp).
+  StmtResult doShow(const lang::Statement& s, const lang::ShowStmt& sh);
+  StmtResult doSnapshot(const lang::Statement& s, const lang::SnapshotStmt& sn);
+  void showWorld();
+  void showFacts();
+  void showMissions();
+  void showBt(const MissionRecord& m);
+  void showWinning(const MissionRecord& m);
+
+  // Helpers.
+  StmtResult needWorld(const lang::Statement& s) const;
+  StmtResult needRobot(const lang::Statement& s) const;
+  StmtResult checkNewName(const lang::Name& n) const;
+  std::variant<std::vector<CellIndex>, lang::Diagnostic> cellsOf(const std::vector<lang::CellItem>& items,
+                                                                 uint64_t cap, const char* what) const;
+  std::optional<lang::Diagnostic> cellInGrid(const lang::CellRef& c) const;
+  CellIndex indexOf(const lang::CellRef& c) const;
+  std::string cellText(CellIndex c) const { return cellName(model_.grid, c); }
+  MissionRecord* findMission(const std::string& name);
+  // Builds (or rebuilds, for a new robot radius) the abstraction.
+  void rebuildWorld();
+  void traceWorldIfStale();
+  PlanState predictedStart() const;
+  CellSet predictedStartCells() const;
+  void runAndReport(const RunLimit& limit);
+
+  SessionOptions options_;
+  std::ostream& out_;
+  std::ostream& err_;
+  Limits limits_;
+  Model model_;
+  Symbols symbols_;
+  std::map<uint32_t, AtomRef> fact_atoms_;
+  std::unique_ptr<world::GridWorld> world_;
+  std::unique_ptr<Game> game_;
+  bool world_trace_stale_ = true;
+  TraceWriter trace_;
+  std::unique_ptr<Executor> exec_;
+  std::vector<std::unique_ptr<MissionRecord>> missions_;
+  std::atomic<bool> cancel_{false};
+  int load_depth_ = 0;
+  std::vector<std::string> load_stack_;
+};
+
+}  // namespace btsynth::interp

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `show world | bt NAME | winning NAME | facts | missions`: plain-text views,
+// deterministic (names sorted, fixed formats).
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "interpreter/bt/TreePrinter.h"
+#include "interpreter/session/SessionState.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+constexpr int32_t kMaxMapSide = 80;   // larger grids are summarised, not drawn
+
+std::string seconds(uint64_t ticks) { return std::to_string(ticks / 10) + "." + std::to_string(ticks % 10) + " s"; }
+
+std::string columnHeader(int32_t cols, int width) {
+  std::ostringstream s;
+  s << std::string(5, ' ');
+  for (int32_t c = 1; c <= cols; ++c) s << std::setw(width) << c;
+  return s.str();
+}
+
+}  // namespace
+
+StmtResult SessionState::doShow(const lang::Statement& s, const lang::ShowStmt& sh) {
+  using W = lang::ShowStmt::What;
+  if (sh.what == W::Bt || sh.what == W::Winning) {
+    if (!sh.name) return Diagnostic::error(s.range, "which mission? e.g. 'show bt phi1'");
+    MissionRecord* m = findMission(sh.name->text);
+    if (!m) return Diagnostic::error(sh.name->range, "no mission named '" + sh.name->text + "'");
+    if (sh.what == W::Bt) showBt(*m);
+    else showWinning(*m);
+    return std::nullopt;
+  }
+  if (auto e = needWorld(s)) return e;
+  switch (sh.what) {
+    case W::World: showWorld(); break;
+    case W::Facts: showFacts(); break;
+    case W::Missions: showMissions(); break;
+    default: break;
+  }
+  return std::nullopt;
+}
+
+void SessionState::showBt(const MissionRecord& m) {
+  out_ << m.name << ": " << m.synth.tree.size() << " nodes\n" << bt::printTree(m.synth.tree);
+}
+
+void SessionState::showWinning(const MissionRecord& m) {
+  const auto& g = model_.grid;
+  const auto& w = m.winning;
+  out_ << "winning set of " << m.name << ": " << w.winning.count() << " cells, "
+       << (w.realizable ? "realizable" : "unrealizable: " + w.reason) << '\n';
+  if (g.rows > kMaxMapSide || g.cols > kMaxMapSide) {
+    out_ << "(the grid is larger than " << kMaxMapSide << " by " << kMaxMapSide
+         << "; 'snapshot \"w.png\" with winning " << m.name << "' draws it)\n";
+    return;
+  }
+  auto map = [&](const std::string& title, auto&& cellText) {
+    out_ << title << '\n' << columnHeader(g.cols, 3) << '\n';
+    for (int32_t r = 1; r <= g.rows; ++r) {
+      std::ostringstream line;
+      line << std::setw(4) << r << ' ';
+      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(3) << cellText(CellIndex((r - 1) * g.cols + (c - 1)));
+      out_ << line.str() << '\n';
+    }
+  };
+  map("W (. in W, x outside, # obstacle):", [&](CellIndex c) -> std::string {
+    if (!world_->isFree(c)) return "#";
+    return w.winning.test(c) ? "." : "x";
+  });
+  for (size_t i = 0; i < w.attractors.size(); ++i) {
+    const Attractor& a = w.attractors[i];
+    map("Γ layers of " + w.attractorLabels[i] + " (0 = target, # obstacle, x outside):", [&](CellIndex c) -> std::string {
+      if (!world_->isFree(c)) return "#";
+      return a.layer[c] == kNoLayer ? "x" : std::to_string(a.layer[c]);
+    });
+  }
+}
+
+void SessionState::showWorld() {
+  const auto& g = model_.grid;
+  out_ << "world " << g.rows << " by " << g.cols << " (cell " << g.cellSize << " m, " << g.moves
+       << " moves) at t=" << seconds(exec_->now()) << '\n';
+  if (g.rows > kMaxMapSide || g.cols > kMaxMapSide) {
+    out_ << "(the grid is larger than " << kMaxMapSide << " by " << kMaxMapSide
+         << "; 'snapshot \"world.png\"' draws it)\n";
+  } else {
+    std::vector<char> grid(size_t(g.rows) * g.cols, '.');
+    std::vector<std::string> legend;
+    for (CellIndex c : model_.slippery) grid[c] = '~';
+    for (CellIndex c : exec_->trajectory()) grid[c] = '+';
+    char letter = 'A';
+    for (const auto& [name, r] : model_.regions) {
+      for (CellIndex c : r.cells) grid[c] = letter;
+      legend.push_back(std::string(1, letter) + " " + name);
+      letter = letter == 'Z' ? 'a' : letter == 'z' ? '?' : char(letter + 1);
+    }
+    if (world_) for (CellIndex c : world_->blockedCells()) grid[c] = '#';
+    for (const auto& [name, o] : model_.objects)
+      if (auto c = exec_->objectCell(symbols_.objects.find(name))) grid[*c] = '*';
+    if (model_.robot) grid[exec_->robotCell()] = '@';
+    out_ << columnHeader(g.cols, 2) << '\n';
+    for (int32_t r = 1; r <= g.rows; ++r) {
+      std::ostringstream line;
+      line << std::setw(4) << r << ' ';
+      for (int32_t c = 1; c <= g.cols; ++c) line << ' ' << grid[size_t(r - 1) * g.cols + (c - 1)];
+      out_ << line.str() << '\n';
+    }
+    std::string l = "legend: ";
+    if (model_.robot) l += "@ " + model_.robot->name + "  ";
+    if (!model_.objects.empty()) l += "* object  ";
+    l += "# obstacle  + path walked  ~ slippery";
+    out_ << l << '\n';
+    if (!legend.empty()) {
+      std::string regions = "regions:";
+      for (const auto& e : legend) regions += "  " + e;
+      out_ << regions << '\n';
+    }
+  }
+  if (model_.robot)
+    out_ << "robot " << model_.robot->name << " at " << cellText(exec_->robotCell()) << ", walked "
+         << (exec_->trajectory().empty() ? 0 : exec_->trajectory().size() - 1) << " moves\n";
+  for (const auto& [name, o] : model_.objects) {
+    auto c = exec_->objectCell(symbols_.objects.find(name));
+    out_ << "object " << name << (c ? " at " + cellText(*c) : std::string(" held")) << '\n';
+  }
+}
+
+void SessionState::showFacts() {
+  out_ << "at t=" << seconds(exec_->now()) << '\n';
+  if (model_.robot) out_ << "  at(" << model_.robot->name << ", " << cellText(exec_->robotCell()) << ")\n";
+  std::vector<std::string> lines;
+  for (const auto& [name, o] : model_.objects)
+    if (auto c = exec_->objectCell(symbols_.objects.find(name))) lines.push_back("at(" + name + ", " + cellText(*c) + ")");
+  for (size_t i = 0; i < symbols_.facts.size(); ++i)
+    if (exec_->fact(uint32_t(i))) lines.push_back(symbols_.facts.name(uint32_t(i)));
+  std::sort(lines.begin(), lines.end());
+  for (const auto& l : lines) out_ << "  " << l << '\n';
+  for (const auto& [name, r] : model_.inputs)
+    out_ << "  input " << name << " = " << (exec_->input(symbols_.inputs.find(name)) ? "true" : "false") << '\n';
+}
+
+void SessionState::showMissions() {
+  if (missions_.empty()) {
+    out_ << "no missions yet\n";
+    return;
+  }
+  for (const auto& m : missions_) {
+    out_ << "  " << m->name << "  " << missionStatusName(m->status);
+    if (m->recurring()) out_ << ", " << m->cycles << (m->cycles == 1 ? " cycle" : " cycles");
+    out_ << "  " << m->spotText << '\n';
+  }
+}
+
+}  // namespace btsynth::interp

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `snapshot "FILE.png" [size W H] [with winning NAME] [view top|3d]` and
+// `snapshot every N s "frames/f%04d.png"`: the session's state as a
+// render::Scene, drawn off-screen (render/README.md).
+#include <cmath>
+#include <cstdio>
+
+#include "interpreter/session/SessionState.h"
+#include "interpreter/winning/Fixpoints.h"
+#include "render/Renderer.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+render::Cell toCell(const world::GridSpec& g, CellIndex c) {
+  return {int(c / g.cols + 1), int(c % g.cols + 1)};
+}
+
+// A printf pattern with exactly one integer conversion, nothing else.
+bool validFramePattern(const std::string& p) {
+  int conversions = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p[i] != '%') continue;
+    if (i + 1 < p.size() && p[i + 1] == '%') { ++i; continue; }
+    size_t j = i + 1;
+    if (j < p.size() && p[j] == '0') ++j;
+    while (j < p.size() && std::isdigit(static_cast<unsigned char>(p[j]))) ++j;
+    if (j >= p.size() || p[j] != 'd') return false;
+    ++conversions;
+    i = j;
+  }
+  return conversions == 1;
+}
+
+}  // namespace
+
+StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::SnapshotStmt& sn) {
+  if (auto e = needWorld(s)) return e;
+  if (sn.width < 16 || sn.height < 16 || sn.width > 8192 || sn.height > 8192)
+    return Diagnostic::error(s.range, "a snapshot is between 16 and 8192 pixels wide and high");
+  const MissionRecord* winning = nullptr;
+  if (sn.withWinning) {
+    winning = findMission(sn.withWinning->text);
+    if (!winning) return Diagnostic::error(sn.withWinning->range, "no mission named '" + sn.withWinning->text + "'");
+  }
+  auto backend = render::parseBackendChoice(options_.renderBackend).value_or(render::BackendChoice::Auto);
+
+  auto scene = [this, sn, winning]() {
+    const auto& g = model_.grid;
+    render::Scene sc;
+    sc.rows = g.rows;
+    sc.cols = g.cols;
+    sc.cellSize = g.cellSize;
+    sc.width = int(sn.width);
+    sc.height = int(sn.height);
+    sc.view = sn.view == lang::SnapshotStmt::View::ThreeD ? render::View::Oblique : render::View::Top;
+    sc.blocked.assign(world_->cellCount(), false);
+    for (CellIndex c : world_->blockedCells()) sc.blocked[c] = true;
+    if (!model_.slippery.empty()) {
+      sc.slippery.assign(world_->cellCount(), false);
+      for (CellIndex c : model_.slippery) sc.slippery[c] = true;
+    }
+    for (const auto& o : model_.obstacles) {
+      if (o.kind == world::Obstacle::Kind::Cell) sc.obstacles.push_back(render::SceneObstacle::atCell({o.row, o.col}));
+      else if (o.kind == world::Obstacle::Kind::Box)
+        sc.obstacles.push_back(render::SceneObstacle::box({o.x, o.y}, o.width, o.height, o.yawDeg));
+      else sc.obstacles.push_back(render::SceneObstacle::cylinder({o.x, o.y}, o.radius));
+    }
+    // Regions a mission forbids are restricted zones; regions it moves to are targets.
+    for (const auto& [name, r] : model_.regions) {
+      render::SceneRegion reg{name, {}, render::RegionKind::Other};
+      for (CellIndex c : r.cells) reg.cells.push_back(toCell(g, c));
+      for (const auto& m : missions_) {
+        for (const auto& item : m->spec.items) {
+          if (item.kind != lang::ConjunctKind::Safety) continue;
+          auto lits = item.body.asConjunctionOfLiterals();
+          if (lits)
+            for (const auto& l : *lits)
+              if (l.negated && l.atom->kind == AtomRef::Kind::RobotIn && l.atom->args.size() == 2 && l.atom->args[1] == name)
+                reg.kind = render::RegionKind::Restricted;
+        }
+        if (reg.kind == render::RegionKind::Other)
+          for (const auto& a : m->synth.plan.actions)
+            if (a.isMotion() && a.motionTerm == name) reg.kind = render::RegionKind::Target;
+      }
+      sc.regions.push_back(std::move(reg));
+    }
+    for (const auto& [name, o] : model_.objects) {
+      render::SceneObject so;
+      so.name = name;
+      auto c = exec_->objectCell(symbols_.objects.find(name));
+      if (c) so.cell = toCell(g, *c);
+      else { so.held = true; so.holder = model_.robot ? model_.robot->name : ""; }
+      sc.objects.push_back(std::move(so));
+    }
+    if (model_.robot) {
+      render::SceneRobot rb;
+      rb.name = model_.robot->name;
+      auto pose = exec_->robotPose();
+      rb.pose = {pose.x(), pose.y()};
+      rb.radius = model_.robot->radius;
+      for (CellIndex c : exec_->trajectory()) {
+        auto p = world_->cellCentre(c);
+        rb.trajectory.push_back({p.x(), p.y()});
+      }
+      // The planned path: the strategy of the move in progress (or of the
+      // next mission's first move) from where the robot is.
+      const MissionRecord* m = exec_->active() ? exec_->active() : (exec_->queue().empty() ? nullptr : exec_->queue().front());
+      if (m && !m->winning.attractors.empty()) {
+        size_t idx = 0;
+        int cur = exec_->active() ? exec_->currentMotion() : -1;
+        if (cur >= 0 && m->winning.attractorOf.count(uint32_t(cur))) idx = m->winning.attractorOf.at(uint32_t(cur));
+        const Attractor& a = m->winning.attractors[idx];
+        CellIndex c = exec_->restCell();
+        rb.plannedPath.push_back(rb.pose);
+        for (size_t guard = 0; guard < world_->cellCount() && a.cells.test(c); ++guard) {
+          auto p = world_->cellCentre(c);
+          rb.plannedPath.push_back({p.x(), p.y()});
+          int d = strategyMove(*game_, a, c);
+          if (d < 0) break;
+          c = game_->step(c, d);
+        }
+      }
+      sc.robots.push_back(std::move(rb));
+    }
+    if (winning && !winning->winning.attractors.empty()) {
+      const Attractor& a = winning->winning.attractors.front();
+      sc.winningLayer.assign(world_->cellCount(), -1);
+      for (CellIndex c = 0; c < world_->cellCount(); ++c)
+        if (a.layer[c] != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layer[c], INT32_MAX));
+      sc.winningName = winning->name + " " + winning->winning.attractorLabels.front();
+    }
+    char title[96];
+    std::snprintf(title, sizeof title, "t = %llu.%llu s", (unsigned long long)(exec_->now() / 10),
+                  (unsigned long long)(exec_->now() % 10));
+    sc.title = title;
+    return sc;
+  };
+
+  if (sn.everySeconds) {
+    if (!(*sn.everySeconds > 0) || !std::isfinite(*sn.everySeconds) || *sn.everySeconds > 1e6)
+      return Diagnostic::error(s.range, "frames come every more than 0 and at most 1000000 seconds");
+    if (!validFramePattern(sn.path))
+      return Diagnostic::error(sn.pathRange, "a frame path needs one number pattern such as %04d");
+    const uint64_t every = std::max<uint64_t>(1, uint64_t(std::llround(*sn.everySeconds * 10)));
+    auto frame = std::make_shared<uint64_t>(0);
+    std::string pattern = sn.path;
+    exec_->afterTick = [this, every, frame, pattern, scene, backend]() {
+      if (exec_->now() % every) return;
+      char path[4096];
+      std::snprintf(path, sizeof path, pattern.c_str(), int((*frame)++));
+      render::RenderRequest req{scene(), path, backend};
+      auto r = render::renderToPng(req);
+      if (!r.ok) {
+        trace_.write(exec_->now(), "error", {{"message", "snapshot: " + r.error}});
+        out_ << "snapshot frame failed: " << r.error << "; frames stop\n";
+        exec_->afterTick = nullptr;
+      }
+    };
+    out_ << "frames every " << *sn.everySeconds << " s to " << sn.path << " during runs\n";
+    return std::nullopt;
+  }
+  render::RenderRequest req{scene(), sn.path, backend};
+  auto r = render::renderToPng(req);
+  if (!r.ok) return Diagnostic::error(sn.pathRange, "snapshot failed: " + r.error);
+  out_ << "wrote " << sn.path << " (" << sn.width << "x" << sn.height << ")\n";
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp

@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/synthesis/BackChain.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace btsynth::interp {
+
+size_t PlanNode::size() const {
+  size_t n = 1;
+  for (const auto& k : kids) n += k.size();
+  return n;
+}
+
+uint32_t Plan::condition(StateFormula f) {
+  for (size_t i = 0; i < conditions.size(); ++i)
+    if (conditions[i].text == f.text) return static_cast<uint32_t>(i);
+  conditions.push_back(std::move(f));
+  return static_cast<uint32_t>(conditions.size() - 1);
+}
+
+uint32_t Plan::condition(const Literal& l) {
+  StateFormula f;
+  uint32_t a = f.addAtom(l.atom);
+  f.setRoot(l.negated ? f.addNot(a) : a);
+  f.text = l.text();
+  return condition(std::move(f));
+}
+
+PlanNode BackChainer::conditionNode(const Literal& l) {
+  return PlanNode{bt::NodeKind::Condition, l.text(), plan_.condition(l), {}};
+}
+
+void BackChainer::restore(const Snapshot& s, PlanState& st) {
+  st = s.state;
+  plan_.steps.resize(s.steps);
+  protected_.resize(s.protectedCount);
+}
+
+namespace {
+
+// Unifies a schema atom with a ground (predicate, args), extending `binding`.
+bool unify(const SchemaAtom& sa, const std::string& predicate, const std::vector<std::string>& args,
+           std::vector<std::optional<std::string>>& binding) {
+  if (sa.predicate != predicate || sa.args.size() != args.size()) return false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const SchemaTerm& t = sa.args[i];
+    if (!t.isParam) {
+      if (t.constant != args[i]) return false;
+    } else if (binding[t.param]) {
+      if (*binding[t.param] != args[i]) return false;
+    } else {
+      binding[t.param] = args[i];
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> BackChainer::achievers(
+    const Literal& goal) const {
+  std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> out;
+  const AtomRef& g = goal.atom;
+  for (size_t s = 0; s < model_.actions.size(); ++s) {
+    const ActionSchema& a = model_.actions[s];
+    auto tryAtom = [&](const SchemaAtom& sa) {
+      std::vector<std::optional<std::string>> b(a.params.size());
+      if (unify(sa, g.predicate, g.args, b)) out.emplace_back(s, std::move(b));
+    };
+    if (g.kind == AtomRef::Kind::Event) {
+      if (!goal.negated)
+        for (const auto& e : a.emits) tryAtom(e);
+      continue;
+    }
+    for (const auto& e : a.eff)
+      if (e.negated == goal.negated) tryAtom(e.atom);
+  }
+  return out;
+}
+
+std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
+                                                  std::vector<std::optional<std::string>> b,
+                                                  const PlanState& st, std::string& why) {
+  const ActionSchema& schema = model_.actions[schemaIndex];
+  const std::string robot = model_.robot ? model_.robot->name : std::string();
+  // Parameters the goal did not bind come from the current facts: Pick's p
+  // is where o is, a parameter of at(ROBOT, p) is where the robot is.
+  // Where the robot is binds last: a parameter that an object's place or a
+  // fact can determine must not be taken from wherever the robot happens to be.
+  bool useRobot = false;
+  for (bool progress = true; progress || !useRobot;) {
+    if (!progress) useRobot = true;
+    progress = false;
+    for (const auto& lit : schema.pre) {
+      if (lit.negated) continue;
+      const SchemaAtom& sa = lit.atom;
+      auto value = [&](const SchemaTerm& t) -> std::optional<std::string> {
+        return t.isParam ? b[t.param] : std::optional<std::string>(t.constant);
+      };
+      bool unbound = false;
+      for (const auto& t : sa.args) unbound = unbound || (t.isParam && !b[t.param]);
+      if (!unbound) continue;
+      if (sa.predicate == "at" && sa.args.size() == 2 && sa.args[1].isParam && value(sa.args[0])) {
+        const std::string who = *value(sa.args[0]);
+        if (who == robot && useRobot && !st.robotTerm.empty()) {
+          b[sa.args[1].param] = st.robotTerm;
+          progress = true;
+        } else if (uint32_t oid = resolver_.objectId(who); oid != UINT32_MAX && st.objects[oid].present) {
+          b[sa.args[1].param] = st.objects[oid].term;
+          progress = true;
+        }
+        continue;
+      }
+      // Any other precondition binds against a fact that holds now; facts
+      // are tried in their text order, so the choice is deterministic.
+      std::vector<std::pair<std::string, const AtomRef*>> candidates;
+      for (uint32_t f : st.facts) {
+        auto it = plan_.factAtoms.find(f);
+        if (it != plan_.factAtoms.end()) candidates.emplace_back(it->second.text, &it->second);
+      }
+      std::sort(candidates.begin(), candidates.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (const auto& [text, atom] : candidates) {
+        auto trial = b;
+        if (unify(sa, atom->predicate, atom->args, trial)) {
+          b = std::move(trial);
+          progress = true;
+          break;
+        }
+      }
+    }
+  }
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (!b[i]) {
+      why = "cannot bind parameter '" + schema.params[i] + "' of " + schema.name +
+            ": no goal or current fact determines it";
+      return std::nullopt;
+    }
+  }
+  GroundAction g;
+  g.schema = schemaIndex;
+  g.durationTicks = schema.durationTicks;
+  for (const auto& v : b) g.args.push_back(*v);
+  g.label = schema.name + "(";
+  for (size_t i = 0; i < g.args.size(); ++i) g.label += (i ? ", " : "") + g.args[i];
+  g.label += ")";
+  for (const auto& a : plan_.actions)
+    if (a.label == g.label) return static_cast<uint32_t>(&a - plan_.actions.data());
+
+  auto subst = [&](const SchemaAtom& sa) {
+    std::vector<std::string> args;
+    for (const auto& t : sa.args) args.push_back(t.isParam ? *b[t.param] : t.constant);
+    return args;
+  };
+  auto resolve = [&](const SchemaAtom& sa, AtomRef& out) -> bool {
+    auto r = resolver_.ground(sa.predicate, subst(sa), sa.bare);
+    if (auto* msg = std::get_if<std::string>(&r)) {
+      why = g.label + ": " + *msg;
+      return false;
+    }
+    out = std::get<AtomRef>(std::move(r));
+    if (out.kind == AtomRef::Kind::Fact) plan_.factAtoms.emplace(out.id, out);
+    return true;
+  };
+  for (const auto& lit : schema.pre) {
+    Literal l;
+    l.negated = lit.negated;
+    if (!resolve(lit.atom, l.atom)) return std::nullopt;
+    g.pre.push_back(std::move(l));
+  }
+  for (const auto& lit : schema.eff) {
+    AtomRef a;
+    if (!resolve(lit.atom, a)) return std::nullopt;
+    switch (a.kind) {
+      case AtomRef::Kind::RobotIn:
+        if (lit.negated) {
+          why = g.label + ": an effect cannot take the robot out of a place; move it somewhere instead";
+          return std::nullopt;
+        }
+        g.motionTarget = a.cells;
+        g.motionTerm = a.args[1];
+        break;
+      case AtomRef::Kind::ObjectIn:
+        g.objectEffects.push_back({a.id, !lit.negated, a.cells, a.args[1]});
+        break;
+      case AtomRef::Kind::Fact: g.factEffects.emplace_back(a.id, !lit.negated); break;
+      default:
+        why = g.label + ": '" + a.text + "' cannot be an effect (only facts and places change)";
+        return std::nullopt;
+    }
+  }
+  for (const auto& e : schema.emits) {
+    AtomRef a;
+    if (!resolve(e, a)) return std::nullopt;
+    g.emits.push_back(a.id);
+  }
+  plan_.actions.push_back(std::move(g));
+  return static_cast<uint32_t>(plan_.actions.size() - 1);
+}
+
+BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
+  const GroundAction& a = plan_.actions[action];
+  PlanStep step{action, st, {}};
+  applyEffects(a, st);
+  step.after = st;
+  plan_.steps.push_back(std::move(step));
+  // The innermost protected condition this action undoes decides where the
+  // reordering happens.
+  for (size_t i = protected_.size(); i-- > 0;) {
+    const Protected& p = protected_[i];
+    if (!holdsIn(p.lit, st))
+      return {Outcome::Conflict, a.label + " undoes " + p.lit.text(), p.level, p.index};
+  }
+  return {};
+}
+
+BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& st, int depth,
+                                               PlanNode& out) {
+  if (holdsIn(goal, st)) {
+    out = conditionNode(goal);
+    return {};
+  }
+  const std::string text = goal.text();
+  if (goal.atom.kind == AtomRef::Kind::Input)
+    return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it"};
+  if (goal.atom.kind == AtomRef::Kind::False) return {Outcome::Failed, "'false' can never hold"};
+  if (depth > kMaxDepth)
+    return {Outcome::Failed, "planning " + text + " needs a chain of more than " +
+                                 std::to_string(kMaxDepth) + " actions"};
+  if (std::find(goal_stack_.begin(), goal_stack_.end(), text) != goal_stack_.end())
+    return {Outcome::Failed, text + " is needed to achieve itself"};
+
+  auto candidates = achievers(goal);
+  if (candidates.empty())
+    return {Outcome::Failed, "no action makes " + text + (goal.negated ? "" : " true")};
+  std::string reasons;
+  for (auto& [schema, binding] : candidates) {
+    std::string why;
+    auto action = groundAction(schema, binding, st, why);
+    if (!action) {
+      reasons += (reasons.empty() ? "" : "; ") + why;
+      continue;
+    }
+    Snapshot snap = snapshot(st);
+    goal_stack_.push_back(text);
+    std::vector<PlanNode> kids;
+    const GroundAction pre = plan_.actions[*action];   // copy: plan_.actions may grow
+    Status s = expandSequence(pre.pre, st, depth + 1, kids, pre.label);
+    goal_stack_.pop_back();
+    if (s.outcome == Outcome::Conflict) return s;      // resolved further up
+    if (s.outcome == Outcome::Failed) {
+      restore(snap, st);
+      reasons += (reasons.empty() ? "" : "; ") + pre.label + ": " + s.error;
+      continue;
+    }
+    s = applyAction(*action, st);
+    if (s.outcome != Outcome::Ok) return s;
+    PlanNode act{bt::NodeKind::Action, pre.label, *action, {}};
+    PlanNode body;
+    if (kids.empty()) {
+      body = std::move(act);
+    } else {
+      kids.push_back(std::move(act));
+      body = PlanNode{bt::NodeKind::ReactiveSequence, "", 0, std::move(kids)};
+    }
+    out = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
+    out.kids.push_back(conditionNode(goal));
+    out.kids.push_back(std::move(body));
+    return {};
+  }
+  return {Outcome::Failed, reasons};
+}
+
+BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres, PlanState& st,
+                                                int depth, std::vector<PlanNode>& kids,
+                                                const std::string& owner) {
+  const int level = next_level_++;
+  std::vector<size_t> order(pres.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const size_t maxAttempts = pres.size() * pres.size() + 1;
+  std::string lastConflict;
+  for (size_t attempt = 0;; ++attempt) {
+    Snapshot snap = snapshot(st);
+    kids.clear();
+    bool reordered = false;
+    for (size_t pos = 0; pos < order.size(); ++pos) {
+      PlanNode node;
+      Status s = expandLiteral(pres[order[pos]], st, depth, node);
+      if (s.outcome == Outcome::Conflict && s.level == level) {
+        // The sub-tree at `pos` undoes the condition at `s.index`: run it
+        // first (the paper's IncreasePriority), and plan the sequence again.
+        restore(snap, st);
+        if (attempt + 1 >= maxAttempts)
+          return {Outcome::Failed, "no order of the preconditions of " + owner + " works: " + s.error};
+        size_t moved = order[pos];
+        order.erase(order.begin() + static_cast<long>(pos));
+        order.insert(order.begin() + s.index, moved);
+        lastConflict = s.error;
+        reordered = true;
+        break;
+      }
+      if (s.outcome != Outcome::Ok) {
+        protected_.resize(snap.protectedCount);
+        return s;
+      }
+      kids.push_back(std::move(node));
+      // Events hold for an instant only; nothing can keep them.
+      if (pres[order[pos]].atom.kind != AtomRef::Kind::Event)
+        protected_.push_back({pres[order[pos]], level, static_cast<int>(pos)});
+    }
+    if (reordered) continue;
+    protected_.resize(snap.protectedCount);
+    return {};
+  }
+}
+
+BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st) {
+  Result r;
+  if (auto lits = goal.asConjunctionOfLiterals()) {
+    std::vector<Literal> goals;
+    for (const auto& l : *lits) goals.push_back({*l.atom, l.negated});
+    if (goals.size() == 1) {
+      PlanNode n;
+      Status s = expandLiteral(goals[0], st, 0, n);
+      if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
+      r.node = std::move(n);
+      return r;
+    }
+    bool all = true;
+    for (const auto& g : goals) all = all && holdsIn(g, st);
+    PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
+    if (all) { r.node = std::move(cond); return r; }
+    std::vector<PlanNode> kids;
+    Status s = expandSequence(goals, st, 0, kids, goal.text);
+    if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
+    PlanNode seq{bt::NodeKind::ReactiveSequence, "", 0, std::move(kids)};
+    r.node = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
+    r.node->kids.push_back(std::move(cond));
+    r.node->kids.push_back(std::move(seq));
+    return r;
+  }
+  auto options = goal.disjuncts();
+  if (options.size() > 1) {
+    std::string reasons;
+    for (auto& d : options) {
+      Snapshot snap = snapshot(st);
+      d.text = d.singleAtom() ? d.singleAtom()->text : "alternative";
+      Result sub = expand(d, st);
+      if (sub.node) {
+        PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
+        r.node = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
+        r.node->kids.push_back(std::move(cond));
+        r.node->kids.push_back(std::move(*sub.node));
+        return r;
+      }
+      restore(snap, st);
+      reasons += (reasons.empty() ? "" : "; ") + sub.error;
+    }
+    r.error = "no alternative of " + goal.text + " can be planned: " + reasons;
+    return r;
+  }
+  r.error = "cannot plan for '" + goal.text +
+            "': write the goal as atoms and negated atoms joined by & or |";
+  return r;
+}
+
+}  // namespace btsynth::interp

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Back-chaining BT synthesis for one goal (the paper's Algorithms 3 and 4):
+// a goal condition that does not hold in the predicted state becomes
+//   ReactiveFallback(goal, ReactiveSequence(sub-tree(pre_1), ..., action))
+// with an action whose effect achieves it, expanded until every leaf holds
+// in the prediction or is achieved by an earlier sibling. A sibling whose
+// actions undo an earlier sibling's precondition moves before it
+// (IncreasePriority); when no order works the error says which action
+// undoes which condition.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "interpreter/bt/Tree.h"
+#include "interpreter/model/Model.h"
+#include "interpreter/model/Resolver.h"
+#include "interpreter/synthesis/Ground.h"
+
+namespace btsynth::interp {
+
+// A sub-tree before it is laid out flat (synthesis/MissionSynthesis.cpp).
+struct PlanNode {
+  bt::NodeKind kind = bt::NodeKind::Sequence;
+  std::string label;
+  uint32_t payload = 0;       // condition, action, OneTime flag or reaction number
+  std::vector<PlanNode> kids;
+  size_t size() const;
+};
+
+// One predicted action execution, in order.
+struct PlanStep {
+  uint32_t action = 0;
+  PlanState before;
+  PlanState after;
+};
+
+// Everything a mission's synthesis accumulates.
+struct Plan {
+  std::vector<GroundAction> actions;       // deduplicated by label
+  std::vector<StateFormula> conditions;    // deduplicated by text
+  std::vector<PlanStep> steps;
+  std::map<uint32_t, AtomRef> factAtoms;   // fact id -> its atom, for binding parameters
+  uint32_t condition(StateFormula f);
+  uint32_t condition(const Literal& l);
+};
+
+class BackChainer {
+ public:
+  BackChainer(const Model& model, const Resolver& resolver, Plan& plan)
+      : model_(model), resolver_(resolver), plan_(plan) {}
+
+  // The sub-tree for `goal` (a literal, a conjunction of literals or a
+  // disjunction of those), planned from `state`, which it advances.
+  struct Result {
+    std::optional<PlanNode> node;
+    std::string error;
+  };
+  Result expand(const StateFormula& goal, PlanState& state);
+
+  static constexpr int kMaxDepth = 64;
+
+ private:
+  enum class Outcome { Ok, Failed, Conflict };
+  struct Status {
+    Outcome outcome = Outcome::Ok;
+    std::string error;
+    int level = -1;      // Conflict: the sequence whose sibling was undone
+    int index = -1;      // ... and the undone sibling's position
+  };
+  struct Protected {
+    Literal lit;
+    int level;
+    int index;
+  };
+  struct Snapshot {
+    PlanState state;
+    size_t steps;
+    size_t protectedCount;
+  };
+
+  Status expandLiteral(const Literal& goal, PlanState& st, int depth, PlanNode& out);
+  Status expandSequence(const std::vector<Literal>& pres, PlanState& st, int depth,
+                        std::vector<PlanNode>& kids, const std::string& owner);
+  Status applyAction(uint32_t action, PlanState& st);
+  std::optional<uint32_t> groundAction(size_t schema, std::vector<std::optional<std::string>> binding,
+                                       const PlanState& st, std::string& why);
+  std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> achievers(const Literal& goal) const;
+  Snapshot snapshot(const PlanState& st) const { return {st, plan_.steps.size(), protected_.size()}; }
+  void restore(const Snapshot& s, PlanState& st);
+  PlanNode conditionNode(const Literal& l);
+
+  const Model& model_;
+  const Resolver& resolver_;
+  Plan& plan_;
+  std::vector<Protected> protected_;
+  std::vector<std::string> goal_stack_;
+  int next_level_ = 0;
+};
+
+}  // namespace btsynth::interp

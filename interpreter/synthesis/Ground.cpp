@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/synthesis/Ground.h"
+
+namespace btsynth::interp {
+
+static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
+  switch (a.kind) {
+    case AtomRef::Kind::True: return !negated;
+    case AtomRef::Kind::False: return negated;
+    case AtomRef::Kind::RobotIn:
+      return negated ? s.robot.disjointFrom(a.cells) : (!s.robot.empty() && s.robot.subsetOf(a.cells));
+    case AtomRef::Kind::ObjectIn: {
+      const auto& o = s.objects[a.id];
+      if (negated) return !o.present || o.cells.disjointFrom(a.cells);
+      return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+    }
+    case AtomRef::Kind::Fact: return s.facts.count(a.id) != negated;
+    // An event holds only at the instant it happens, never in a prediction
+    // between actions; an input is the environment's and assumed false.
+    case AtomRef::Kind::Event:
+    case AtomRef::Kind::Input: return negated;
+  }
+  return false;
+}
+
+bool holdsIn(const Literal& l, const PlanState& s) { return atomHolds(l.atom, s, l.negated); }
+
+void applyEffects(const GroundAction& a, PlanState& s) {
+  if (a.motionTarget) {
+    s.robot = *a.motionTarget;
+    s.robotTerm = a.motionTerm;
+  }
+  for (const auto& e : a.objectEffects) {
+    auto& o = s.objects[e.object];
+    if (e.place) {
+      o.present = true;
+      // Placed where the robot is, which the precondition puts inside `where`.
+      o.cells = s.robot.intersect(e.where).empty() ? e.where : s.robot.intersect(e.where);
+      o.term = e.term;
+    } else if (o.present && !o.cells.disjointFrom(e.where)) {
+      o.present = false;
+      o.cells = CellSet();
+      o.term.clear();
+    }
+  }
+  for (auto [fact, value] : a.factEffects) {
+    if (value) s.facts.insert(fact);
+    else s.facts.erase(fact);
+  }
+}
+
+}  // namespace btsynth::interp

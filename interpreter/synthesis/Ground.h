@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Ground actions (a schema with every parameter bound) and the predicted
+// state the back-chaining planner reasons about.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "interpreter/model/CellSet.h"
+#include "interpreter/model/StateFormula.h"
+
+namespace btsynth::interp {
+
+struct Literal {
+  AtomRef atom;
+  bool negated = false;
+  std::string text() const { return (negated ? "!" : "") + atom.text; }
+};
+
+struct GroundAction {
+  std::string label;                 // "Pick(O, (1,1))"
+  size_t schema = 0;                 // index into Model::actions
+  std::vector<std::string> args;
+  std::vector<Literal> pre;
+  // Effects.
+  std::optional<CellSet> motionTarget;   // at(ROBOT, p): move along the winning path
+  std::string motionTerm;                // p as written: "T" or "(1,1)"
+  struct ObjectEffect {
+    uint32_t object = 0;
+    bool place = false;                  // at(o, t): o now lies in the robot's cell; !at(o, p): o is gone
+    CellSet where;
+    std::string term;
+  };
+  std::vector<ObjectEffect> objectEffects;
+  std::vector<std::pair<uint32_t, bool>> factEffects;   // fact id, new value
+  std::vector<uint32_t> emits;                          // event ids
+  uint32_t durationTicks = 0;
+  bool isMotion() const { return motionTarget.has_value(); }
+};
+
+// What the planner predicts about the world at a point of the plan.
+struct PlanState {
+  CellSet robot;                     // the cells the robot may be in
+  std::string robotTerm;             // how the planner names that place ("(7,1)", "T")
+  struct ObjectPlace {
+    bool present = false;            // false: held or gone
+    CellSet cells;
+    std::string term;
+  };
+  std::vector<ObjectPlace> objects;  // by object id
+  std::set<uint32_t> facts;          // fact ids that hold
+  friend bool operator==(const PlanState&, const PlanState&) = default;
+};
+
+// Evaluates a literal against a prediction: a location atom holds only when
+// every cell the robot (or object) may be in satisfies it.
+bool holdsIn(const Literal& l, const PlanState& s);
+void applyEffects(const GroundAction& a, PlanState& s);
+
+}  // namespace btsynth::interp

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/synthesis/MissionSynthesis.h"
+
+#include <algorithm>
+
+namespace btsynth::interp {
+
+namespace {
+
+using lang::ConjunctKind;
+
+// Two plans of the same sub-tree from different predictions differ where a
+// condition held in one (a leaf) and was planned for in the other (a
+// fallback on that very condition). The fallback covers both; any other
+// difference means the goals do not return to the same state.
+std::optional<PlanNode> merge(const PlanNode& a, const PlanNode& b) {
+  if (a.kind == bt::NodeKind::Condition && b.kind == bt::NodeKind::ReactiveFallback &&
+      !b.kids.empty() && b.kids[0].kind == bt::NodeKind::Condition && b.kids[0].label == a.label)
+    return b;
+  if (b.kind == bt::NodeKind::Condition && a.kind == bt::NodeKind::ReactiveFallback)
+    return merge(b, a);
+  if (a.kind != b.kind || a.label != b.label || a.payload != b.payload || a.kids.size() != b.kids.size())
+    return std::nullopt;
+  PlanNode out{a.kind, a.label, a.payload, {}};
+  for (size_t i = 0; i < a.kids.size(); ++i) {
+    auto k = merge(a.kids[i], b.kids[i]);
+    if (!k) return std::nullopt;
+    out.kids.push_back(std::move(*k));
+  }
+  return out;
+}
+
+bt::NodeId layOut(const PlanNode& n, bt::Tree& t) {
+  if (!bt::isControl(n.kind)) return t.addLeaf(n.kind, n.payload, n.label);
+  std::vector<bt::NodeId> kids;
+  for (const auto& k : n.kids) kids.push_back(layOut(k, t));
+  return t.addControl(n.kind, kids, n.label);
+}
+
+struct Pass {
+  std::vector<PlanNode> nodes;
+  std::vector<StepRange> ranges;
+  std::string error;
+  size_t failedAt = 0;
+};
+
+Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const Model& model,
+              const Resolver& resolver, Plan& plan, PlanState& st) {
+  Pass p;
+  BackChainer chainer(model, resolver, plan);
+  for (size_t k = 0; k < order.size(); ++k) {
+    const auto& item = spec.items[order[k]];
+    size_t begin = plan.steps.size();
+    auto r = chainer.expand(item.body, st);
+    if (!r.node) {
+      p.error = r.error;
+      p.failedAt = k;
+      return p;
+    }
+    p.nodes.push_back(std::move(*r.node));
+    p.ranges.push_back({begin, plan.steps.size()});
+  }
+  return p;
+}
+
+}  // namespace
+
+SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model,
+                                     const Resolver& resolver, const PlanState& start,
+                                     const std::map<uint32_t, AtomRef>& factAtoms) {
+  SynthesizedMission m;
+  m.plan.factAtoms = factAtoms;
+  std::vector<size_t> fs, gfs, rs;
+  for (size_t i = 0; i < spec.items.size(); ++i) {
+    switch (spec.items[i].kind) {
+      case ConjunctKind::Reach: fs.push_back(i); break;
+      case ConjunctKind::Recur: gfs.push_back(i); break;
+      case ConjunctKind::Reaction: rs.push_back(i); break;
+      default: break;
+    }
+  }
+
+  // First pass: F goals, then G F goals (Algorithm 2, lines 4-12). A goal
+  // that cannot be planned after the ones before it moves one place
+  // earlier within its group (IncreasePriority, lines 13-16) until an order
+  // works or every order has been tried.
+  std::vector<size_t> order = fs;
+  order.insert(order.end(), gfs.begin(), gfs.end());
+  Pass pass;
+  PlanState st;
+  const size_t maxAttempts = order.size() * order.size() + 1;
+  for (size_t attempt = 0;; ++attempt) {
+    m.plan.steps.clear();
+    st = start;
+    pass = planPass(order, spec, model, resolver, m.plan, st);
+    if (pass.error.empty()) break;
+    size_t k = pass.failedAt;
+    const bool recurring = spec.items[order[k]].kind == ConjunctKind::Recur;
+    size_t groupBegin = recurring ? fs.size() : 0;
+    if (k == groupBegin || attempt + 1 >= maxAttempts) {
+      m.error = spec.items[order[k]].text + ": " + pass.error;
+      return m;
+    }
+    std::swap(order[k], order[k - 1]);
+  }
+  m.endState = st;
+
+  // Second pass over the G F goals from where a cycle ends: the same tree
+  // must serve every cycle.
+  std::vector<PlanNode> gfNodes(pass.nodes.begin() + static_cast<long>(fs.size()), pass.nodes.end());
+  if (!gfs.empty()) {
+    std::vector<size_t> gfOrder(order.begin() + static_cast<long>(fs.size()), order.end());
+    PlanState cyc = st;
+    for (int round = 0; round < 3; ++round) {
+      size_t begin = m.plan.steps.size();
+      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc);
+      if (!again.error.empty()) {
+        m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;
+        return m;
+      }
+      m.cycleSteps = {begin, m.plan.steps.size()};
+      bool same = true;
+      for (size_t k = 0; k < gfNodes.size(); ++k) {
+        auto merged = merge(gfNodes[k], again.nodes[k]);
+        if (!merged) {
+          m.error = spec.items[gfOrder[k]].text +
+                    ": the G F goals do not bring the world back to the same state, so one tree "
+                    "cannot serve every cycle";
+          return m;
+        }
+        same = same && merged->size() == gfNodes[k].size();
+        gfNodes[k] = std::move(*merged);
+      }
+      if (same && round > 0) break;
+    }
+  }
+
+  // Reactions are planned from the mission's start: their trigger can come
+  // at any time, and docs/semantics.md says what the winning set checks.
+  std::vector<PlanNode> guards;
+  for (size_t r = 0; r < rs.size(); ++r) {
+    const auto& item = spec.items[rs[r]];
+    PlanState rst = start;
+    size_t begin = m.plan.steps.size();
+    BackChainer chainer(model, resolver, m.plan);
+    auto res = chainer.expand(item.body, rst);
+    if (!res.node) {
+      m.error = item.text + ": " + res.error;
+      return m;
+    }
+    SynthesizedMission::Reaction info{rs[r], m.plan.condition(item.trigger), {begin, m.plan.steps.size()}};
+    m.reactions.push_back(info);
+    PlanNode guard{bt::NodeKind::ReactiveFallback, "", 0, {}};
+    guard.kids.push_back({bt::NodeKind::NotTriggered, "NotTriggered(" + item.trigger.text + ")",
+                          static_cast<uint32_t>(r), {}});
+    PlanNode answer{bt::NodeKind::ReactiveSequence, "", 0, {}};
+    answer.kids.push_back(std::move(*res.node));
+    answer.kids.push_back({bt::NodeKind::Acknowledge, "Acknowledge(" + item.trigger.text + ")",
+                           static_cast<uint32_t>(r), {}});
+    guard.kids.push_back(std::move(answer));
+    guards.push_back(std::move(guard));
+  }
+
+  // Compose (Algorithm 3's Selector(OneTime, ...) and Algorithm 2's Sequence).
+  std::vector<PlanNode> subs;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const bool recurring = k >= fs.size();
+    m.goals.push_back({order[k], recurring, pass.ranges[k]});
+    if (recurring) {
+      subs.push_back(std::move(gfNodes[k - fs.size()]));
+      continue;
+    }
+    uint32_t flag = static_cast<uint32_t>(m.oneTimeFlags++);
+    std::string name = "OneTime" + std::to_string(flag + 1);
+    PlanNode once{bt::NodeKind::Fallback, "", 0, {}};
+    once.kids.push_back({bt::NodeKind::OneTime, name, flag, {}});
+    PlanNode run{bt::NodeKind::Sequence, "", 0, {}};
+    run.kids.push_back(std::move(pass.nodes[k]));
+    run.kids.push_back({bt::NodeKind::DisableOneTime, "DisableOneTime(" + name + ")", flag, {}});
+    once.kids.push_back(std::move(run));
+    subs.push_back(std::move(once));
+  }
+  std::optional<PlanNode> root;
+  if (!subs.empty()) root = PlanNode{bt::NodeKind::SequenceWithMemory, "", 0, std::move(subs)};
+  if (!guards.empty()) {
+    PlanNode top{bt::NodeKind::ReactiveSequence, "", 0, std::move(guards)};
+    if (root) top.kids.push_back(std::move(*root));
+    root = std::move(top);
+  }
+  if (root) m.tree.setRoot(layOut(*root, m.tree));
+  return m;
+}
+
+}  // namespace btsynth::interp

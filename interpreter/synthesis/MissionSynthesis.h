@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// HighLevelBTSynthesis (the paper's Algorithm 2): one sub-tree per F and
+// G F conjunct, composed under a SequenceWithMemory root, F sub-trees under
+// OneTime flags; reactions G (q -> F s) as guarded sub-trees of higher
+// priority in front of it. Sub-trees whose goals conflict are reordered.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "interpreter/bt/Tree.h"
+#include "interpreter/model/Model.h"
+#include "interpreter/model/Resolver.h"
+#include "interpreter/synthesis/BackChain.h"
+#include "lang/Classifier.h"
+
+namespace btsynth::interp {
+
+// A mission's conjuncts with their state formulas resolved.
+struct MissionSpec {
+  struct Item {
+    lang::ConjunctKind kind = lang::ConjunctKind::Safety;
+    StateFormula trigger;      // q, for the response forms
+    StateFormula body;         // s
+    std::string text;          // the conjunct in Spot form
+  };
+  std::vector<Item> items;
+};
+
+struct StepRange {
+  size_t begin = 0, end = 0;   // into Plan::steps
+};
+
+struct SynthesizedMission {
+  Plan plan;
+  bt::Tree tree;               // empty (size 0) when the mission has nothing to do
+  size_t oneTimeFlags = 0;
+  struct Goal {                // an F or G F sub-tree, in execution order
+    size_t item = 0;           // into MissionSpec::items
+    bool recurring = false;
+    StepRange steps;           // its actions in the first pass
+  };
+  std::vector<Goal> goals;
+  StepRange cycleSteps;        // the G F goals planned again from the end of a pass
+  struct Reaction {
+    size_t item = 0;
+    uint32_t trigger = 0;      // condition number of q
+    StepRange steps;           // its actions, planned from the mission's start
+  };
+  std::vector<Reaction> reactions;
+  PlanState endState;          // the prediction once every sub-tree has succeeded once
+  std::string error;           // non-empty: synthesis failed, with the reason
+  bool ok() const { return error.empty(); }
+};
+
+SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model,
+                                     const Resolver& resolver, const PlanState& start,
+                                     const std::map<uint32_t, AtomRef>& factAtoms);
+
+}  // namespace btsynth::interp

@@ -1,0 +1,345 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/winning/WinningRegion.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace btsynth::interp {
+
+namespace {
+
+using lang::ConjunctKind;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string cellListText(const world::GridSpec& g, const CellSet& s) {
+  std::string out;
+  size_t shown = 0;
+  for (CellIndex c : s) {
+    if (shown == 4) { out += ", ..."; break; }
+    out += (shown++ ? ", " : "") + cellName(g, c);
+  }
+  return out;
+}
+
+// What a conjunct `G !X` forbids, for messages: "RZ1" rather than "G !RZ1".
+std::string forbiddenName(const MissionSpec::Item& item) {
+  const StateFormula& f = item.body;
+  auto lits = f.asConjunctionOfLiterals();
+  if (lits && lits->size() == 1 && (*lits)[0].negated) return (*lits)[0].atom->text;
+  return "a cell that " + item.text + " forbids";
+}
+
+}  // namespace
+
+CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,
+                    const std::vector<uint32_t>& eventsNow) {
+  const size_t n = g.cellCount();
+  std::vector<uint32_t> inputs;
+  CellSet interesting;
+  for (const auto& a : f.atoms()) {
+    if (a.kind == AtomRef::Kind::Input &&
+        std::find(inputs.begin(), inputs.end(), a.id) == inputs.end())
+      inputs.push_back(a.id);
+    if (a.kind == AtomRef::Kind::RobotIn) interesting = interesting.unite(a.cells);
+  }
+  // Inputs are the environment's: quantify over their values (a mission
+  // reads only a few; the cap keeps this bounded).
+  const size_t valuations = inputs.size() > 12 ? 0 : (size_t{1} << inputs.size());
+  auto valueAt = [&](CellIndex cell, bool anyCell) {
+    bool all = true, any = false;
+    for (size_t v = 0; v < valuations; ++v) {
+      bool r = f.evalWith([&](const AtomRef& a) -> bool {
+        switch (a.kind) {
+          case AtomRef::Kind::True: return true;
+          case AtomRef::Kind::False: return false;
+          case AtomRef::Kind::RobotIn: return !anyCell && a.cells.contains(cell);
+          case AtomRef::Kind::ObjectIn: {
+            const auto& o = st.objects[a.id];
+            return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+          }
+          case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
+          case AtomRef::Kind::Event:
+            return std::find(eventsNow.begin(), eventsNow.end(), a.id) != eventsNow.end();
+          case AtomRef::Kind::Input: {
+            size_t k = std::find(inputs.begin(), inputs.end(), a.id) - inputs.begin();
+            return (v >> k) & 1;
+          }
+        }
+        return false;
+      });
+      all = all && r;
+      any = any || r;
+    }
+    return universal ? all : any;
+  };
+  // Only cells named by a RobotIn atom can differ from the rest.
+  CellBits out(n, valueAt(0, true));
+  for (CellIndex c : interesting) {
+    if (valueAt(c, false)) out.set(c);
+    else out.reset(c);
+  }
+  for (CellIndex c = 0; c < n; ++c)
+    if (!g.isFree(c) && out.test(c)) out.reset(c);
+  return out;
+}
+
+namespace {
+
+class Solver {
+ public:
+  explicit Solver(const WinningRequest& r)
+      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid) {}
+
+  WinningResult run();
+
+ private:
+  // The safe set for one prediction: the G conjuncts (and G (q -> G s),
+  // checked as G s), then the next-step responses' fixpoint inside it.
+  const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}) {
+    std::string key;
+    for (uint32_t f : st.facts) key += std::to_string(f) + ",";
+    key += "|";
+    for (const auto& o : st.objects) {
+      key += o.present ? "p" : "-";
+      for (CellIndex c : o.cells) key += std::to_string(c) + ",";
+    }
+    key += "|";
+    for (uint32_t e : events) key += std::to_string(e) + ",";
+    auto it = safe_cache_.find(key);
+    if (it != safe_cache_.end()) return it->second;
+    auto t0 = Clock::now();
+    CellBits good(g_.cellCount(), true);
+    for (CellIndex c = 0; c < g_.cellCount(); ++c) if (!g_.isFree(c)) good.reset(c);
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
+        good &= cellsWhere(g_, item.body, st, true, events);
+    CellBits x = safetyFixpoint(g_, good);
+    for (const auto& item : spec_.items) {
+      if (item.kind != ConjunctKind::NextResponse) continue;
+      CellBits trigger = cellsWhere(g_, item.trigger, st, false, events);
+      CellBits answer = cellsWhere(g_, item.body, st, true, events);
+      x = responseFixpoint(g_, x, trigger, answer);
+    }
+    res_.safetyMs += msSince(t0);
+    return safe_cache_.emplace(key, std::move(x)).first->second;
+  }
+
+  // Why `cells` are not all in the safe set of `st`.
+  std::string whyUnsafe(CellIndex c, const PlanState& st, const std::vector<uint32_t>& events) {
+    for (const auto& item : spec_.items) {
+      if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
+      if (!cellsWhere(g_, item.body, st, true, events).test(c))
+        return "outside the safe set of " + item.text +
+               (item.kind == ConjunctKind::PersistResponse ? " (checked as G s; docs/semantics.md)" : "");
+    }
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::NextResponse)
+        return "where " + item.text + " cannot be guaranteed";
+    return "outside the safe set";
+  }
+
+  std::string whyUnreachable(const GroundAction& a, const CellSet& starts, const CellBits& safe) {
+    const std::string target = a.motionTerm;
+    const std::string from = cellListText(grid_, starts);
+    CellBits targetBits = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
+    CellBits freeCells(g_.cellCount(), true);
+    for (CellIndex c = 0; c < g_.cellCount(); ++c) if (!g_.isFree(c)) freeCells.reset(c);
+    CellBits freeTarget = targetBits;
+    freeTarget &= freeCells;
+    if (!freeTarget.any()) return target + " cannot be reached: every cell of it is blocked by an obstacle";
+    CellBits safeTarget = freeTarget;
+    safeTarget &= safe;
+    if (!safeTarget.any()) {
+      CellIndex c = *a.motionTarget->begin();
+      return target + " cannot be reached: it lies " + whyUnsafe(c, req_.startState, {});
+    }
+    Attractor free = reachFixpoint(g_, freeCells, freeTarget);
+    if (!free.cells.containsAll(starts)) {
+      Attractor still = reachFixpoint(g_.withoutSlips(), freeCells, freeTarget);
+      if (still.cells.containsAll(starts))
+        return target + " cannot be reached from " + from +
+               ": every way crosses a slippery cell that may slide off it";
+      return target + " cannot be reached from " + from + ": obstacles wall it off";
+    }
+    std::vector<std::string> blockers;
+    for (const auto& item : spec_.items) {
+      if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
+      CellBits only = freeCells;
+      only &= cellsWhere(g_, item.body, req_.startState, true);
+      CellBits t = freeTarget;
+      t &= only;
+      if (!reachFixpoint(g_, only, t).cells.containsAll(starts)) blockers.push_back(forbiddenName(item));
+    }
+    Attractor noSlip = reachFixpoint(g_.withoutSlips(), safe, safeTarget);
+    if (blockers.empty() && noSlip.cells.containsAll(starts))
+      return target + " cannot be reached from " + from +
+             " inside the safe set: every way crosses a slippery cell that may slide out of it";
+    if (blockers.empty()) {
+      for (const auto& item : spec_.items)
+        if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse ||
+            item.kind == ConjunctKind::NextResponse)
+          blockers.push_back(item.kind == ConjunctKind::NextResponse ? "a cell where " + item.text + " fails"
+                                                                      : forbiddenName(item));
+    }
+    std::string list;
+    for (size_t i = 0; i < blockers.size(); ++i)
+      list += (i ? (i + 1 == blockers.size() ? " or " : ", ") : "") + blockers[i];
+    return target + " cannot be reached from " + from + " inside the safe set: every way passes " +
+           list + " or an obstacle";
+  }
+
+  bool fail(std::string why) {
+    res_.realizable = false;
+    res_.reason = std::move(why);
+    return false;
+  }
+
+  // One pass over `steps` from `current`; false (with the reason) when a
+  // leg cannot be won.
+  bool walk(StepRange steps, CellSet& current, CellBits* visited) {
+    for (size_t i = steps.begin; i < steps.end; ++i) {
+      const PlanStep& step = m_.plan.steps[i];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) {
+        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+        if (!attr.cells.containsAll(current))
+          return fail(a.label + ": " + whyUnreachable(a, current, safeFor(step.before)));
+        current = legEnds(g_, attr, current, visited);
+      } else {
+        const CellBits& safe = safeFor(step.after, a.emits);
+        for (CellIndex c : current)
+          if (!safe.test(c))
+            return fail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
+                        whyUnsafe(c, step.after, a.emits));
+        if (visited) for (CellIndex c : current) visited->set(c);
+      }
+    }
+    return true;
+  }
+
+  const WinningRequest& req_;
+  const Game& g_;
+  const MissionSpec& spec_;
+  const SynthesizedMission& m_;
+  const world::GridSpec& grid_;
+  WinningResult res_;
+  std::map<std::string, CellBits> safe_cache_;
+};
+
+WinningResult Solver::run() {
+  res_.realizable = true;
+  const size_t n = g_.cellCount();
+  res_.winning = CellBits(n);
+  res_.safe = safeFor(req_.startState);
+  for (CellIndex c : req_.startCells) {
+    if (!res_.safe.test(c)) {
+      fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
+      return std::move(res_);
+    }
+  }
+  // Each motion action gets one attractor, inside the intersection of the
+  // safe sets of every prediction it runs under (a reaction's: all of them).
+  std::map<uint32_t, CellBits> within;
+  auto use = [&](uint32_t action, const CellBits& safe) {
+    auto [it, added] = within.try_emplace(action, safe);
+    if (!added) it->second &= safe;
+  };
+  std::vector<StepRange> mainRanges;
+  for (const auto& goal : m_.goals) mainRanges.push_back(goal.steps);
+  mainRanges.push_back(m_.cycleSteps);
+  CellBits everySafe = res_.safe;
+  for (const auto& r : mainRanges)
+    for (size_t i = r.begin; i < r.end; ++i) {
+      const PlanStep& step = m_.plan.steps[i];
+      everySafe &= safeFor(step.before);
+      if (m_.plan.actions[step.action].isMotion()) use(step.action, safeFor(step.before));
+    }
+  for (const auto& r : m_.reactions)
+    for (size_t i = r.steps.begin; i < r.steps.end; ++i)
+      if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, everySafe);
+
+  auto t0 = Clock::now();
+  for (const auto& [action, safe] : within) {
+    const GroundAction& a = m_.plan.actions[action];
+    CellBits target = CellBits::fromCellSet(n, *a.motionTarget);
+    target &= safe;
+    res_.attractorOf[action] = res_.attractors.size();
+    res_.attractors.push_back(reachFixpoint(g_, safe, target));
+    res_.attractorLabels.push_back(a.label);
+    res_.winning |= res_.attractors.back().cells;
+  }
+  res_.reachMs += msSince(t0);
+  if (res_.attractors.empty()) res_.winning = res_.safe;
+
+  // Algorithm 7: the legs in execution order, each starting where the last
+  // can end; then the G F cycle again from its own end until the set of
+  // places a cycle can end in stops growing (ReturnToFirst).
+  CellSet current = req_.startCells;
+  CellBits visited(n);
+  for (CellIndex c : current) visited.set(c);
+  for (const auto& goal : m_.goals)
+    if (!walk(goal.steps, current, &visited)) return std::move(res_);
+  if (m_.cycleSteps.end > m_.cycleSteps.begin) {
+    CellSet seen = current;
+    for (int round = 0; round < 64; ++round) {
+      CellSet next = seen;
+      if (!walk(m_.cycleSteps, next, &visited)) return std::move(res_);
+      CellSet grown = seen.unite(next);
+      if (grown == seen) break;
+      seen = std::move(grown);
+    }
+  }
+  res_.endCells = current;
+
+  // Reactions: from anywhere the robot may be, the answer must be
+  // winnable, and from where it ends, every leg must be resumable.
+  for (const auto& r : m_.reactions) {
+    CellSet from = visited.toCellSet();
+    const auto& item = spec_.items[r.item];
+    for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+      const PlanStep& step = m_.plan.steps[i];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (!a.isMotion()) continue;
+      const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+      if (!attr.cells.containsAll(from)) {
+        for (CellIndex c : from)
+          if (!attr.cells.test(c)) {
+            fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
+                 ", where the robot may be when the trigger comes");
+            return std::move(res_);
+          }
+      }
+      from = legEnds(g_, attr, from);
+    }
+    for (const auto& [action, idx] : res_.attractorOf) {
+      bool inReaction = false;
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
+      if (inReaction) continue;
+      const Attractor& attr = res_.attractors[idx];
+      for (CellIndex c : from)
+        if (!attr.cells.test(c)) {
+          fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
+               m_.plan.actions[action].label + " cannot resume from there");
+          return std::move(res_);
+        }
+    }
+  }
+
+  for (const auto& item : spec_.items) {
+    if (item.kind != ConjunctKind::NextResponse) continue;
+    CellBits answer = cellsWhere(g_, item.body, req_.startState, true);
+    answer &= everySafe;
+    res_.responseAnswers.push_back(std::move(answer));
+  }
+  return std::move(res_);
+}
+
+}  // namespace
+
+WinningResult getWinningRegion(const WinningRequest& request) { return Solver(request).run(); }
+
+}  // namespace btsynth::interp

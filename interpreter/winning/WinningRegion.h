@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// GetWinningRegion (the paper's Algorithm 9) with Reachable (Algorithm 7):
+// the safe set of the G conjuncts, pruned by the next-step responses, then
+// one attractor per motion action of the synthesized tree, checked leg by
+// leg in execution order from where the robot will be, including the
+// return to the first G F target. The result says whether the mission is
+// realizable and, if not, why — in cells and names.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "interpreter/model/Model.h"
+#include "interpreter/synthesis/MissionSynthesis.h"
+#include "interpreter/winning/CellBits.h"
+#include "interpreter/winning/Fixpoints.h"
+#include "interpreter/winning/Game.h"
+
+namespace btsynth::interp {
+
+struct WinningRequest {
+  const Game* game = nullptr;
+  const Model* model = nullptr;
+  const MissionSpec* spec = nullptr;
+  const SynthesizedMission* mission = nullptr;
+  CellSet startCells;          // where the robot will be when the mission starts
+  PlanState startState;
+};
+
+struct WinningResult {
+  bool realizable = false;
+  std::string reason;                         // when not realizable
+  CellBits winning;                           // W: the union of the attractors (or the safe set)
+  CellBits safe;                              // the safe set at the mission's start
+  std::vector<Attractor> attractors;          // one per motion action used
+  std::map<uint32_t, size_t> attractorOf;     // motion action number -> attractors index
+  std::vector<std::string> attractorLabels;   // "MoveTo(T)"
+  CellSet endCells;                           // where the robot may be when the mission gives way
+  // Next-step responses, for the executor's shield: where each answer may
+  // put the robot (s ∩ the safe set).
+  std::vector<CellBits> responseAnswers;
+  double safetyMs = 0, reachMs = 0;           // for --timing
+};
+
+WinningResult getWinningRegion(const WinningRequest& request);
+
+// The cells where `f` holds in the prediction `st` for every value of the
+// inputs it reads (universal = true) or for some (universal = false).
+CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,
+                    const std::vector<uint32_t>& eventsNow = {});
+
+}  // namespace btsynth::interp
