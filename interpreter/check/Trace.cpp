@@ -74,6 +74,16 @@ class Fields {
     return true;
   }
 
+  // Optional; the neighbourhood of a grid.
+  bool fourOrEight(const char* key, int64_t& out) {
+    const json* v = find(key, false);
+    if (!v) return false;
+    std::optional<int64_t> n = asInteger(*v, 4, 8);
+    if (!n || (*n != 4 && *n != 8)) return fail(key, "must be 4 or 8");
+    out = *n;
+    return true;
+  }
+
   bool number(const char* key, double& out, bool required) {
     const json* v = find(key, required);
     if (!v) return false;
@@ -209,13 +219,14 @@ class Fields {
 
 // Each reader fills one kind's struct; required fields are the ones the
 // checker relies on (docs/trace-check.md, "What is read").
+// world ::= rows cols [cell] [moves] [blocked] [regions] [slippery] [tick] [inputs] [robots]
 EventBody readWorld(Fields& f, const TraceLimits& limits) {
   auto w = std::make_shared<TraceWorld>();
   int64_t moves = 4;
   f.integer("rows", w->rows, true, 1, limits.maxCoordinate);
   f.integer("cols", w->cols, true, 1, limits.maxCoordinate);
   if (f.number("cell", w->cellSide, false) && !(w->cellSide > 0)) f.fail("cell", "must be positive");
-  if (f.integer("moves", moves, false, 4, 8) && moves != 4 && moves != 8) f.fail("moves", "must be 4 or 8");
+  f.fourOrEight("moves", moves);
   w->moves = static_cast<int>(moves);
   f.cellList("blocked", w->blocked, false);
   f.regions("regions", w->regions, false);
@@ -226,6 +237,7 @@ EventBody readWorld(Fields& f, const TraceLimits& limits) {
   return WorldEvent{std::move(w)};
 }
 
+// body ::= the fields of kind `ev` (TRACE.md); an unknown kind has none we read
 EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) {
   constexpr int64_t kMaxCount = INT64_MAX;
   if (ev == "world") return readWorld(f, limits);
@@ -338,6 +350,7 @@ bool isBlank(std::string_view text) {
 
 }  // namespace
 
+// event ::= '{' "t": NUMBER, "ev": STRING, body '}'   (fields in any order)
 std::variant<TraceEvent, TraceError> parseTraceEvent(const json& value, size_t line,
                                                      const TraceLimits& limits) {
   if (!value.is_object()) return TraceError{line, "expected a JSON object"};
@@ -359,6 +372,7 @@ std::variant<TraceEvent, TraceError> parseTraceEvent(const json& value, size_t l
   return event;
 }
 
+// line ::= JSON-text, at most maxNesting deep
 std::variant<TraceEvent, TraceError> parseTraceLine(std::string_view text, size_t line,
                                                     const TraceLimits& limits) {
   if (nestingDepth(text, limits.maxNesting) > limits.maxNesting)

@@ -131,6 +131,7 @@ TEST(TraceParse, MalformedLinesAreErrorsWithTheirMessage) {
   EXPECT_EQ(errorOf(R"J({"t":0,"ev":"world","rows":0,"cols":3})J").message,
             "world: field 'rows' must be an integer from 1 to 1000000000");
   EXPECT_EQ(errorOf(R"J({"t":0,"ev":"world","rows":2,"cols":3,"moves":6})J").message, "world: field 'moves' must be 4 or 8");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"world","rows":2,"cols":3,"moves":"8"})J").message, "world: field 'moves' must be 4 or 8");
   EXPECT_EQ(errorOf(R"J({"t":0,"ev":"world","rows":2,"cols":3,"tick":0})J").message, "world: field 'tick' must be positive");
   EXPECT_EQ(errorOf(R"J({"t":0,"ev":"world","rows":2,"cols":3,"regions":{"A":[[1]]}})J").message,
             "world: field 'regions' region 'A' must be a list of [row, col]");
