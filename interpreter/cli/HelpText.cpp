@@ -247,30 +247,39 @@ show missions
 
   See also: export, snapshot.
 )~"},
-    Topic{"export", true, "write a behavior tree as BehaviorTree.CPP XML or Graphviz",
+    Topic{"export", true, "write a behavior tree (XML, Graphviz) or the world (JSON)",
           R"~(export bt MISSION "FILE"
+export world "FILE.json"
 
-  Writes a mission's behavior tree to FILE: BehaviorTree.CPP v4 XML, or a
-  Graphviz graph when FILE ends in ".dot". Relative paths are relative to the
+  Writes a mission's behavior tree to FILE: BehaviorTree.CPP v4 XML when FILE
+  ends in ".xml", a Graphviz graph when it ends in ".dot". `export world`
+  writes the grid as JSON: the fields of the trace's world line (see `help
+  trace`) plus every obstacle's geometry. Relative paths are relative to the
   current directory.
 
   Examples:
     export bt phi1 "phi1.xml"
     export bt phi1 "phi1.dot"
+    export world "world.json"
 
-  See also: show bt.
+  See also: show bt, show world.
 )~"},
-    Topic{"snapshot", true, "render the scene off-screen to a PNG",
+    Topic{"snapshot", true, "render the scene off-screen to a PNG, once or during runs",
           R"~(snapshot "FILE" [size W H] [with winning MISSION] [view top|3d]
+snapshot every N s "PATTERN" [size W H] [with winning MISSION] [view top|3d]
 
   Renders the scene off-screen (OSMesa or EGL, see --render in `help cli`) to
   a PNG file: W by H pixels (default 800 by 600), optionally shading a
   mission's winning set, seen from the top (the default) or in perspective.
+  With `every N s`, a frame is rendered every N seconds of simulated time
+  during later runs; PATTERN holds one number pattern such as %04d for the
+  frame number.
 
   Examples:
     snapshot "scene.png"
     snapshot "phi1.png" size 1024 768 with winning phi1
     snapshot "scene3d.png" view 3d
+    snapshot every 1 s "frames/f%04d.png"
 
   See also: show world, cli.
 )~"},
@@ -312,9 +321,11 @@ help TOPIC
 )~"},
     Topic{"quit", true, "leave the session (exit status 0)",
           R"~(quit
+exit
 
-  Ends the session with exit status 0. In a script it stops the script and
-  the scripts after it. At the prompt, Ctrl-D on an empty line does the same.
+  Ends the session with exit status 0; `exit` is the same. In a script it
+  stops the script and the scripts after it. At the prompt, Ctrl-D on an
+  empty line does the same.
 
   Examples:
     quit
@@ -412,7 +423,9 @@ help TOPIC
 )~"},
 };
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, 5> kAliases = {{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 7> kAliases = {{
+    {"at", "set"},     // at T s set NAME VALUE
+    {"exit", "quit"},
     {"formula", "formulas"},
     {"ltl", "formulas"},
     {"fltl", "formulas"},

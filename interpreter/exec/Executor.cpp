@@ -241,6 +241,10 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   }
   if (moving_) return bt::Status::Running;   // an action starts only at a cell centre
   if (!run.started) {
+    // One robot does one action at a time: whatever it was doing has been
+    // pre-empted (the engine's own sweep would notice only after this tick).
+    for (size_t other = 0; other < runs_.size(); ++other)
+      if (other != id && runs_[other].started) halt(static_cast<uint32_t>(other));
     run.started = true;
     run.since = now_;
     trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "start"}});

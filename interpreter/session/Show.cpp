@@ -105,11 +105,12 @@ void SessionState::showWorld() {
     for (const auto& [name, o] : model_.objects)
       if (auto c = exec_->objectCell(symbols_.objects.find(name))) grid[*c] = '*';
     if (model_.robot) grid[exec_->robotCell()] = '@';
-    out_ << columnHeader(g.cols, 2) << '\n';
+    const int width = g.cols >= 10 ? 3 : 2;
+    out_ << columnHeader(g.cols, width) << '\n';
     for (int32_t r = 1; r <= g.rows; ++r) {
       std::ostringstream line;
       line << std::setw(4) << r << ' ';
-      for (int32_t c = 1; c <= g.cols; ++c) line << ' ' << grid[size_t(r - 1) * g.cols + (c - 1)];
+      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(width) << grid[size_t(r - 1) * g.cols + (c - 1)];
       out_ << line.str() << '\n';
     }
     std::string l = "legend: ";

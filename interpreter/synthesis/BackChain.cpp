@@ -279,7 +279,7 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   std::vector<size_t> order(pres.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   const size_t maxAttempts = pres.size() * pres.size() + 1;
-  std::string lastConflict;
+  std::string lastConflict, firstFailure;
   for (size_t attempt = 0;; ++attempt) {
     Snapshot snap = snapshot(st);
     kids.clear();
@@ -300,8 +300,18 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
         reordered = true;
         break;
       }
+      if (s.outcome == Outcome::Failed && pos > 0 && attempt + 1 < maxAttempts) {
+        // An earlier sibling may have spoiled what this one needs (a
+        // conflict between sub-trees): try it one place earlier.
+        restore(snap, st);
+        if (firstFailure.empty()) firstFailure = s.error;
+        std::swap(order[pos], order[pos - 1]);
+        reordered = true;
+        break;
+      }
       if (s.outcome != Outcome::Ok) {
         protected_.resize(snap.protectedCount);
+        if (!firstFailure.empty()) s.error = firstFailure;
         return s;
       }
       kids.push_back(std::move(node));
