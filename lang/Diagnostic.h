@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // User errors are values: a Diagnostic says what is wrong and where, and the
-// printer renders it the LLVM way:
+// printer renders it the LLVM way (the source line as written, the caret
+// under the column, '~' across the rest of the range):
 //   FILE:LINE:COL: error: MESSAGE
-//     the source line
-//         ^~~~
-// Notes ride along (e.g. "to close '(' opened here").
+//   the source line
+//       ^~~~
+// Notes ride along (e.g. "to match this '('").
 #pragma once
 
 #include <string>

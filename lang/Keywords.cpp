@@ -75,11 +75,19 @@ std::optional<std::string_view> closestWord(std::string_view word,
   return best;
 }
 
+std::string quoted(std::string_view word) {
+  constexpr size_t kMax = 32;
+  if (word.size() <= kMax) return "'" + std::string(word) + "'";
+  size_t cut = kMax;
+  while (cut > 0 && (static_cast<unsigned char>(word[cut]) & 0xC0) == 0x80) --cut;
+  return "'" + std::string(word.substr(0, cut)) + "...'";
+}
+
 std::string quotedList(const std::vector<std::string_view>& words) {
   std::string out;
   for (size_t i = 0; i < words.size(); ++i) {
     if (i > 0) out += i + 1 == words.size() ? " or " : ", ";
-    out += "'" + std::string(words[i]) + "'";
+    out += quoted(words[i]);
   }
   return out;
 }

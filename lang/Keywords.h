@@ -15,6 +15,10 @@ namespace btsynth::lang {
 std::optional<std::string_view> closestWord(std::string_view word,
                                             const std::vector<std::string_view>& candidates);
 
+// "'word'" for a message; a word longer than a screenful is cut ("'aaa...'"),
+// since a name or a number may be 100 000 bytes long.
+std::string quoted(std::string_view word);
+
 // "'a'", "'a' or 'b'", "'a', 'b' or 'c'".
 std::string quotedList(const std::vector<std::string_view>& words);
 

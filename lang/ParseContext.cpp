@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "lang/Keywords.h"
+
 namespace btsynth::lang {
 
 ParseContext::ParseContext(const SourceBuffer& source, LexResult lexed, LexMode mode,
@@ -110,12 +112,7 @@ std::string ParseContext::describe(const Token& t) const {
     case TokenKind::End: return "end of input";
     default: break;
   }
-  // Quote at most a screenful: a token may be a 100 000-digit number.
-  constexpr size_t kMax = 32;
-  if (t.text.size() <= kMax) return "'" + std::string(t.text) + "'";
-  size_t cut = kMax;
-  while (cut > 0 && (static_cast<unsigned char>(t.text[cut]) & 0xC0) == 0x80) --cut;
-  return "'" + std::string(t.text.substr(0, cut)) + "...'";
+  return quoted(t.text);
 }
 
 void ParseContext::fail(Diagnostic d) {

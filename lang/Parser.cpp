@@ -16,8 +16,6 @@ namespace btsynth::lang {
 
 namespace {
 
-std::string quote(std::string_view word) { return "'" + std::string(word) + "'"; }
-
 // The options of a statement that may come in any order, each at most once.
 class OptionSet {
  public:
@@ -45,7 +43,7 @@ std::string_view OptionSet::next(ParseContext& cx) {
     if (names_[i] != t.text) continue;
     if (first_[i].begin.valid()) {
       Diagnostic d = Diagnostic::error(t.range, "duplicate " + std::string(noun_) + " " +
-                                                    quote(t.text));
+                                                    quoted(t.text));
       d.withNote(first_[i], "first given here");
       cx.fail(std::move(d));
     }
@@ -53,10 +51,10 @@ std::string_view OptionSet::next(ParseContext& cx) {
     cx.advance();
     return names_[i];
   }
-  std::string message = "unknown " + std::string(noun_) + " " + quote(t.text) + " for " +
-                        quote(owner_);
+  std::string message = "unknown " + std::string(noun_) + " " + quoted(t.text) + " for " +
+                        quoted(owner_);
   if (auto guess = closestWord(t.text, names_))
-    message += "; did you mean " + quote(*guess) + "?";
+    message += "; did you mean " + quoted(*guess) + "?";
   else
     message += "; expected " + quotedList(names_);
   cx.failAt(t.range, std::move(message));
@@ -71,9 +69,9 @@ bool OptionSet::seen(std::string_view name) const {
 // A word out of a closed set ("world" after `show`), with a guess on a typo.
 std::string unknownWord(std::string_view what, std::string_view word,
                         const std::vector<std::string_view>& choices) {
-  std::string message = "unknown " + std::string(what) + " " + quote(word);
+  std::string message = "unknown " + std::string(what) + " " + quoted(word);
   if (auto guess = closestWord(word, choices))
-    return message + "; did you mean " + quote(*guess) + "?";
+    return message + "; did you mean " + quoted(*guess) + "?";
   return message + "; expected " + quotedList(choices);
 }
 
@@ -141,19 +139,19 @@ std::string StatementParser::expectPath(std::string message, SourceRange& range)
 bool StatementParser::expectBool(const Name& after) {
   if (cx_.acceptWord("true")) return true;
   if (cx_.acceptWord("false")) return false;
-  cx_.failHere("expected 'true' or 'false' after " + quote(after.text));
+  cx_.failHere("expected 'true' or 'false' after " + quoted(after.text));
 }
 
 double StatementParser::expectPositive(std::string_view option) {
-  const Token& t = expectNumber(cx_, "expected a number after " + quote(option));
-  if (t.number <= 0) cx_.failAt(t.range, quote(option) + " must be positive");
+  const Token& t = expectNumber(cx_, "expected a number after " + quoted(option));
+  if (t.number <= 0) cx_.failAt(t.range, quoted(option) + " must be positive");
   return t.number;
 }
 
 void StatementParser::acceptSeconds(const Token& number) {
   if (!number.suffix().empty()) {
     if (!isSecondsWord(number.suffix()))
-      cx_.failAt(number.range, "unknown time unit " + quote(number.suffix()) +
+      cx_.failAt(number.range, "unknown time unit " + quoted(number.suffix()) +
                                    "; times are in seconds ('s')");
     return;
   }
@@ -163,7 +161,7 @@ void StatementParser::acceptSeconds(const Token& number) {
 void StatementParser::expectEnd(std::string_view keyword) {
   if (!cx_.atStatementEnd())
     cx_.failHere("unexpected " + cx_.describe(cx_.peek()) + " at the end of the " +
-                 quote(keyword) + " statement");
+                 quoted(keyword) + " statement");
 }
 
 // The text of tokens [first, end) as written, one line at a time (so that
@@ -217,9 +215,9 @@ Statement StatementParser::parseStatement() {
     bool known = false;
     for (std::string_view k : keywords) known = known || k == first.text;
     if (!known) {
-      std::string message = "unknown statement " + quote(first.text);
+      std::string message = "unknown statement " + quoted(first.text);
       if (auto guess = closestWord(first.text, keywords))
-        message += "; did you mean " + quote(*guess) + "?";
+        message += "; did you mean " + quoted(*guess) + "?";
       cx_.failAt(first.range, std::move(message));
     }
     cx_.advance();
@@ -250,7 +248,7 @@ Statement StatementParser::parseStatement() {
     return stmt;
   }
   assert(false && "a statement keyword without a rule");
-  cx_.failAt(first.range, "unknown statement " + quote(keyword));
+  cx_.failAt(first.range, "unknown statement " + quoted(keyword));
 }
 
 // world ::= 'world' INTEGER 'by' INTEGER {'cell' NUMBER | 'moves' ('4' | '8')}
@@ -392,14 +390,14 @@ StatementBody StatementParser::parseAction() {
       Name p = expectName("expected a parameter name after " + cx_.describe(cx_.previous()));
       for (const Name& q : a.params) {
         if (q.text != p.text) continue;
-        Diagnostic d = Diagnostic::error(p.range, "duplicate parameter " + quote(p.text));
+        Diagnostic d = Diagnostic::error(p.range, "duplicate parameter " + quoted(p.text));
         d.withNote(q.range, "first declared here");
         cx_.fail(std::move(d));
       }
       a.params.push_back(std::move(p));
       if (cx_.accept(TokenKind::Comma)) continue;
       if (cx_.check(TokenKind::RParen)) break;
-      cx_.failHere("expected ',' or ')' after parameter " + quote(a.params.back().text),
+      cx_.failHere("expected ',' or ')' after parameter " + quoted(a.params.back().text),
                    open.range, "to match this '('");
     }
   }
@@ -424,7 +422,7 @@ StatementBody StatementParser::parseAction() {
   }
   if (!clauses.seen("pre"))
     cx_.failAt(a.name.range,
-               "action " + quote(a.name.text) + " has no 'pre' clause (write 'pre -' for none)");
+               "action " + quoted(a.name.text) + " has no 'pre' clause (write 'pre -' for none)");
   return a;
 }
 
@@ -562,7 +560,7 @@ StatementBody StatementParser::parseShow() {
   }
   cx_.advance();
   if (s.what == ShowStmt::What::Bt || s.what == ShowStmt::What::Winning)
-    s.name = expectName("expected a mission name after " + quote(t.text));
+    s.name = expectName("expected a mission name after " + quoted(t.text));
   expectEnd("show");
   return s;
 }
@@ -666,6 +664,7 @@ ParseResult parse(const SourceBuffer& source, const ParseLimits& limits) {
     size_t start = cx.position();
     try {
       result.statements.push_back(parser.parseStatement());
+      assert(cx.atStatementEnd() && "a statement rule stopped short of the line's end");
     } catch (const SyntaxError&) {
       // Resynchronise at the next statement: one error per statement, so a
       // mistake never cascades into errors about what follows it.

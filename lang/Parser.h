@@ -12,7 +12,7 @@
 
 namespace btsynth::lang {
 
-// Limits that keep hostile input from hurting (docs/limits.md).
+// Limits that keep hostile input from hurting (docs/language.md, Limits).
 struct ParseLimits {
   uint32_t maxNesting = 256;       // parentheses / unary operators in a formula
   uint64_t maxNumberMagnitude = 1'000'000'000;  // integers and reals, in absolute value

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "lang/Terms.h"
 
+#include "lang/Keywords.h"
+
 namespace btsynth::lang {
 
 const Token& expectNumber(ParseContext& cx, std::string message) {
   const Token& t = cx.expect(TokenKind::Number, std::move(message));
   if (t.suffixLength > 0)
-    cx.failAt(t.range, "unexpected '" + std::string(t.suffix()) + "' after the number '" +
-                           std::string(t.digits()) + "'");
+    cx.failAt(t.range, "unexpected " + quoted(t.suffix()) + " after the number " +
+                           quoted(t.digits()));
   return t;
 }
 
@@ -100,7 +102,7 @@ Atom parseAtom(ParseContext& cx) {
       atom.args.push_back(std::move(term));
       if (cx.accept(TokenKind::Comma)) continue;
       if (cx.check(TokenKind::RParen)) break;
-      cx.failHere("expected ',' or ')' after an argument of '" + atom.predicate.text + "'",
+      cx.failHere("expected ',' or ')' after an argument of " + quoted(atom.predicate.text),
                   open.range, "to match this '('");
     }
   }

@@ -7,6 +7,7 @@ add_executable(lang_tests
   LexerTest.cpp
   LimitsTest.cpp
   ParserTest.cpp
+  PropertyTest.cpp
   RecoveryTest.cpp
 )
 target_link_libraries(lang_tests PRIVATE btsynth_lang GTest::gtest_main)

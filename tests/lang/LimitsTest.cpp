@@ -117,6 +117,13 @@ TEST(Limits, HugeNumberIsUnderlinedWithinAScreen) {
             0u);
 }
 
+TEST(Limits, HugeNamesAreCutInMessages) {
+  std::string name(100000, 'a');
+  EXPECT_EQ(errorOf(name), "unknown statement '" + std::string(32, 'a') + "...'");
+  EXPECT_EQ(errorOf("world 2 by 2 " + name), "unknown option '" + std::string(32, 'a') +
+                                                 "...' for 'world'; expected 'cell' or 'moves'");
+}
+
 TEST(Limits, BinaryGarbage) {
   std::mt19937 rng(7);
   std::string text(1 << 20, '\0');
