@@ -352,7 +352,7 @@ void Executor::startMove(int dir) {
     const uint8_t mask = game_->moveMask(robot_cell_);
     for (int d = 0; d < game_->directions(); ++d) {
       if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
-      uint32_t l = attr ? attr->layer[game_->step(robot_cell_, d)] : 0;
+      uint32_t l = attr ? attr->layerOf(game_->step(robot_cell_, d)) : 0;
       if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
     }
     if (best < 0) return;   // staying answers (the winning set guarantees one of the two)

@@ -78,7 +78,7 @@ void SessionState::showWinning(const MissionRecord& m) {
     const Attractor& a = w.attractors[i];
     map("Γ layers of " + w.attractorLabels[i] + " (0 = target, # obstacle, x outside):", [&](CellIndex c) -> std::string {
       if (!world_->isFree(c)) return "#";
-      return a.layer[c] == kNoLayer ? "x" : std::to_string(a.layer[c]);
+      return a.layerOf(c) == kNoLayer ? "x" : std::to_string(a.layerOf(c));
     });
   }
 }

@@ -130,7 +130,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       const Attractor& a = winning->winning.attractors.front();
       sc.winningLayer.assign(world_->cellCount(), -1);
       for (CellIndex c = 0; c < world_->cellCount(); ++c)
-        if (a.layer[c] != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layer[c], INT32_MAX));
+        if (a.layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layerOf(c), INT32_MAX));
       sc.winningName = winning->name + " " + winning->winning.attractorLabels.front();
     }
     char title[96];

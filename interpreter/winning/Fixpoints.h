@@ -37,6 +37,8 @@ struct Attractor {
   CellBits cells;
   std::vector<uint32_t> layer;    // kNoLayer outside
   uint32_t depth = 0;             // the largest layer
+  // The Γ layer of c, kNoLayer outside: what callers read.
+  uint32_t layerOf(CellIndex c) const { return layer[c]; }
 };
 Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& target);
 
