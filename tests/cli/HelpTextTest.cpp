@@ -3,7 +3,11 @@
 // formulas, trace and cli, each with usage and examples, all in the index.
 #include "interpreter/cli/HelpText.h"
 
+#include <sstream>
+
 #include <gtest/gtest.h>
+
+#include "lang/Parser.h"
 
 namespace btsynth::cli {
 namespace {
@@ -51,6 +55,8 @@ TEST(HelpText, AliasesAndUnknownTopics) {
   EXPECT_EQ(helpText("formula"), helpText("formulas"));
   EXPECT_EQ(helpText("ltl"), helpText("formulas"));
   EXPECT_EQ(helpText("options"), helpText("cli"));
+  EXPECT_EQ(helpText("at"), helpText("set"));
+  EXPECT_EQ(helpText("exit"), helpText("quit"));
   EXPECT_FALSE(helpText("nope").has_value());
   EXPECT_FALSE(helpText("").has_value());
   EXPECT_FALSE(helpText("World").has_value());   // keywords are lower case
@@ -71,6 +77,45 @@ TEST(HelpText, TheIndexListsEveryTopicOnItsOwnLine) {
   EXPECT_LT(index.find("\n  quit"), index.find("Other topics:\n"));
   EXPECT_GT(index.find("\n  formulas"), index.find("Other topics:\n"));
   EXPECT_EQ(index.find("  world     declare the grid"), index.find("\n") + 1);
+}
+
+// The example lines of a topic: the indented lines after "Example(s):".
+std::vector<std::string> examples(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  bool inExamples = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line == "  Examples:" || line == "  Example:") {
+      inExamples = true;
+    } else if (inExamples && line.starts_with("    ")) {
+      out.push_back(line.substr(4));
+    } else {
+      inExamples = false;
+    }
+  }
+  return out;
+}
+
+TEST(HelpText, EveryExampleParses) {
+  size_t count = 0;
+  for (std::string_view topic : helpTopics()) {
+    for (const std::string& example : examples(*helpText(topic))) {
+      // The cli and trace topics show shell commands and trace lines.
+      if (example.starts_with("btsynth ") || example.starts_with("{")) continue;
+      lang::SourceBuffer source("<help " + std::string(topic) + ">", example + "\n");
+      lang::ParseResult r = lang::parse(source);
+      EXPECT_TRUE(r.diagnostics.empty() && !r.incomplete && r.statements.size() == 1)
+          << topic << ": " << example << "\n"
+          << (r.diagnostics.empty() ? "" : lang::formatDiagnostic(r.diagnostics[0], source));
+      ++count;
+    }
+  }
+  EXPECT_GT(count, 50u);
+}
+
+TEST(HelpText, EveryStatementKeywordOfTheParserHasHelp) {
+  for (std::string_view keyword : lang::statementKeywords())
+    EXPECT_TRUE(helpText(keyword).has_value()) << keyword;
 }
 
 }  // namespace

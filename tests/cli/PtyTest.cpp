@@ -386,6 +386,28 @@ TEST_F(RealPrompt, PromptErrorsHistoryContinuationCtrlCAndCtrlD) {
   EXPECT_EQ(p.wait(), 0) << p.output();
   EXPECT_EQ(slurp(state_ / "btsynth/history"), "frobnicate\nworld 3 by 3\nfrobnicate\n");
 }
+
+TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
+  const fs::path script = home_ / "patrol.bts";
+  std::ofstream(script) << "world 10 by 10\n"
+                           "region p1 = (2,9)\n"
+                           "region p2 = (9,2)\n"
+                           "robot R at (1,1)\n"
+                           "action MoveTo(p)     pre -          eff at(R, p)\n"
+                           "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n"
+                           "mission patrol: GF image(p1) & GF image(p2)\n";
+  PtyProcess p(binary(), {"-i", script.string()}, env());
+  EXPECT_SEES(p, "btsynth> ");
+  // Ten million simulated seconds: many minutes of work unless cancelled.
+  p.send("run 100000000 ticks\r");
+  EXPECT_SEES(p, "TakeImage(p2)");
+  p.send(kCtrlC);
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("step\r");
+  EXPECT_SEES(p, "btsynth> ");
+  p.send(kCtrlD);
+  EXPECT_EQ(p.wait(), 0);
+}
 #endif
 
 }  // namespace
