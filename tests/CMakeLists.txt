@@ -6,3 +6,19 @@ foreach(area lang world render interpreter cli golden)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The paper's examples in samples/ stay copies of the spec's, which must run as written.
+foreach(example paper_scenario1 paper_scenario2 unrealizable)
+  set(spec ${PROJECT_SOURCE_DIR}/../shared/spec/examples/${example}.bts)
+  if(EXISTS ${spec})
+    add_test(NAME samples.${example}_matches_spec
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${spec} ${PROJECT_SOURCE_DIR}/samples/${example}.bts)
+    if(TARGET btsynth)
+      # As written, from the spec folder itself; the trace is re-checked by `check` inside the scripts.
+      add_test(NAME examples.${example}_runs_as_written
+               COMMAND btsynth ${example}.bts
+               WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/../shared/spec/examples)
+      set_tests_properties(examples.${example}_runs_as_written PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL|VIOLATED|error:")
+    endif()
+  endif()
+endforeach()
