@@ -37,7 +37,7 @@ std::string_view OptionSet::next(ParseContext& cx) {
   if (cx.atStatementEnd()) return {};
   const Token& t = cx.peek();
   if (t.kind != TokenKind::Identifier)
-    cx.failHere("unexpected " + cx.describe(t) + " in '" + std::string(owner_) + "'; expected " +
+    cx.failHere("unexpected " + cx.describe(t) + " in " + quoted(owner_) + "; expected " +
                 quotedList(names_));
   for (size_t i = 0; i < names_.size(); ++i) {
     if (names_[i] != t.text) continue;
@@ -74,8 +74,6 @@ std::string unknownWord(std::string_view what, std::string_view word,
     return message + "; did you mean " + quoted(*guess) + "?";
   return message + "; expected " + quotedList(choices);
 }
-
-const std::vector<std::string_view> kSecondWords = {"s", "sec", "seconds"};
 
 bool isSecondsWord(std::string_view w) {
   return w == "s" || w == "sec" || w == "seconds";
@@ -479,7 +477,7 @@ StatementBody StatementParser::parseRun() {
   SourceRange unitRange = n.range;
   if (unit.empty()) {
     if (!cx_.check(TokenKind::Identifier))
-      cx_.failHere("expected a unit after '" + std::string(number) + "': 's', 'ticks' or 'cycles'");
+      cx_.failHere("expected a unit after " + quoted(number) + ": 's', 'ticks' or 'cycles'");
     unit = cx_.peek().text;
     unitRange = cx_.advance().range;
   }
