@@ -31,6 +31,9 @@ ReadlineLineReader::ReadlineLineReader(FILE* in, FILE* out, std::string historyP
   rl_instream = in_;
   rl_outstream = out_;
   rl_catch_signals = 0;              // Ctrl-C is ours (Interrupt.h)
+  // Readline's SIGWINCH handler stays installed while we wait in ppoll, so
+  // a resize interrupts the wait and is acted on at once (rl_check_signals).
+  rl_persistent_signal_handlers = 1;
   rl_attempted_completion_function = &ReadlineLineReader::onComplete;
   // Inside "..." (load, export, snapshot) readline completes file names.
   rl_completer_quote_characters = "\"";
@@ -74,7 +77,10 @@ std::optional<std::string> ReadlineLineReader::readLine(const std::string& promp
     }
     pollfd p{fileno(in_), POLLIN, 0};
     const int n = ppoll(&p, 1, nullptr, &waiting);
-    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno == EINTR) {
+      rl_check_signals();
+      continue;
+    }
     if (n < 0 || (p.revents & POLLNVAL)) {
       // The terminal is gone: the same as Ctrl-D.
       rl_callback_handler_remove();
