@@ -18,6 +18,7 @@ add_library(btsynth_interpreter STATIC
   bt/Reaction.cpp
   bt/TreePrinter.cpp
   bt/TreeExport.cpp
+  bt/DotRender.cpp
   synthesis/Ground.cpp
   synthesis/BackChain.cpp
   synthesis/MissionSynthesis.cpp
@@ -37,6 +38,15 @@ target_include_directories(btsynth_interpreter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btsynth_interpreter
   PUBLIC btsynth_lang btsynth_world Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE btsynth_check btsynth_render btsynth_help)
+
+# `export bt NAME "F.svg"|"F.png"` draws with Graphviz's library when it is
+# installed (Debian: libgraphviz-dev); without it those two say so. GLOBAL,
+# so the tests can see whether the build has it.
+pkg_check_modules(GVC QUIET IMPORTED_TARGET GLOBAL libgvc libcgraph)
+if(GVC_FOUND)
+  target_link_libraries(btsynth_interpreter PRIVATE PkgConfig::GVC)
+  set_source_files_properties(bt/DotRender.cpp PROPERTIES COMPILE_DEFINITIONS BTSYNTH_HAVE_GRAPHVIZ)
+endif()
 
 add_subdirectory(check)
 # The command line and the prompt (interpreter/cli/README.md). Last, so that

@@ -69,7 +69,8 @@ int runCommandLine(const DriverRequest& req, interp::StatementRunner& runner,
     takeInterrupt();
     std::string banner = versionText();
     banner.pop_back();   // its newline
-    out << banner << " - 'help' lists the statements, 'quit' or Ctrl-D leaves.\n";
+    (req.promptOut ? *req.promptOut : out)
+        << banner << " - 'help' lists the statements, 'quit' or Ctrl-D leaves.\n";
     std::unique_ptr<LineReader> reader = req.makeLineReader();
     return Repl(*reader, runner, out).run();
   }

@@ -25,6 +25,9 @@ struct DriverRequest {
   size_t maxScriptBytes = kMaxScriptBytes;
   // Makes the prompt's reader; called only when the prompt starts.
   std::function<std::unique_ptr<LineReader>()> makeLineReader;
+  // Where the prompt's greeting goes: the terminal the prompt is on
+  // (null = `out`; main() passes stderr when stdout is redirected).
+  std::ostream* promptOut = nullptr;
 };
 
 // Whether this command line ends at the prompt: with no script or with -i,
@@ -34,7 +37,7 @@ bool willPrompt(const CommandLine& commandLine, bool stdinIsTerminal);
 // Runs everything and returns the exit status: 0, or 1 at the first script
 // that cannot be read or whose run returned Error (its diagnostics are the
 // runner's; a read error is printed on `err`). With -i an error stops the
-// scripts but not the prompt that follows. `out` gets the prompt's banner.
+// scripts but not the prompt that follows.
 int runCommandLine(const DriverRequest& request, interp::StatementRunner& runner,
                    std::ostream& out, std::ostream& err);
 

@@ -20,6 +20,8 @@ struct MissionRecord {
   MissionSpec spec;
   SynthesizedMission synth;
   WinningResult winning;
+  CellSet startCells;            // where it was checked to start from
+  PlanState startState;
   enum class Status { Unrealizable, Queued, Running, Done, Failed } status = Status::Queued;
   uint64_t cycles = 0;           // completed G F cycles
   uint64_t startTick = 0, endTick = 0;

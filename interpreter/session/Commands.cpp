@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "interpreter/bt/DotRender.h"
 #include "interpreter/bt/TreeExport.h"
 #include "interpreter/check/Trace.h"
 #include "interpreter/check/TraceCheck.h"
@@ -99,10 +100,14 @@ StmtResult SessionState::doStep(const lang::Statement& s, const lang::StepStmt& 
 StmtResult SessionState::doSet(const lang::Statement& s, const lang::SetStmt& st) {
   if (auto e = needWorld(s)) return e;
   if (!model_.inputs.count(st.name.text)) {
-    auto k = model_.kindOf(st.name.text);
+    // Model::kindOf does not know missions; the session keeps those.
+    auto k = findMission(st.name.text) ? Model::NameKind::Mission : model_.kindOf(st.name.text);
+    // Declaring an input only helps when the name is still free.
+    const std::string hint = k == Model::NameKind::None
+                                 ? " (declare one with 'input " + st.name.text + "')"
+                                 : std::string();
     return Diagnostic::error(st.name.range, "'" + st.name.text + "' is " + nameKindNoun(k) +
-                                                "; only inputs can be set (declare one with 'input " +
-                                                st.name.text + "')");
+                                                "; only inputs can be set" + hint);
   }
   uint32_t id = symbols_.inputs.intern(st.name.text);
   traceWorldIfStale();
@@ -200,8 +205,13 @@ StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportSt
       text = bt::toBtCppXml(m->name, m->synth.tree, infos);
     } else if (ext == ".dot") {
       text = bt::toDot(m->name, m->synth.tree);
+    } else if (ext == ".svg" || ext == ".png") {
+      // Drawn by Graphviz's library where the build found it (bt/DotRender.h).
+      bt::DotRenderResult drawn = bt::renderDot(bt::toDot(m->name, m->synth.tree), ext.substr(1));
+      if (!drawn.ok) return Diagnostic::error(e.pathRange, drawn.error);
+      text = std::move(drawn.bytes);
     } else {
-      return Diagnostic::error(e.pathRange, "export bt writes .xml (BehaviorTree.CPP v4) or .dot (Graphviz), not '" +
+      return Diagnostic::error(e.pathRange, "export bt writes .xml (BehaviorTree.CPP v4), .dot (Graphviz), .svg or .png, not '" +
                                                 ext + "'");
     }
   } else {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "interpreter/session/SessionState.h"
+#include "interpreter/winning/WinningRegion.h"
 
 namespace btsynth::interp {
 
@@ -72,11 +73,17 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
   // An obstacle next to the robot can make its cell unusable for a wide
   // footprint: try, and take it back if so.
   std::vector<world::ObstacleId> ids;
+  const auto before = activeWinningMasks();
   for (const auto& ob : added) ids.push_back(world_->addObstacle(ob));
   if (model_.robot && !world_->isFree(exec_->robotCell())) {
     for (auto id : ids) world_->removeObstacle(id);
     return Diagnostic::error(s.range, "these obstacles would touch the robot " + model_.robot->name +
                                           "'s footprint at " + cellText(exec_->robotCell()));
+  }
+  if (auto why = missionsStillWin(before)) {
+    for (auto id : ids) world_->removeObstacle(id);
+    missionsStillWin({});   // re-solve against the restored world
+    return Diagnostic::error(s.range, *why);
   }
   model_.obstacles.insert(model_.obstacles.end(), added.begin(), added.end());
   world_trace_stale_ = true;
@@ -100,11 +107,17 @@ StmtResult SessionState::doObstacleShape(const lang::Statement& s, const world::
     return Diagnostic::error(s.range, "this obstacle lies outside the world (" + number(W) + " by " +
                                           number(H) + " metres, origin at the corner of cell (" +
                                           std::to_string(model_.grid.rows) + ",1))");
+  const auto before = activeWinningMasks();
   auto id = world_->addObstacle(o);
   if (model_.robot && !world_->isFree(exec_->robotCell())) {
     world_->removeObstacle(id);
     return Diagnostic::error(s.range, "this obstacle would touch the robot " + model_.robot->name +
                                           "'s footprint at " + cellText(exec_->robotCell()));
+  }
+  if (auto why = missionsStillWin(before)) {
+    world_->removeObstacle(id);
+    missionsStillWin({});
+    return Diagnostic::error(s.range, *why);
   }
   model_.obstacles.push_back(o);
   world_trace_stale_ = true;
@@ -303,18 +316,21 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
     for (const auto& e : sc.emits) if (e.predicate == p) return true;
     return false;
   };
-  for (const auto& e : schema.emits) {
+  // schema.emits and schema.eff run parallel to a.emits and a.eff, so the
+  // error can point at the clause that clashes.
+  for (size_t i = 0; i < schema.emits.size(); ++i) {
+    const SchemaAtom& e = schema.emits[i];
     bool clash = isEffPred(e.predicate, schema);
     for (const auto& other : model_.actions) clash = clash || isEffPred(e.predicate, other);
     for (const auto& f : model_.initialFacts) clash = clash || f.rfind(e.predicate + "(", 0) == 0 || f == e.predicate;
     if (clash)
-      return Diagnostic::error(a.name.range, "'" + e.predicate + "' is both an event (emits) and a fact (eff or fact)");
+      return Diagnostic::error(a.emits[i].range, "'" + e.predicate + "' is both an event (emits) and a fact (eff or fact)");
   }
-  for (const auto& l : schema.eff)
+  for (size_t i = 0; i < schema.eff.size(); ++i)
     for (const auto& other : model_.actions)
-      if (isEmitPred(l.atom.predicate, other))
-        return Diagnostic::error(a.name.range, "'" + l.atom.predicate + "' is an event of " + other.name +
-                                                   " and cannot also be an effect");
+      if (isEmitPred(schema.eff[i].atom.predicate, other))
+        return Diagnostic::error(a.eff[i].range, "'" + schema.eff[i].atom.predicate + "' is an event of " + other.name +
+                                                     " and cannot also be an effect");
   if (!(a.takes >= 0) || !std::isfinite(a.takes) || a.takes > 1e6)
     return Diagnostic::error(a.takesRange.begin.valid() ? a.takesRange : s.range,
                              "'takes' must be between 0 and 1000000 seconds");
@@ -322,6 +338,40 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
   if (schema.motionEffect && schema.durationTicks)
     return Diagnostic::error(a.takesRange, "a motion action takes as long as its path: drop 'takes'");
   model_.actions.push_back(std::move(schema));
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp
+
+namespace btsynth::interp {
+
+std::vector<std::pair<CellIndex, uint8_t>> SessionState::activeWinningMasks() const {
+  std::vector<std::pair<CellIndex, uint8_t>> out;
+  const MissionRecord* m = exec_->active();
+  if (!m || !world_) return out;
+  m->winning.winning.forEach([&](CellIndex c) { out.emplace_back(c, world_->moveMask(c)); });
+  return out;
+}
+
+std::optional<std::string> SessionState::missionsStillWin(const std::vector<std::pair<CellIndex, uint8_t>>& before) {
+  // The running mission is mid-plan, so its winning set cannot simply be
+  // solved again from its start: the change must leave it alone.
+  for (const auto& [c, mask] : before)
+    if (!world_->isFree(c) || world_->moveMask(c) != mask)
+      return "this obstacle changes cell " + cellText(c) + " inside the winning set of the running mission " +
+             exec_->active()->name + "; add it before the mission starts or after it is done";
+  for (auto* m : exec_->queue()) {
+    WinningRequest req;
+    req.game = game_.get();
+    req.model = &model_;
+    req.spec = &m->spec;
+    req.mission = &m->synth;
+    req.startCells = m->startCells;
+    req.startState = m->startState;
+    WinningResult w = getWinningRegion(req);
+    if (!w.realizable) return "this obstacle would make the queued mission " + m->name + " unrealizable: " + w.reason;
+    m->winning = std::move(w);
+  }
   return std::nullopt;
 }
 

@@ -96,6 +96,8 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   req.startCells = predictedStartCells();
   req.startState = start;
   record->winning = getWinningRegion(req);
+  record->startCells = req.startCells;
+  record->startState = req.startState;
 
   // Report, then trace, then queue.
   traceWorldIfStale();

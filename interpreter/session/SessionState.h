@@ -97,6 +97,10 @@ class SessionState {
   // Builds (or rebuilds, for a new robot radius) the abstraction.
   void rebuildWorld();
   void traceWorldIfStale();
+  // After the obstacles changed: the running mission's winning set must be
+  // untouched and every queued mission still realizable (re-solved).
+  std::optional<std::string> missionsStillWin(const std::vector<std::pair<CellIndex, uint8_t>>& before);
+  std::vector<std::pair<CellIndex, uint8_t>> activeWinningMasks() const;
   PlanState predictedStart() const;
   CellSet predictedStartCells() const;
   void runAndReport(const RunLimit& limit);

@@ -4,6 +4,7 @@
 // render::Scene, drawn off-screen (render/README.md).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/Fixpoints.h"
@@ -33,6 +34,15 @@ bool validFramePattern(const std::string& p) {
     i = j;
   }
   return conversions == 1;
+}
+
+// Missing folders on the way to a picture are made, as someone who writes
+// `snapshot every 1 s "frames/f%04d.png"` expects; when that fails, writing
+// the PNG says why.
+void makeParentFolders(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
 }
 
 }  // namespace
@@ -152,6 +162,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       if (exec_->now() % every) return;
       char path[4096];
       std::snprintf(path, sizeof path, pattern.c_str(), int((*frame)++));
+      makeParentFolders(path);
       render::RenderRequest req{scene(), path, backend};
       auto r = render::renderToPng(req);
       if (!r.ok) {
@@ -163,6 +174,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
     out_ << "frames every " << *sn.everySeconds << " s to " << sn.path << " during runs\n";
     return std::nullopt;
   }
+  makeParentFolders(sn.path);
   render::RenderRequest req{scene(), sn.path, backend};
   auto r = render::renderToPng(req);
   if (!r.ok) return Diagnostic::error(sn.pathRange, "snapshot failed: " + r.error);

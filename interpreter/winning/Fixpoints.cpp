@@ -1,10 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/winning/Fixpoints.h"
 
+#include <algorithm>
 #include <cassert>
-#include <deque>
 
 namespace btsynth::interp {
+
+CellBits freeCells(const Game& g) {
+  const size_t n = g.cellCount();
+  CellBits out(n);
+  auto& w = out.words();
+  for (size_t i = 0; i < w.size(); ++i) {
+    const CellIndex first = CellIndex(i * 64);
+    const unsigned k = unsigned(std::min<size_t>(64, n - first));
+    uint64_t x = 0;
+    for (unsigned j = 0; j < k; ++j) x |= uint64_t(g.isFree(first + j)) << j;
+    w[i] = x;
+  }
+  return out;
+}
 
 CellBits controlledPredecessor(const Game& g, const CellBits& x) {
   CellBits out(g.cellCount());
@@ -29,8 +43,7 @@ CellBits safetyFixpoint(const Game& g, const CellBits& good) {
   // νX. good ∩ CPre(X): every c ∈ good ∩ free keeps itself in X by staying,
   // so the first round is already the fixpoint.
   CellBits x = good;
-  for (CellIndex c = 0; c < g.cellCount(); ++c)
-    if (x.test(c) && !g.isFree(c)) x.reset(c);
+  x &= freeCells(g);
   return x;
 }
 
@@ -54,11 +67,12 @@ bool canAnswer(const Game& g, CellIndex c, const CellBits& answer, const CellBit
 CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits& trigger,
                           const CellBits& answer) {
   CellBits x = within;
-  for (CellIndex c = 0; c < g.cellCount(); ++c)
-    if (x.test(c) && !g.isFree(c)) x.reset(c);
+  x &= freeCells(g);
   // Worklist: a removal can only spoil the options of the cell's neighbours.
   std::vector<CellIndex> work;
-  x.forEach([&](CellIndex c) { if (trigger.test(c)) work.push_back(c); });
+  CellBits start = x;
+  start &= trigger;
+  start.forEach([&](CellIndex c) { work.push_back(c); });
   while (!work.empty()) {
     CellIndex c = work.back();
     work.pop_back();
@@ -69,51 +83,125 @@ CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits&
   return x;
 }
 
+// ---- Γ layers -------------------------------------------------------------------
+
+LayerMap::LayerMap(size_t cells, int32_t rows, int32_t cols)
+    : cols_(uint64_t(cols)),
+      tiles_per_row_((uint64_t(cols) + 7) / 8),
+      magic_(cols > 1 ? ~uint64_t{0} / uint64_t(cols) + 1 : 0),
+      nibbles_((cells + 1) / 2, 0),
+      base_(size_t((uint64_t(rows) + 7) / 8 * tiles_per_row_), kNoLayer) {
+  assert(uint64_t(rows) * uint64_t(cols) == cells);
+}
+
+void LayerMap::finish() {
+  std::sort(escapes_.begin(), escapes_.end());
+  escapes_.shrink_to_fit();
+  sorted_ = true;
+}
+
+uint32_t LayerMap::escaped(CellIndex c) const {
+  auto key = std::pair<CellIndex, uint32_t>(c, 0);
+  auto it = sorted_ ? std::lower_bound(escapes_.begin(), escapes_.end(), key)
+                    : std::find_if(escapes_.begin(), escapes_.end(), [&](const auto& e) { return e.first == c; });
+  assert(it != escapes_.end() && it->first == c);
+  return it->second;
+}
+
+// ---- Algorithm 8 ------------------------------------------------------------------
+
 Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& target) {
   const size_t n = g.cellCount();
+  const auto& spec = g.world().spec();
   Attractor a;
-  a.cells = CellBits(n);
-  a.layer.assign(n, kNoLayer);
-  // A slippery cell joins once every successor has; count them down.
-  std::vector<uint8_t> missing(n, 0);
-  std::deque<CellIndex> queue;
-  for (CellIndex c = 0; c < n; ++c) {
-    if (!within.test(c) || !g.isFree(c)) continue;
-    if (target.test(c)) {
-      a.cells.set(c);
-      a.layer[c] = 0;
-      queue.push_back(c);
-    } else if (g.isSlippery(c)) {
-      missing[c] = static_cast<uint8_t>(std::popcount(g.moveMask(c)));
+  a.layers = LayerMap(n, spec.rows, spec.cols);
+  // `open`: within and not yet in the attractor. A blocked cell has no
+  // moves, so one left in `within` is never reached; at the end the
+  // attractor is within minus open, computed in place.
+  CellBits open = within;
+  std::vector<CellIndex> cur, next, slippery;
+  CellBits seeds = within;
+  seeds &= target;
+  seeds.forEach([&](CellIndex c) {
+    if (!g.isFree(c)) return;
+    open.reset(c);
+    a.layers.set(c, 0);
+    cur.push_back(c);
+  });
+
+  // Breadth first, one layer a round. A deterministic cell joins with the
+  // first successor that has; a slippery one only once all of its
+  // successors are in from earlier rounds, so it is checked after the round
+  // against `fresh` (the cells that joined in it). `fresh` exists only once
+  // a slippery cell shows up.
+  const int dirs = g.directions();
+  CellBits fresh;
+  bool haveFresh = false;
+  uint32_t layer = 0;
+  while (!cur.empty()) {
+    const uint32_t nextLayer = layer + 1;
+    next.clear();
+    slippery.clear();
+    for (CellIndex c : cur) {
+      const uint8_t m = g.moveMask(c);
+      for (int d = 0; d < dirs; ++d) {
+        if (!(m & (1u << d))) continue;
+        const CellIndex p = g.step(c, d);
+        if (!open.test(p)) continue;
+        if (g.isSlippery(p)) {
+          slippery.push_back(p);
+          continue;
+        }
+        open.reset(p);
+        a.layers.set(p, nextLayer);
+        next.push_back(p);
+        if (haveFresh) fresh.set(p);
+      }
     }
+    if (!slippery.empty()) {
+      if (!haveFresh) {
+        fresh = CellBits(n);
+        for (CellIndex p : next) fresh.set(p);
+        haveFresh = true;
+      }
+      for (CellIndex p : slippery) {
+        if (!open.test(p)) continue;    // listed twice and already in
+        bool all = true;
+        g.forEachSuccessor(p, [&](CellIndex q) {
+          all = all && !open.test(q) && within.test(q) && !fresh.test(q);
+        });
+        if (!all) continue;
+        open.reset(p);
+        a.layers.set(p, nextLayer);
+        next.push_back(p);
+        fresh.set(p);
+      }
+    }
+    if (haveFresh) for (CellIndex p : next) fresh.reset(p);
+    if (!next.empty()) a.depth = nextLayer;
+    std::swap(cur, next);
+    layer = nextLayer;
   }
-  while (!queue.empty()) {
-    CellIndex c = queue.front();
-    queue.pop_front();
-    const uint32_t next = a.layer[c] + 1;
-    g.forEachPredecessor(c, [&](CellIndex p) {
-      if (a.cells.test(p) || !within.test(p)) return;
-      if (g.isSlippery(p) && --missing[p] != 0) return;
-      a.cells.set(p);
-      a.layer[p] = next;
-      a.depth = next;
-      queue.push_back(p);
-    });
-  }
+  a.layers.finish();
+  auto& w = open.words();
+  const auto& in = within.words();
+  for (size_t i = 0; i < w.size(); ++i) w[i] = in[i] & ~w[i];
+  a.cells = std::move(open);
   return a;
 }
 
 int strategyMove(const Game& g, const Attractor& a, CellIndex c) {
-  if (!a.cells.test(c) || a.layer[c] == 0) return -1;
+  const uint32_t own = a.layerOf(c);
+  if (own == kNoLayer || own == 0) return -1;
   int best = -1;
   uint32_t bestLayer = kNoLayer;
   const uint8_t m = g.moveMask(c);
   for (int d = 0; d < g.directions(); ++d) {
     if (!(m & (1u << d))) continue;
-    uint32_t l = a.layer[g.step(c, d)];
+    uint32_t l = a.layerOf(g.step(c, d));
     if (l < bestLayer) { bestLayer = l; best = d; }
   }
-  assert(best >= 0 && bestLayer < a.layer[c]);
+  assert(best >= 0 && bestLayer < own);
   return best;
 }
 
@@ -125,7 +213,7 @@ CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts, CellBi
   while (!work.empty()) {
     CellIndex c = work.back();
     work.pop_back();
-    if (a.layer[c] == 0) { ends.push_back(c); continue; }
+    if (a.layerOf(c) == 0) { ends.push_back(c); continue; }
     auto visit = [&](CellIndex n) { if (!seen.test(n)) { seen.set(n); work.push_back(n); } };
     if (g.isSlippery(c)) g.forEachSuccessor(c, visit);
     else visit(g.step(c, strategyMove(g, a, c)));

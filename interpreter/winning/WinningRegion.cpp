@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace btsynth::interp {
 
@@ -33,10 +34,9 @@ std::string forbiddenName(const MissionSpec::Item& item) {
   return "a cell that " + item.text + " forbids";
 }
 
-}  // namespace
-
-CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,
-                    const std::vector<uint32_t>& eventsNow) {
+// cellsWhere with the free cells already at hand.
+CellBits cellsWhereIn(const Game& g, const CellBits& free, const StateFormula& f, const PlanState& st,
+                      bool universal, const std::vector<uint32_t>& eventsNow) {
   const size_t n = g.cellCount();
   std::vector<uint32_t> inputs;
   CellSet interesting;
@@ -76,15 +76,21 @@ CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, b
     }
     return universal ? all : any;
   };
-  // Only cells named by a RobotIn atom can differ from the rest.
-  CellBits out(n, valueAt(0, true));
+  // Only cells named by a RobotIn atom can differ from the rest; blocked
+  // cells are never in.
+  CellBits out = valueAt(0, true) ? free : CellBits(n);
   for (CellIndex c : interesting) {
-    if (valueAt(c, false)) out.set(c);
+    if (valueAt(c, false) && free.test(c)) out.set(c);
     else out.reset(c);
   }
-  for (CellIndex c = 0; c < n; ++c)
-    if (!g.isFree(c) && out.test(c)) out.reset(c);
   return out;
+}
+
+}  // namespace
+
+CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,
+                    const std::vector<uint32_t>& eventsNow) {
+  return cellsWhereIn(g, freeCells(g), f, st, universal, eventsNow);
 }
 
 namespace {
@@ -112,16 +118,17 @@ class Solver {
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
-    CellBits good(g_.cellCount(), true);
-    for (CellIndex c = 0; c < g_.cellCount(); ++c) if (!g_.isFree(c)) good.reset(c);
+    if (!free_) free_ = freeCells(g_);   // once per solve: the world keeps them cell by cell
+    const CellBits& free = *free_;
+    CellBits good = free;
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
-        good &= cellsWhere(g_, item.body, st, true, events);
+        good &= cellsWhereIn(g_, free, item.body, st, true, events);
     CellBits x = safetyFixpoint(g_, good);
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::NextResponse) continue;
-      CellBits trigger = cellsWhere(g_, item.trigger, st, false, events);
-      CellBits answer = cellsWhere(g_, item.body, st, true, events);
+      CellBits trigger = cellsWhereIn(g_, free, item.trigger, st, false, events);
+      CellBits answer = cellsWhereIn(g_, free, item.body, st, true, events);
       x = responseFixpoint(g_, x, trigger, answer);
     }
     res_.safetyMs += msSince(t0);
@@ -228,6 +235,7 @@ class Solver {
   const world::GridSpec& grid_;
   WinningResult res_;
   std::map<std::string, CellBits> safe_cache_;
+  std::optional<CellBits> free_;
 };
 
 WinningResult Solver::run() {
