@@ -71,6 +71,7 @@ class Driver : public ::testing::Test {
     req.stdinIsTerminal = terminal;
     req.stdinFd = stdinFds_[0] >= 0 ? stdinFds_[0] : pipeStdin("");
     req.maxScriptBytes = maxBytes_;
+    req.promptOut = promptOut_;
     reader_ = std::make_unique<ScriptedLineReader>(promptLines);
     req.makeLineReader = [this]() -> std::unique_ptr<LineReader> {
       ++readersMade_;
@@ -92,6 +93,7 @@ class Driver : public ::testing::Test {
   fs::path dir_, previous_;
   int stdinFds_[2] = {-1, -1};
   size_t maxBytes_ = kMaxScriptBytes;
+  std::ostream* promptOut_ = nullptr;
   std::string startError_;
   std::ostringstream out_, err_;
   FakeRunner runner_{out_, err_};
@@ -199,6 +201,15 @@ TEST_F(Driver, NoScriptAtATerminalStartsThePrompt) {
             "btsynth 0.1.0 - 'help' lists the statements, 'quit' or Ctrl-D leaves.\n"
             "ran: world 3 by 3\n");
   EXPECT_EQ(reader_->prompts(), (Strings{kPrompt, kPrompt}));
+}
+
+TEST_F(Driver, TheGreetingGoesWhereThePromptIs) {
+  std::ostringstream terminal;
+  promptOut_ = &terminal;
+  EXPECT_EQ(run({}, /*terminal=*/true, {"world 3 by 3"}), 0);
+  EXPECT_EQ(terminal.str(),
+            "btsynth 0.1.0 - 'help' lists the statements, 'quit' or Ctrl-D leaves.\n");
+  EXPECT_EQ(out_.str(), "ran: world 3 by 3\n");
 }
 
 TEST_F(Driver, FilesAtATerminalDoNotPrompt) {

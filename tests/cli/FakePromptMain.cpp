@@ -19,13 +19,15 @@ using namespace btsynth;
 int main(int argc, char** argv) {
   cli::DriverRequest request;
   request.stdinIsTerminal = ::isatty(STDIN_FILENO) == 1;
-  // With stdout redirected (btsynth > log), prompt and echo go to the
-  // terminal on stderr, as a shell's do, and the log gets only the output.
-  request.makeLineReader = [] {
-    FILE* echo = ::isatty(STDOUT_FILENO) == 1 ? stdout : stderr;
-    return std::make_unique<cli::ReadlineLineReader>(stdin, echo,
+  // With stdout redirected (btsynth > log), the greeting, prompt and echo
+  // go to the terminal on stderr, as a shell's do, and the log gets only
+  // the output.
+  const bool stdoutIsTerminal = ::isatty(STDOUT_FILENO) == 1;
+  request.makeLineReader = [stdoutIsTerminal] {
+    return std::make_unique<cli::ReadlineLineReader>(stdin, stdoutIsTerminal ? stdout : stderr,
                                                     cli::historyPathFromEnvironment());
   };
+  request.promptOut = stdoutIsTerminal ? &std::cout : &std::cerr;
   auto start = [](const cli::CommandLine&, bool) {
     return cli::RunnerStart{std::make_unique<cli::test::FakeRunner>(std::cout, std::cerr), ""};
   };

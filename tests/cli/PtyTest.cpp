@@ -328,8 +328,8 @@ TEST_F(FakePrompt, WithStdoutRedirectedThePromptGoesToStderr) {
   p.send(kCtrlD);
   EXPECT_EQ(p.wait(), 0);
   EXPECT_EQ(p.output().find("ran: hello"), std::string::npos) << p.output();
-  EXPECT_EQ(slurp(log),
-            "btsynth 0.1.0 - 'help' lists the statements, 'quit' or Ctrl-D leaves.\nran: hello\n");
+  EXPECT_EQ(slurp(log), "ran: hello\n");
+  EXPECT_NE(p.output().find("btsynth 0.1.0 - 'help' lists"), std::string::npos);
 }
 
 TEST_F(FakePrompt, DashIRunsTheFileThenPrompts) {
