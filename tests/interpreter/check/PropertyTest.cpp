@@ -4,6 +4,7 @@
 // any kind makes the check fail.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <random>
 #include <set>
 
@@ -290,6 +291,34 @@ TEST(Property, OneCorruptedLineFails) {
     }
   }
   for (int k = 0; k < kCorruptions; ++k) EXPECT_GT(applied[k], 60) << "corruption " << k;
+}
+
+// Mutated walks, mostly still valid JSON with odd values (digits changed,
+// signs flipped): the checker never crashes, a malformed trace never
+// passes, and the report always ends with its verdict line.
+TEST(Property, MutatedWalksNeverCrashTheChecker) {
+  std::mt19937 rng(7);
+  const std::string alphabet = "0123456789-9e+.,]}\"";
+  int failed = 0;
+  for (uint32_t seed = 1; seed <= 200; ++seed) {
+    std::vector<std::string> lines = textOf(WalkMaker(seed).make().lines);
+    for (int k = 1 + static_cast<int>(rng() % 3); k > 0; --k) {
+      std::string& l = lines[rng() % lines.size()];
+      size_t pos = rng() % l.size();
+      // Digits mostly: the line stays JSON but says something else.
+      if (std::isdigit(static_cast<unsigned char>(l[pos])) || rng() % 4 == 0) l[pos] = alphabet[rng() % alphabet.size()];
+    }
+    TraceParseResult parsed = parseTraceLines(lines);
+    TraceCheckResult r = checkTrace(parsed, "<m>");
+    if (!parsed.ok()) {
+      EXPECT_FALSE(r.ok);
+    }
+    ASSERT_GE(r.report.size(), 2u);
+    std::string last = r.report.substr(r.report.rfind('\n', r.report.size() - 2) + 1);
+    EXPECT_EQ(last.rfind(r.ok ? "<m>: ok\n" : "<m>: FAILED", 0), 0u) << r.report;
+    failed += !r.ok;
+  }
+  EXPECT_GT(failed, 50);
 }
 
 // The mission part alone catches a walk into a forbidden region.
