@@ -125,6 +125,10 @@ void Executor::startNextMission() {
     emitDone(*active_, "done");
     return;
   }
+  latches_.assign(active_->synth.reactions.size(), {});
+  main_node_.reset();
+  for (bt::NodeId n = 0; n < active_->synth.tree.size(); ++n)
+    if (active_->synth.tree.node(n).kind == bt::NodeKind::SequenceWithMemory) { main_node_ = n; break; }
   engine_ = std::make_unique<bt::Engine>(active_->synth.tree, static_cast<bt::Host&>(*this), active_->synth.oneTimeFlags,
                                          active_->synth.reactions.size());
 }
@@ -179,11 +183,34 @@ void Executor::tickOnce() {
   }
   if (!active_ && !queue_.empty()) startNextMission();
   if (active_ && engine_) {
-    for (size_t r = 0; r < active_->synth.reactions.size(); ++r)
-      if (active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this))
-        engine_->trigger(static_cast<uint32_t>(r));
+    // Reactions G (q -> F s). A rising q triggers at once. While q stays
+    // true after an answer, the next answer is owed but waits until the
+    // main tree has made progress (a goal succeeded): every q is answered
+    // eventually, and the patrol is not starved by a q that never drops.
+    const size_t nr = active_->synth.reactions.size();
+    const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
+    std::vector<uint8_t> q(nr, 0);
+    for (size_t r = 0; r < nr; ++r) {
+      q[r] = active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this);
+      ReactionLatch& l = latches_[r];
+      if (q[r] && (!l.previous || !main_node_)) engine_->trigger(uint32_t(r));
+      else if (q[r]) l.owed = true;
+      l.previous = q[r];
+    }
     const bool atRest = !moving_;
     bt::Status s = engine_->tick();
+    if (active_ && engine_) {
+      const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
+      for (size_t r = 0; r < nr; ++r) {
+        ReactionLatch& l = latches_[r];
+        if (!engine_->pending(uint32_t(r)) && l.wasPending) l.owed = false;   // answered now
+        if (l.owed && progressed) {
+          engine_->trigger(uint32_t(r));
+          l.owed = false;
+        }
+        l.wasPending = engine_->pending(uint32_t(r));
+      }
+    }
     if (active_ && atRest) enforceResponses(moving_);
     if (s != bt::Status::Running && active_) finishPass(s);
   }
@@ -200,6 +227,7 @@ RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel,
   for (;;) {
     if (limit.kind == RunLimit::Kind::Ticks && r.ticks >= limit.amount) break;
     if (limit.kind == RunLimit::Kind::Cycles && cycles_this_run_ >= limit.amount) break;
+    if (limit.kind == RunLimit::Kind::Cycles && !active_ && queue_.empty()) break;   // nothing left to cycle
     if (limit.kind == RunLimit::Kind::UntilDone) {
       // Done when nothing is queued and the running mission (if any) has
       // finished a full cycle since this run began, or only waits for
@@ -219,6 +247,7 @@ RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel,
     tickOnce();
     ++r.ticks;
     if (afterTick) afterTick();
+    if (onProgress && (r.ticks & 4095) == 0) onProgress(r.ticks);
   }
   // A cancelled or bounded run may stop mid-move; the robot finishes the
   // move at the next run, never teleports.

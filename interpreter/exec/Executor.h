@@ -59,6 +59,8 @@ class Executor final : private bt::Host, private WorldView {
                  uint64_t tickCap = kDefaultTickCap);
   // Called after every tick of a run (animation frames).
   std::function<void()> afterTick;
+  // Called every few thousand ticks of a long run with the ticks done so far.
+  std::function<void(uint64_t)> onProgress;
   // The motion action that chose the robot's last move, or -1.
   int currentMotion() const { return current_motion_; }
 
@@ -130,6 +132,13 @@ class Executor final : private bt::Host, private WorldView {
   MissionRecord* active_ = nullptr;
   std::unique_ptr<bt::Engine> engine_;
   std::vector<ActionRun> runs_;
+  struct ReactionLatch {
+    bool previous = false;     // q at the previous tick
+    bool owed = false;         // q held since the last answer
+    bool wasPending = false;
+  };
+  std::vector<ReactionLatch> latches_;
+  std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
   bool collided_ = false;

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The commands: run, step, set, check, load, help, export.
+#include <unistd.h>
+
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -41,14 +45,33 @@ std::optional<std::string> writeFile(const std::string& path, const std::string&
 void SessionState::runAndReport(const RunLimit& limit) {
   traceWorldIfStale();
   const uint64_t before = exec_->now();
-  RunOutcome r = exec_->run(limit, cancel_);
+  const auto t0 = std::chrono::steady_clock::now();
+  // Progress only where someone watches: on a terminal, after half a second.
+  bool shown = false;
+  if (options_.interactive && isatty(2)) {
+    exec_->onProgress = [&](uint64_t ticks) {
+      double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (secs < 0.5) return;
+      err_ << "\r  running: " << ticks << " ticks, t=" << seconds(exec_->now()) << " (Ctrl-C stops)   " << std::flush;
+      shown = true;
+    };
+  }
+  RunOutcome r = exec_->run(limit, cancel_, limits_.tickCap);
+  exec_->onProgress = nullptr;
+  if (shown) err_ << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   out_ << "ran " << r.ticks << (r.ticks == 1 ? " tick" : " ticks") << " to t=" << seconds(exec_->now())
        << "; " << model_.robot->name << " at " << cellText(exec_->robotCell())
        << (exec_->moving() ? " (moving to " + cellText(exec_->restCell()) + ")" : std::string()) << '\n';
   if (r.capped)
     out_ << "stopped at the tick cap (" << r.ticks << " ticks): 'run N s' runs further\n";
   if (r.cancelled) out_ << "interrupted at t=" << seconds(exec_->now()) << "; the state is consistent\n";
-  (void)before;
+  if (options_.timing) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "  took: execution %.3f ms (%.0f ticks/s)\n", ms,
+                  ms > 0 ? double(exec_->now() - before) / (ms / 1000.0) : 0.0);
+    out_ << buf;
+  }
 }
 
 StmtResult SessionState::doRun(const lang::Statement& s, const lang::RunStmt& r) {

@@ -25,8 +25,10 @@ void Session::requestCancel() { state_->requestCancel(); }
 
 // ---- SessionState ----------------------------------------------------------------
 
+static_assert(Limits{}.tickCap == Executor::kDefaultTickCap, "one default tick cap");
+
 SessionState::SessionState(SessionOptions options, std::ostream& out, std::ostream& err)
-    : options_(std::move(options)), out_(out), err_(err) {
+    : options_(std::move(options)), out_(out), err_(err), limits_(options_.limits) {
   if (!options_.tracePath.empty()) startupError = trace_.open(options_.tracePath);
   exec_ = std::make_unique<Executor>(model_, symbols_, trace_, out_, options_.seed);
 }

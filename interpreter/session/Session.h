@@ -4,6 +4,7 @@
 // and `-e` all feed it source text through StatementRunner.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -13,6 +14,17 @@
 
 namespace btsynth::interp {
 
+// What one session may cost (docs/robustness.md has the table and messages).
+// The command line keeps the defaults; tests and the fuzzers shrink them.
+struct Limits {
+  uint64_t maxCells = 100'000'000;        // grid cells (10^4 x 10^4)
+  uint64_t maxObstacleCells = 1'000'000;  // whole-cell obstacles, each an FCL object
+  uint64_t maxRegionCells = 10'000'000;
+  int maxLoadDepth = 16;
+  uint64_t maxFileBytes = 16u << 20;
+  uint64_t tickCap = 1'000'000;           // ticks in one run or step (Executor::kDefaultTickCap)
+};
+
 struct SessionOptions {
   uint64_t seed = 1;               // --seed: the environment's choices (slippery cells)
   bool timing = false;             // --timing: print how long each phase took
@@ -20,6 +32,7 @@ struct SessionOptions {
   bool colour = false;             // diagnostics in colour (a terminal, no NO_COLOR)
   std::string renderBackend = "auto";  // --render auto|osmesa|egl
   bool interactive = false;        // at the prompt: progress on stderr, Ctrl-C cancels
+  Limits limits;
 };
 
 class SessionState;   // everything a statement can change (interpreter/session/SessionState.h)

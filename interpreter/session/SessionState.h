@@ -29,14 +29,6 @@ namespace btsynth::interp {
 // The outcome of one statement: nothing (success), or the diagnostic.
 using StmtResult = std::optional<lang::Diagnostic>;
 
-struct Limits {
-  uint64_t maxCells = 100'000'000;        // grid cells (10^4 x 10^4)
-  uint64_t maxObstacleCells = 1'000'000;  // whole-cell obstacles, each an FCL object
-  uint64_t maxRegionCells = 10'000'000;
-  int maxLoadDepth = 16;
-  uint64_t maxFileBytes = 16u << 20;
-};
-
 class SessionState {
  public:
   SessionState(SessionOptions options, std::ostream& out, std::ostream& err);

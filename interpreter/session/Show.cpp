@@ -152,10 +152,19 @@ void SessionState::showMissions() {
     out_ << "no missions yet\n";
     return;
   }
+  size_t nameWidth = 0, statusWidth = 0;
+  std::vector<std::string> statuses;
   for (const auto& m : missions_) {
-    out_ << "  " << m->name << "  " << missionStatusName(m->status);
-    if (m->recurring()) out_ << ", " << m->cycles << (m->cycles == 1 ? " cycle" : " cycles");
-    out_ << "  " << m->spotText << '\n';
+    std::string st = missionStatusName(m->status);
+    if (m->recurring()) st += ", " + std::to_string(m->cycles) + (m->cycles == 1 ? " cycle" : " cycles");
+    nameWidth = std::max(nameWidth, m->name.size());
+    statusWidth = std::max(statusWidth, st.size());
+    statuses.push_back(std::move(st));
+  }
+  for (size_t i = 0; i < missions_.size(); ++i) {
+    const auto& m = missions_[i];
+    out_ << "  " << m->name << std::string(nameWidth - m->name.size() + 2, ' ') << statuses[i]
+         << std::string(statusWidth - statuses[i].size() + 2, ' ') << m->spotText << '\n';
   }
 }
 

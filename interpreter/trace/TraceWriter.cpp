@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/trace/TraceWriter.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -40,6 +42,13 @@ void TraceWriter::write(uint64_t ticks, const char* ev, Json fields) {
 }
 
 std::optional<std::string> TraceWriter::takeError() {
+  // Removing an open file is no write error: the lines would go on into an
+  // inode nobody can read. Checked here, once a statement, not every line.
+  struct stat st {};
+  if (file_ && !failed_ && fstat(fileno(file_), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0) {
+    failed_ = true;
+    error_ = "the trace '" + path_ + "' was removed; the run goes on without it";
+  }
   auto e = std::move(error_);
   error_.reset();
   return e;

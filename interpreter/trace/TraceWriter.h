@@ -30,7 +30,8 @@ class TraceWriter {
   void write(uint64_t ticks, const char* ev, Json fields = Json::object());
 
   const std::vector<std::string>& lines() const { return lines_; }
-  // A write error seen since the last call (reported once, the run goes on).
+  // A write error seen since the last call, or the file found removed
+  // (reported once, the run goes on).
   std::optional<std::string> takeError();
 
   static Json cell(int32_t row, int32_t col) { return Json::array({row, col}); }

@@ -133,37 +133,43 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
   // first successor that has; a slippery one only once all of its
   // successors are in from earlier rounds, so it is checked after the round
   // against `fresh` (the cells that joined in it). `fresh` exists only once
-  // a slippery cell shows up.
+  // a slippery cell shows up. The layers are written after each round, so
+  // the scan itself stores nothing but bits and cell numbers.
   const int dirs = g.directions();
+  const CellIndex mid = CellIndex(spec.cols) + 1;   // offsets measured from (2,2)
+  int64_t delta[8] = {};
+  for (int d = 0; d < dirs; ++d) delta[d] = int64_t(g.step(mid, d)) - int64_t(mid);
+  uint64_t* ow = open.words().data();
   CellBits fresh;
   bool haveFresh = false;
   uint32_t layer = 0;
   while (!cur.empty()) {
     const uint32_t nextLayer = layer + 1;
-    next.clear();
+    next.resize(cur.size() * size_t(dirs));
+    size_t k = 0;
     slippery.clear();
     for (CellIndex c : cur) {
-      const uint8_t m = g.moveMask(c);
+      const unsigned m = g.moveMask(c);
       for (int d = 0; d < dirs; ++d) {
         if (!(m & (1u << d))) continue;
-        const CellIndex p = g.step(c, d);
-        if (!open.test(p)) continue;
+        const CellIndex p = CellIndex(int64_t(c) + delta[d]);
+        const uint64_t bit = uint64_t{1} << (p & 63);
+        if (!(ow[p >> 6] & bit)) continue;
         if (g.isSlippery(p)) {
           slippery.push_back(p);
           continue;
         }
-        open.reset(p);
-        a.layers.set(p, nextLayer);
-        next.push_back(p);
-        if (haveFresh) fresh.set(p);
+        ow[p >> 6] &= ~bit;
+        next[k++] = p;
       }
     }
+    next.resize(k);
     if (!slippery.empty()) {
       if (!haveFresh) {
         fresh = CellBits(n);
-        for (CellIndex p : next) fresh.set(p);
         haveFresh = true;
       }
+      for (CellIndex p : next) fresh.set(p);
       for (CellIndex p : slippery) {
         if (!open.test(p)) continue;    // listed twice and already in
         bool all = true;
@@ -172,12 +178,12 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
         });
         if (!all) continue;
         open.reset(p);
-        a.layers.set(p, nextLayer);
         next.push_back(p);
         fresh.set(p);
       }
+      for (CellIndex p : next) fresh.reset(p);
     }
-    if (haveFresh) for (CellIndex p : next) fresh.reset(p);
+    for (CellIndex p : next) a.layers.set(p, nextLayer);
     if (!next.empty()) a.depth = nextLayer;
     std::swap(cur, next);
     layer = nextLayer;
