@@ -292,6 +292,7 @@ WinningResult Solver::run() {
   for (const auto& goal : m_.goals)
     if (!walk(goal.steps, current, &visited)) return std::move(res_);
   if (m_.cycleSteps.end > m_.cycleSteps.begin) {
+    // A G F mission gives way at the end of any cycle: where a cycle can end.
     CellSet seen = current;
     for (int round = 0; round < 64; ++round) {
       CellSet next = seen;
@@ -300,6 +301,7 @@ WinningResult Solver::run() {
       if (grown == seen) break;
       seen = std::move(grown);
     }
+    current = std::move(seen);
   }
   res_.endCells = current;
 
