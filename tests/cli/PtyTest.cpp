@@ -382,6 +382,11 @@ TEST_F(RealPrompt, PromptErrorsHistoryContinuationCtrlCAndCtrlD) {
   p.send(kCtrlC);
   EXPECT_SEES(p, "^C");
   EXPECT_SEES(p, "btsynth> ");
+  // Tab completes a keyword from the session.
+  p.send("slipp\t");
+  EXPECT_SEES(p, "slippery");
+  p.send(kCtrlC);
+  EXPECT_SEES(p, "btsynth> ");
   p.send(kCtrlD);
   EXPECT_EQ(p.wait(), 0) << p.output();
   EXPECT_EQ(slurp(state_ / "btsynth/history"), "frobnicate\nworld 3 by 3\nfrobnicate\n");
