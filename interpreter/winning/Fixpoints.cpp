@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <type_traits>
 
 namespace btsynth::interp {
 
@@ -39,11 +40,12 @@ CellBits controlledPredecessor(const Game& g, const CellBits& x) {
   return out;
 }
 
-CellBits safetyFixpoint(const Game& g, const CellBits& good) {
+CellBits safetyFixpoint(const Game& g, const CellBits& good, const CellBits* free) {
   // νX. good ∩ CPre(X): every c ∈ good ∩ free keeps itself in X by staying,
   // so the first round is already the fixpoint.
   CellBits x = good;
-  x &= freeCells(g);
+  if (free) x &= *free;
+  else x &= freeCells(g);
   return x;
 }
 
@@ -65,9 +67,10 @@ bool canAnswer(const Game& g, CellIndex c, const CellBits& answer, const CellBit
 }  // namespace
 
 CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits& trigger,
-                          const CellBits& answer) {
+                          const CellBits& answer, const CellBits* free) {
   CellBits x = within;
-  x &= freeCells(g);
+  if (free) x &= *free;
+  else x &= freeCells(g);
   // Worklist: a removal can only spoil the options of the cell's neighbours.
   std::vector<CellIndex> work;
   CellBits start = x;
@@ -140,17 +143,12 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
   int64_t delta[8] = {};
   for (int d = 0; d < dirs; ++d) delta[d] = int64_t(g.step(mid, d)) - int64_t(mid);
   uint64_t* ow = open.words().data();
-  CellBits fresh;
-  bool haveFresh = false;
-  uint32_t layer = 0;
-  while (!cur.empty()) {
-    const uint32_t nextLayer = layer + 1;
-    next.resize(cur.size() * size_t(dirs));
+  // The scan of one round, unrolled for the grid's 4 or 8 directions.
+  auto scan = [&]<int Dirs>(std::integral_constant<int, Dirs>) {
     size_t k = 0;
-    slippery.clear();
     for (CellIndex c : cur) {
       const unsigned m = g.moveMask(c);
-      for (int d = 0; d < dirs; ++d) {
+      for (int d = 0; d < Dirs; ++d) {
         if (!(m & (1u << d))) continue;
         const CellIndex p = CellIndex(int64_t(c) + delta[d]);
         const uint64_t bit = uint64_t{1} << (p & 63);
@@ -163,6 +161,16 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
         next[k++] = p;
       }
     }
+    return k;
+  };
+  CellBits fresh;
+  bool haveFresh = false;
+  uint32_t layer = 0;
+  while (!cur.empty()) {
+    const uint32_t nextLayer = layer + 1;
+    next.resize(cur.size() * size_t(dirs));
+    slippery.clear();
+    const size_t k = dirs == 8 ? scan(std::integral_constant<int, 8>{}) : scan(std::integral_constant<int, 4>{});
     next.resize(k);
     if (!slippery.empty()) {
       if (!haveFresh) {

@@ -26,14 +26,15 @@ CellBits controlledPredecessor(const Game& g, const CellBits& x);
 
 // Algorithm 6, Safety: νX. good ∩ CPre(X). Because `stay` is always an
 // action, this is good ∩ free; it is spelled out as the fixpoint so the
-// baseline in bench/ can check it against the literal iteration.
-CellBits safetyFixpoint(const Game& g, const CellBits& good);
+// baseline in bench/ can check it against the literal iteration. `free`:
+// freeCells(g) when the caller has it (it costs a pass over the world).
+CellBits safetyFixpoint(const Game& g, const CellBits& good, const CellBits* free = nullptr);
 
 // Algorithm 5, Response (next-step): νX. { c ∈ X | c ∉ trigger or
 // ∃a: δ(c,a) ⊆ answer ∩ X }: wherever q may hold, the robot can put itself
 // into s at the next step without leaving the set.
 CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits& trigger,
-                          const CellBits& answer);
+                          const CellBits& answer, const CellBits* free = nullptr);
 
 // The Γ layers of an attractor in half a byte a cell: 10^8 cells in 56 MB
 // where 32-bit layers take 400 MB. Layers are assigned in increasing order,

@@ -124,12 +124,12 @@ class Solver {
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
         good &= cellsWhereIn(g_, free, item.body, st, true, events);
-    CellBits x = safetyFixpoint(g_, good);
+    CellBits x = safetyFixpoint(g_, good, &free);
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::NextResponse) continue;
       CellBits trigger = cellsWhereIn(g_, free, item.trigger, st, false, events);
       CellBits answer = cellsWhereIn(g_, free, item.body, st, true, events);
-      x = responseFixpoint(g_, x, trigger, answer);
+      x = responseFixpoint(g_, x, trigger, answer, &free);
     }
     res_.safetyMs += msSince(t0);
     return safe_cache_.emplace(key, std::move(x)).first->second;
