@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// BT synthesis (Algorithms 2-4): Scenario 1's φ1 and φ2 (target: φ1 in at
+// most 20 µs), and how the back-chainer scales with the number of actions a
+// goal needs: Chain/N/kind with a goal action `Finish` that needs f1..fN,
+//   kind 0: each fi by its own action A_i (independent),
+//   kind 1: A_i also undoes f(i-1), so every sibling must move before its
+//           left neighbour (the conflict handling, IncreasePriority),
+//   kind 2: A_i needs f(i-1) (a precondition chain N deep; the planner's
+//           depth limit, BackChainer::kMaxDepth, caps N).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "bench/common/Scenario.h"
+#include "bench/common/Table.h"
+
+namespace btsynth::bench {
+namespace {
+
+using namespace btsynth::interp;
+
+void BM_Scenario1(benchmark::State& state) {
+  auto s = scenario1();
+  const char* formula = state.range(0) == 1 ? kPhi1 : kPhi2;
+  std::string error;
+  MissionSpec spec = s->resolve(formula, error);
+  if (!error.empty()) { state.SkipWithError(error.c_str()); return; }
+  size_t nodes = 0;
+  for (auto _ : state) {
+    SynthesizedMission m = s->synthesize(spec);
+    if (!m.ok()) { state.SkipWithError(m.error.c_str()); return; }
+    nodes = m.tree.size();
+  }
+  state.counters["bt_nodes"] = double(nodes);
+}
+
+std::unique_ptr<Scenario> chain(int n, int kind) {
+  auto s = std::make_unique<Scenario>();
+  s->declareWorld(1, 2);
+  s->robot("R", 0);
+  s->buildWorld({}, {});
+  std::vector<std::string> finishPre;
+  for (int i = 1; i <= n; ++i) {
+    const std::string f = "f" + std::to_string(i), prev = "f" + std::to_string(i - 1);
+    std::vector<std::string> pre, eff = {f};
+    if (kind == 1 && i > 1) eff.push_back("!" + prev);
+    if (kind == 2 && i > 1) pre.push_back(prev);
+    s->action("A" + std::to_string(i), {}, pre, eff, {});
+    if (kind != 2 || i == n) finishPre.push_back(f);
+  }
+  s->action("Finish", {}, finishPre, {"done"}, {});
+  return s;
+}
+
+void BM_Chain(benchmark::State& state) {
+  const int n = int(state.range(0)), kind = int(state.range(1));
+  auto s = chain(n, kind);
+  std::string error;
+  MissionSpec spec = s->resolve("F done", error);
+  if (!error.empty()) { state.SkipWithError(error.c_str()); return; }
+  size_t nodes = 0, steps = 0;
+  for (auto _ : state) {
+    SynthesizedMission m = s->synthesize(spec);
+    if (!m.ok()) { state.SkipWithError(m.error.c_str()); return; }
+    nodes = m.tree.size();
+    steps = m.plan.steps.size();
+  }
+  state.counters["bt_nodes"] = double(nodes);
+  state.counters["plan_steps"] = double(steps);
+  if (steps != size_t(n) + 1) checkFailed("Chain/" + std::to_string(n) + "/" + std::to_string(kind) +
+                                          ": " + std::to_string(steps) + " plan steps");
+}
+
+void registerAll() {
+  medianOf5(benchmark::RegisterBenchmark("Scenario1", BM_Scenario1)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond));
+  std::vector<int> ns = smokeRun() ? std::vector<int>{10} : std::vector<int>{10, 100, 1000};
+  for (int n : ns)
+    for (int kind : {0, 1})
+      medianOf5(benchmark::RegisterBenchmark("Chain", BM_Chain)->Args({n, kind})->Unit(benchmark::kMillisecond));
+  for (int n : smokeRun() ? std::vector<int>{10} : std::vector<int>{10, 32, 60})
+    medianOf5(benchmark::RegisterBenchmark("Chain", BM_Chain)->Args({n, 2})->Unit(benchmark::kMillisecond));
+}
+
+void summary(const Medians& m) {
+  std::printf("\n| synthesis | median | BT nodes |\n| --- | --- | --- |\n");
+  for (const auto& [name, v] : m) {
+    auto it = v.counters.find("bt_nodes");
+    std::printf("| %s | %s | %.0f |\n", name.c_str(), timeText(v.seconds).c_str(),
+                it == v.counters.end() ? 0.0 : it->second);
+  }
+}
+
+}  // namespace
+}  // namespace btsynth::bench
+
+int main(int argc, char** argv) {
+  btsynth::bench::registerAll();
+  return btsynth::bench::runWithSummary(argc, argv, btsynth::bench::summary);
+}
