@@ -222,7 +222,10 @@ Statement StatementParser::parseStatement() {
     keyword = first.text;
     stmt.keywordRange = first.range;
   } else {
-    cx_.failHere("expected a statement, found " + cx_.describe(first));
+    // A statement's first token is never missing, so the error is at it
+    // (failHere would put it after the previous line's last token).
+    if (first.kind == TokenKind::Error) cx_.failAt(first.range, cx_.valueOf(first));
+    cx_.failAt(first.range, "expected a statement, found " + cx_.describe(first));
   }
 
   using Rule = StatementBody (StatementParser::*)();
