@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# export bt / export world through a real Session (README.md). The XML is
+# read back with expat (Debian: libexpat1-dev); Graphviz's parser and `dot`
+# check the DOT where they are installed (libgraphviz-dev, graphviz).
+find_package(EXPAT REQUIRED)
+add_executable(export_tests ExportTest.cpp XmlDom.cpp)
+target_link_libraries(export_tests PRIVATE btsynth_interpreter EXPAT::EXPAT nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(export_tests PRIVATE
+  EXPORT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  BTSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET PkgConfig::GVC)
+  target_link_libraries(export_tests PRIVATE PkgConfig::GVC)
+  target_compile_definitions(export_tests PRIVATE BTSYNTH_TEST_CGRAPH)
+endif()
+find_program(DOT_EXECUTABLE dot)
+if(DOT_EXECUTABLE)
+  target_compile_definitions(export_tests PRIVATE DOT_EXECUTABLE="${DOT_EXECUTABLE}")
+endif()
+gtest_discover_tests(export_tests)
