@@ -2,6 +2,7 @@
 // `snapshot "FILE.png" [size W H] [with winning NAME] [view top|3d]` and
 // `snapshot every N s "frames/f%04d.png"`: the session's state as a
 // render::Scene, drawn off-screen (render/README.md).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -43,6 +44,39 @@ void makeParentFolders(const std::string& path) {
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+}
+
+// The motion actions of a mission in the order they run: each goal's first
+// pass, then the cycle of its G F goals (attractors are stored by action
+// number, which is not that order).
+std::vector<uint32_t> motionsInOrder(const MissionRecord& m) {
+  std::vector<uint32_t> out;
+  auto add = [&](StepRange r) {
+    for (size_t i = r.begin; i < r.end; ++i) {
+      const uint32_t a = m.synth.plan.steps[i].action;
+      if (m.winning.attractorOf.count(a)) out.push_back(a);
+    }
+  };
+  for (const auto& g : m.synth.goals) add(g.steps);
+  add(m.synth.cycleSteps);
+  return out;
+}
+
+// The leg of the mission a snapshot shows (its Γ layers, the planned path):
+// the move in progress; once the robot is at that move's target, the move
+// after it; before the mission starts, its first move. None when it has no
+// move left (a delivered object).
+std::optional<size_t> legToShow(const MissionRecord& m, bool active, int currentMotion, CellIndex at) {
+  const std::vector<uint32_t> order = motionsInOrder(m);
+  if (!active || currentMotion < 0 || !m.winning.attractorOf.count(uint32_t(currentMotion))) {
+    if (order.empty()) return std::nullopt;
+    return m.winning.attractorOf.at(order.front());
+  }
+  const size_t cur = m.winning.attractorOf.at(uint32_t(currentMotion));
+  if (m.winning.attractors[cur].layerOf(at) != 0) return cur;
+  auto it = std::find(order.begin(), order.end(), uint32_t(currentMotion));
+  if (it == order.end() || ++it == order.end()) return std::nullopt;
+  return m.winning.attractorOf.at(*it);
 }
 
 }  // namespace
@@ -116,32 +150,36 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
         auto p = world_->cellCentre(c);
         rb.trajectory.push_back({p.x(), p.y()});
       }
-      // The planned path: the strategy of the move in progress (or of the
+      // The planned path: the strategy of the leg in progress (or of the
       // next mission's first move) from where the robot is.
       const MissionRecord* m = exec_->active() ? exec_->active() : (exec_->queue().empty() ? nullptr : exec_->queue().front());
-      if (m && !m->winning.attractors.empty()) {
-        size_t idx = 0;
-        int cur = exec_->active() ? exec_->currentMotion() : -1;
-        if (cur >= 0 && m->winning.attractorOf.count(uint32_t(cur))) idx = m->winning.attractorOf.at(uint32_t(cur));
-        const Attractor& a = m->winning.attractors[idx];
+      const std::optional<size_t> leg =
+          m ? legToShow(*m, m == exec_->active(), exec_->currentMotion(), exec_->restCell()) : std::nullopt;
+      if (leg) {
+        const Attractor& a = m->winning.attractors[*leg];
         CellIndex c = exec_->restCell();
         rb.plannedPath.push_back(rb.pose);
         for (size_t guard = 0; guard < world_->cellCount() && a.cells.test(c); ++guard) {
           auto p = world_->cellCentre(c);
-          rb.plannedPath.push_back({p.x(), p.y()});
+          if (render::Point2{p.x(), p.y()} != rb.plannedPath.back()) rb.plannedPath.push_back({p.x(), p.y()});
           int d = strategyMove(*game_, a, c);
           if (d < 0) break;
           c = game_->step(c, d);
         }
+        // A robot already at the target has no path to draw (nor to list in the legend).
+        if (rb.plannedPath.size() < 2) rb.plannedPath.clear();
       }
       sc.robots.push_back(std::move(rb));
     }
-    if (winning && !winning->winning.attractors.empty()) {
-      const Attractor& a = winning->winning.attractors.front();
+    const std::optional<size_t> shownLeg =
+        winning ? legToShow(*winning, winning == exec_->active(), exec_->currentMotion(), exec_->restCell())
+                : std::nullopt;
+    if (shownLeg) {
+      const Attractor& a = winning->winning.attractors[*shownLeg];
       sc.winningLayer.assign(world_->cellCount(), -1);
       for (CellIndex c = 0; c < world_->cellCount(); ++c)
         if (a.layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layerOf(c), INT32_MAX));
-      sc.winningName = winning->name + " " + winning->winning.attractorLabels.front();
+      sc.winningName = winning->name + " " + winning->winning.attractorLabels[*shownLeg];
     }
     char title[96];
     std::snprintf(title, sizeof title, "t = %llu.%llu s", (unsigned long long)(exec_->now() / 10),

@@ -10,7 +10,9 @@ gtest_discover_tests(golden_support_tests)
 
 if(TARGET btsynth)
   add_executable(golden_tests GoldenRunner.cpp)
-  target_link_libraries(golden_tests PRIVATE golden_support GTest::gtest)
+  # btsynth_render: reading and comparing the pictures a case draws, and
+  # probing which back ends open.
+  target_link_libraries(golden_tests PRIVATE golden_support btsynth_render GTest::gtest)
   target_compile_definitions(golden_tests PRIVATE
     BTSYNTH_BINARY="$<TARGET_FILE:btsynth>"
     GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -20,5 +22,8 @@ if(TARGET btsynth)
   endif()
   add_dependencies(golden_tests btsynth)
   # Listed when ctest runs, not when it is built: a new case needs no rebuild.
-  gtest_discover_tests(golden_tests DISCOVERY_MODE PRE_TEST)
+  # LSAN_OPTIONS only matters in sanitizer builds: Mesa's own leaks, in the
+  # runner's probe and in btsynth's snapshots, would otherwise fail cases.
+  gtest_discover_tests(golden_tests DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp")
 endif()
