@@ -43,9 +43,12 @@ DotRenderResult renderDot(const std::string& dot, const std::string& format) {
   } else {
     char* data = nullptr;
     unsigned int length = 0;
-    if (gvRenderData(gvc, g, format.c_str(), &data, &length) != 0 || data == nullptr)
+    if (gvRenderData(gvc, g, format.c_str(), &data, &length) != 0 || data == nullptr) {
       r.error = "Graphviz cannot draw " + format + " (is its plugin for " + format + " installed?)";
-    else r.bytes.assign(data, length), r.ok = true;
+    } else {
+      r.bytes.assign(data, length);
+      r.ok = true;
+    }
     if (data) gvFreeRenderData(data);
     gvFreeLayout(gvc, g);
   }
