@@ -358,8 +358,10 @@ std::optional<std::string> SessionState::missionsStillWin(const std::vector<std:
   // solved again from its start: the change must leave it alone.
   for (const auto& [c, mask] : before)
     if (!world_->isFree(c) || world_->moveMask(c) != mask)
-      return "this obstacle changes cell " + cellText(c) + " inside the winning set of the running mission " +
-             exec_->active()->name + "; add it before the mission starts or after it is done";
+      // Say which: the cell named is often a neighbour of the new obstacle.
+      return std::string("this obstacle ") + (world_->isFree(c) ? "changes the moves from cell " : "blocks cell ") +
+             cellText(c) + " inside the winning set of the running mission " + exec_->active()->name +
+             "; add it before the mission starts or after it is done";
   for (auto* m : exec_->queue()) {
     WinningRequest req;
     req.game = game_.get();
