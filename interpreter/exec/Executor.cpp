@@ -234,7 +234,8 @@ RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel,
       // triggers that nothing scheduled will raise.
       if (queue_.empty()) {
         if (!active_) break;
-        if (active_->recurring() && (active_ != first || active_->cycles > firstCycles)) break;
+        // A G F mission that started during this run has cycles counted from 0.
+        if (active_->recurring() && active_->cycles > (active_ == first ? firstCycles : 0)) break;
         if (!active_->hasGoals() && scheduled_.empty() && !moving_) {
           bool pending = false;
           for (size_t i = 0; i < active_->synth.reactions.size(); ++i) pending |= engine_ && engine_->pending(uint32_t(i));

@@ -172,16 +172,20 @@ class Solver {
                ": every way crosses a slippery cell that may slide off it";
       return target + " cannot be reached from " + from + ": obstacles wall it off";
     }
+    // A conjunct is to blame only if it cuts every way even with no slips;
+    // one that merely borders a slippery cell is the slip's fault, which
+    // the no-slip attractor below then names.
     std::vector<std::string> blockers;
+    const Game noSlips = g_.withoutSlips();
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
       CellBits only = freeCells;
       only &= cellsWhere(g_, item.body, req_.startState, true);
       CellBits t = freeTarget;
       t &= only;
-      if (!reachFixpoint(g_, only, t).cells.containsAll(starts)) blockers.push_back(forbiddenName(item));
+      if (!reachFixpoint(noSlips, only, t).cells.containsAll(starts)) blockers.push_back(forbiddenName(item));
     }
-    Attractor noSlip = reachFixpoint(g_.withoutSlips(), safe, safeTarget);
+    Attractor noSlip = reachFixpoint(noSlips, safe, safeTarget);
     if (blockers.empty() && noSlip.cells.containsAll(starts))
       return target + " cannot be reached from " + from +
              " inside the safe set: every way crosses a slippery cell that may slide out of it";

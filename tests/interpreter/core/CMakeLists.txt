@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The interpreter core: fixpoints, synthesis, the BT engine and execution
+# (tests/interpreter/core/README.md).
+add_executable(core_tests
+  BruteForce.cpp
+  FixpointTest.cpp
+  AttractorTest.cpp
+  FixpointPropertyTest.cpp
+  EngineTest.cpp
+  SynthesisTest.cpp
+  UnrealizableTest.cpp
+  ExecutionTest.cpp
+)
+target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
+target_compile_definitions(core_tests PRIVATE
+  CORE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
+  CORE_TEST_SAMPLES="${PROJECT_SOURCE_DIR}/samples")
+gtest_discover_tests(core_tests)
