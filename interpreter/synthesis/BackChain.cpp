@@ -251,7 +251,9 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
     if (s.outcome == Outcome::Conflict) return s;      // resolved further up
     if (s.outcome == Outcome::Failed) {
       restore(snap, st);
-      reasons += (reasons.empty() ? "" : "; ") + pre.label + ": " + s.error;
+      // A reason already prefixed by a long chain of actions says it all.
+      const bool chained = std::count(s.error.begin(), s.error.end(), ':') >= 4;
+      reasons += (reasons.empty() ? "" : "; ") + (chained ? s.error : pre.label + ": " + s.error);
       continue;
     }
     s = applyAction(*action, st);
