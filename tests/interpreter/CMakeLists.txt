@@ -3,3 +3,4 @@
 add_subdirectory(check)
 add_subdirectory(export)
 add_subdirectory(core)
+add_subdirectory(session)
