@@ -137,10 +137,14 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
 
   // Reactions are planned from the mission's start: their trigger can come
   // at any time, and docs/semantics.md says what the winning set checks.
+  // The robot may be anywhere by then, so its place is left unknown: a
+  // goal on a place where it happens to start still gets its move.
   std::vector<PlanNode> guards;
   for (size_t r = 0; r < rs.size(); ++r) {
     const auto& item = spec.items[rs[r]];
     PlanState rst = start;
+    rst.robot = CellSet();
+    rst.robotTerm.clear();
     size_t begin = m.plan.steps.size();
     BackChainer chainer(model, resolver, m.plan);
     auto res = chainer.expand(item.body, rst);

@@ -10,6 +10,7 @@ add_executable(core_tests
   SynthesisTest.cpp
   UnrealizableTest.cpp
   ExecutionTest.cpp
+  MissionPropertyTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE

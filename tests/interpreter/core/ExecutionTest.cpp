@@ -162,6 +162,98 @@ TEST(Execution, SlipperyWorldsSatisfyTheMissionForEverySeed) {
   std::filesystem::remove(trace);
 }
 
+// G (Q -> X Z): whenever the robot stands in Q it must be in Z one step
+// later, so the way to the goal leaves the middle row for the top one.
+TEST(Execution, NextStepResponseIsKept) {
+  auto r = runSession(
+      "world 3 by 5\nregion Q = (2,2)..(2,4)\nregion Z = (1,1)..(1,5)\nregion goal = (2,5)\nrobot R at (2,1)\n"
+      "action MoveTo(p)  pre -  eff at(R, p)\n"
+      "mission m: G (Q -> X Z) & F at(R, goal)\nrun\ncheck m\nshow world\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  EXPECT_TRUE(r.hasLine("  ok   G (Q -> X Z): answered 1 trigger"));
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..6.0, done)"));
+  EXPECT_TRUE(r.hasLine("robot R at (2,5), walked 6 moves"));
+  expectChecksPass(r);
+}
+
+// A reaction pre-empts the delivery mid-Pick, answers, and the delivery
+// resumes from the start of the pick (its MoveTo condition holds again).
+TEST(Execution, ReactionPreemptsAndTheMissionResumes) {
+  auto r = runSession(
+      "world 3 by 3\nregion T = (3,1)\nregion base = (3,3)\nrobot R at (1,3)\nobject O at (1,1)\nfact free(R)\n"
+      "input alarm\n"
+      "action MoveTo(p)     pre -                             eff at(R, p)\n"
+      "action Pick(o, p)    pre free(R), at(R, p), at(o, p)   eff holding(R, o), !at(o, p), !free(R)  takes 1\n"
+      "action Place(o, t)   pre at(R, t), holding(R, o)       eff at(o, t), free(R), !holding(R, o)   takes 1\n"
+      "mission d: G (alarm -> F at(R, base)) & F at(O, T)\n"
+      "at 2.5 s set alarm true\nat 2.6 s set alarm false\nrun\ncheck d\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  Lines events;
+  for (const auto& l : r.lines())
+    if (l.rfind("[", 0) == 0) events.push_back(l);
+  EXPECT_EQ(events, (Lines{
+      "[    0.0 s] d starts",
+      "[    0.0 s] MoveTo((1,1)) starts",
+      "[    2.0 s] MoveTo((1,1)) succeeds at (1,1)",
+      "[    2.0 s] Pick(O, (1,1)) starts",
+      "[    2.5 s] Pick(O, (1,1)) is halted",
+      "[    2.5 s] MoveTo(base) starts",
+      "[    6.5 s] MoveTo(base) succeeds at (3,3)",
+      "[    6.5 s] MoveTo((1,1)) starts",
+      "[   10.5 s] MoveTo((1,1)) succeeds at (1,1)",
+      "[   10.5 s] Pick(O, (1,1)) starts",
+      "[   11.5 s] Pick(O, (1,1)) succeeds",
+      "[   11.5 s] MoveTo(T) starts",
+      "[   13.5 s] MoveTo(T) succeeds at (3,1)",
+      "[   13.5 s] Place(O, T) starts",
+      "[   14.5 s] Place(O, T) succeeds",
+      "[   14.5 s] d done",
+  }));
+  EXPECT_TRUE(r.hasLine("  ok   G (alarm -> F at(R, base)): alarm at t=2.5 answered at t=6.5"));
+  EXPECT_TRUE(r.hasLine("d: satisfied (t=0.0..14.5, done)"));
+}
+
+// The robot starts at base, so at(R, base) holds when the mission is
+// declared; the answer must still be planned (the alarm finds the robot
+// elsewhere). It used to be a bare condition, and the tree failed.
+TEST(Execution, ReactionPlannedFromWhereverTheRobotMayBe) {
+  auto r = runSession(
+      "world 3 by 4\nregion base = (1,1)\nregion p1 = (3,4)\nrobot R at (1,1)\ninput alarm\n"
+      "action MoveTo(p)     pre -         eff at(R, p)\n"
+      "action TakeImage(p)  pre at(R, p)  emits image(p)  takes 1\n"
+      "mission m: G (alarm -> F at(R, base)) & GF image(p1)\n"
+      "at 3 s set alarm true\nat 3.2 s set alarm false\nrun 2 cycles\ncheck m\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  EXPECT_EQ(r.linesStarting("on alarm: "), (Lines{"on alarm: MoveTo(base)"}));
+  EXPECT_TRUE(r.hasLine("[    3.0 s] MoveTo(p1) is halted"));
+  EXPECT_TRUE(r.hasLine("[    6.0 s] MoveTo(base) succeeds at (1,1)"));
+  EXPECT_TRUE(r.hasLine("  ok   G (alarm -> F at(R, base)): alarm at t=3.0 answered at t=6.0"));
+  EXPECT_TRUE(r.hasLine("[   13.1 s] m completes cycle 2"));
+  EXPECT_EQ(r.out.find("FAILED"), std::string::npos) << r.out;
+}
+
+// DISABLED: a bug reported, not fixed (it needs a synthesis design choice).
+// The robot starts at p1, so the F sub-tree is planned with at(R, p1) as a
+// bare condition (no MoveTo behind it). The alarm halts TakeImage(p1) and
+// moves the robot to base; back in the main tree at(R, p1) fails, nothing
+// can restore it, the tree returns failure and the mission FAILS although
+// it was reported realizable. The same happens in a patrol whose two
+// points coincide (GF image(a) & GF image(b), a = b: b's sub-tree keeps a
+// bare at(R, b)). Planning the main goals with the robot's place unknown
+// when a reaction can move it would fix both, at the price of plan lines.
+TEST(Execution, DISABLED_ReactionFalsifiesABareCondition) {
+  auto r = runSession(
+      "world 3 by 3\nregion p1 = (1,1)\nregion base = (3,3)\nrobot R at (1,1)\ninput alarm\n"
+      "action MoveTo(p)     pre -         eff at(R, p)\n"
+      "action TakeImage(p)  pre at(R, p)  emits image(p)  takes 1\n"
+      "mission m: G (alarm -> F at(R, base)) & F image(p1)\n"
+      "at 0.5 s set alarm true\nat 0.6 s set alarm false\nrun 20 s\ncheck m\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  EXPECT_TRUE(r.hasLine("  winning set: 9 of 9 free cells; realizable from (1,1)"));
+  EXPECT_EQ(r.out.find("FAILED"), std::string::npos) << r.out;
+  EXPECT_EQ(r.linesStarting("ok   F image(p1)").size(), 1u) << r.out;
+}
+
 // `run` with a G F mission queued behind another runs until the G F
 // mission has done one full cycle (docs/language.md: "a G F mission: one
 // full cycle"), not until it has just started.
