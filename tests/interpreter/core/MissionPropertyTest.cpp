@@ -200,5 +200,58 @@ TEST(MissionProperty, RealizableReactionsAnswerEveryAlarm) {
   EXPECT_GE(answered, 30u);
 }
 
+
+// Random deliveries with Table 1's bank (one or two objects, one arm),
+// then a patrol queued behind: when realizable, the runs pass `check`.
+TEST(MissionProperty, RealizableDeliveriesSatisfyTheirChecks) {
+  size_t realizable = 0;
+  for (uint32_t seed = 9001; seed <= 9150; ++seed) {
+    Scene s = randomScene(seed);
+    std::mt19937 rng(seed);
+    const size_t n = s.rz.size();
+    const int32_t cols = int32_t(s.rows[0].size());
+    std::vector<uint32_t> open;
+    for (uint32_t c = 0; c < n; ++c)
+      if (s.rows[c / uint32_t(cols)][c % uint32_t(cols)] != '#') open.push_back(c);
+    auto anyOpen = [&] { return open[rng() % open.size()]; };
+    const bool two = rng() % 2;
+    std::string extra = "region T1 = " + cell(cols, anyOpen()) + "\nregion T2 = " + cell(cols, anyOpen()) +
+                        "\nobject O1 at " + cell(cols, anyOpen()) + "\n" +
+                        (two ? "object O2 at " + cell(cols, anyOpen()) + "\n" : std::string()) +
+                        "fact free(R)\n"
+                        "action Pick(o, p)    pre free(R), at(R, p), at(o, p)   eff holding(R, o), !at(o, p), !free(R)  takes 1\n"
+                        "action Place(o, t)   pre at(R, t), holding(R, o)       eff at(o, t), free(R), !holding(R, o)   takes 1\n"
+                        "action TakeImage(p)  pre at(R, p)                      emits image(p)                          takes 1\n";
+    const std::string rz = anyRz(s) ? "G !RZ & " : "";
+    const std::string d = rz + "F at(O1, T1)" + (two ? " & F at(O2, T2)" : "");
+    const std::string q = rz + "GF image(T1) & GF image(T2)";
+    const std::string script = s.text + extra + "mission d: " + d + "\nmission q: " + q + "\nrun\ncheck d\nrun 1 cycles\ncheck q\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    for (uint64_t runSeed = 1; runSeed <= 2; ++runSeed) {
+      SessionOptions o;
+      o.seed = runSeed;
+      auto r = runSession(script, o);
+      if (r.out.find("UNREALIZABLE") != std::string::npos || r.status == RunStatus::Error) {
+        // Refused missions must say why: unrealizable, or a synthesis error.
+        ASSERT_TRUE(r.out.find("  UNREALIZABLE: ") != std::string::npos ||
+                    r.err.find("error: cannot synthesize") != std::string::npos ||
+                    r.err.find("error: no mission named") != std::string::npos ||
+                    r.err.find("needs a G F mission") != std::string::npos)
+            << r.err << r.out;
+        break;
+      }
+      if (runSeed == 1) ++realizable;
+      size_t verdicts = 0;
+      for (const auto& l : r.lines()) {
+        ASSERT_EQ(l.rfind("  FAIL", 0), std::string::npos) << r.out;
+        ASSERT_EQ(l.find("FAILED"), std::string::npos) << r.out;
+        verdicts += l.rfind("d: satisfied (", 0) == 0 || l.rfind("q: satisfied so far (", 0) == 0;
+      }
+      ASSERT_EQ(verdicts, 2u) << r.out;
+    }
+  }
+  EXPECT_GE(realizable, 30u);
+}
+
 }  // namespace
 }  // namespace btsynth::interp::test
