@@ -29,6 +29,7 @@ class Collector : public benchmark::ConsoleReporter {
       if (r.error_occurred) continue;
       Median m;
       m.seconds = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+      m.cpuSeconds = r.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
       for (const auto& [k, c] : r.counters) m.counters[k] = c.value;
       medians[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)] = m;
     }
@@ -61,6 +62,10 @@ std::string timeText(double s) {
   else if (s >= 1e-6) fmt(s * 1e6, "µs");
   else fmt(s * 1e9, "ns");
   return buf;
+}
+
+std::string cpuWallText(const Median& m) {
+  return timeText(m.cpuSeconds) + " (wall " + timeText(m.seconds) + ")";
 }
 
 int runWithSummary(int argc, char** argv, const std::function<void(const Medians&)>& summary) {

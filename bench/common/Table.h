@@ -15,7 +15,8 @@
 namespace btsynth::bench {
 
 struct Median {
-  double seconds = 0;                        // real time per iteration
+  double seconds = 0;                        // real (wall) time per iteration
+  double cpuSeconds = 0;                     // CPU time of this thread per iteration
   std::map<std::string, double> counters;
 };
 using Medians = std::map<std::string, Median>;   // by name and arguments, e.g. "GetWinningRegion/1000/0"
@@ -33,5 +34,8 @@ void checkFailed(const std::string& what);
 
 // "12.3 ms", "4.56 s", "789 µs" with three significant digits.
 std::string timeText(double seconds);
+// "12.3 ms (wall 45.6 ms)": CPU first, since the shared machine's load
+// stretches wall time by a factor that changes from run to run.
+std::string cpuWallText(const Median& m);
 
 }  // namespace btsynth::bench

@@ -4,7 +4,8 @@
 // goal needs: Chain/N/kind with a goal action `Finish` that needs f1..fN,
 //   kind 0: each fi by its own action A_i (independent),
 //   kind 1: A_i also undoes f(i-1), so every sibling must move before its
-//           left neighbour (the conflict handling, IncreasePriority),
+//           left neighbour (the conflict handling, IncreasePriority; up to
+//           300, as 1000 takes minutes),
 //   kind 2: A_i needs f(i-1) (a precondition chain N deep; the planner's
 //           depth limit, BackChainer::kMaxDepth, caps N).
 #include <benchmark/benchmark.h>
@@ -73,9 +74,11 @@ void BM_Chain(benchmark::State& state) {
 
 void registerAll() {
   medianOf5(benchmark::RegisterBenchmark("Scenario1", BM_Scenario1)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond));
-  std::vector<int> ns = smokeRun() ? std::vector<int>{10} : std::vector<int>{10, 100, 1000};
-  for (int n : ns)
-    for (int kind : {0, 1})
+  // Conflicting chains grow faster than n^3 (docs/performance.md): 1000 of
+  // them did not finish one synthesis in minutes, so they stop at 300.
+  for (int kind : {0, 1})
+    for (int n : smokeRun() ? std::vector<int>{10} : kind == 0 ? std::vector<int>{10, 100, 1000}
+                                                                : std::vector<int>{10, 30, 100, 300})
       medianOf5(benchmark::RegisterBenchmark("Chain", BM_Chain)->Args({n, kind})->Unit(benchmark::kMillisecond));
   for (int n : smokeRun() ? std::vector<int>{10} : std::vector<int>{10, 32, 60})
     medianOf5(benchmark::RegisterBenchmark("Chain", BM_Chain)->Args({n, 2})->Unit(benchmark::kMillisecond));
@@ -85,7 +88,7 @@ void summary(const Medians& m) {
   std::printf("\n| synthesis | median | BT nodes |\n| --- | --- | --- |\n");
   for (const auto& [name, v] : m) {
     auto it = v.counters.find("bt_nodes");
-    std::printf("| %s | %s | %.0f |\n", name.c_str(), timeText(v.seconds).c_str(),
+    std::printf("| %s | %s | %.0f |\n", name.c_str(), cpuWallText(v).c_str(),
                 it == v.counters.end() ? 0.0 : it->second);
   }
 }

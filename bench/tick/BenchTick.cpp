@@ -94,11 +94,14 @@ void registerAll() {
 }
 
 void summary(const Medians& m) {
-  std::printf("\n| tree | nodes | visited a tick | per tick | per visited node |\n| --- | --- | --- | --- | --- |\n");
+  // per_node is CPU time (a rate counter); the wall time is shown beside it.
+  std::printf("\n| tree | nodes | visited a tick | per tick (wall) | per visited node (CPU) | per visited node (wall) |\n"
+              "| --- | --- | --- | --- | --- | --- |\n");
   for (const auto& [name, v] : m)
-    std::printf("| %s | %.0f | %.1f | %s | %s |\n", name.c_str(), v.counters.at("nodes"),
+    std::printf("| %s | %.0f | %.1f | %s | %s | %s |\n", name.c_str(), v.counters.at("nodes"),
                 v.counters.at("visited_per_tick"), timeText(v.seconds).c_str(),
-                timeText(v.counters.at("per_node")).c_str());
+                timeText(v.counters.at("per_node")).c_str(),
+                timeText(v.seconds / v.counters.at("visited_per_tick")).c_str());
 }
 
 }  // namespace

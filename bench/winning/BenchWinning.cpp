@@ -287,8 +287,9 @@ void summary(const Medians& m) {
   };
   auto ms = [](double v) { return timeText(v / 1e3); };
   for (int v : {0, 1}) {
-    std::printf("\nTable 2, %s (medians; paper | ours)\n\n", v == 0 ? "open grid as in the paper" :
-                "10 % obstacles, 5 % slippery");
+    std::printf("\nTable 2, %s (medians; paper \\| ours; ours as CPU time, wall in brackets;\n"
+                "Safety and Reachable are GetWinningRegion's own wall-clock split)\n\n",
+                v == 0 ? "open grid as in the paper" : "10 %% obstacles, 5 %% slippery");
     std::printf("| n×n | BT synthesis | Safety (Alg. 6) | Reachable (Algs. 7, 8) | GetWinningRegion | "
                 "Execution (Alg. 10) | literal Algs. 6+8 | ratio |\n");
     std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
@@ -302,22 +303,22 @@ void summary(const Medians& m) {
       auto cell = [&](double paperMs, const std::string& ours) {
         return (paper ? ms(paperMs) + " \\| " : std::string()) + ours;
       };
-      std::string synT = syn ? timeText(syn->seconds) : "-";
+      std::string synT = syn ? cpuWallText(*syn) : "-";
       std::string safT = gwr ? ms(gwr->counters.at("safety_ms")) : "-";
       std::string reaT = gwr ? ms(gwr->counters.at("reach_ms")) : "-";
-      std::string gwrT = gwr ? timeText(gwr->seconds) : "-";
+      std::string gwrT = gwr ? cpuWallText(*gwr) : "-";
       std::string exT = "-";
       if (ex) {
         char b[96];
-        std::snprintf(b, sizeof b, "%.0f s simulated in %s (%.3g ticks/s)", ex->counters.at("sim_s"),
-                      timeText(ex->seconds).c_str(), ex->counters.at("ticks_per_s"));
+        std::snprintf(b, sizeof b, "%.0f s simulated in %s CPU (%.3g ticks/s)", ex->counters.at("sim_s"),
+                      timeText(ex->cpuSeconds).c_str(), ex->counters.at("sim_s") * 10 / ex->cpuSeconds);
         exT = (paper ? std::to_string(int(paper->exec)) + " s \\| " : std::string()) + b;
       }
-      std::string litT = lit ? timeText(lit->seconds) : "-";
+      std::string litT = lit ? cpuWallText(*lit) : "-";
       std::string ratio = "-";
       if (lit && gwr) {
         char b[32];
-        std::snprintf(b, sizeof b, "%.0f×", lit->seconds / gwr->seconds);
+        std::snprintf(b, sizeof b, "%.0f× (wall %.0f×)", lit->cpuSeconds / gwr->cpuSeconds, lit->seconds / gwr->seconds);
         ratio = b;
       }
       std::printf("| %d×%d | %s | %s | %s | %s | %s | %s | %s |\n", n, n,
@@ -332,10 +333,10 @@ void summary(const Medians& m) {
       const Median* w = get("Worklist", n, v);
       const Median* mem = get("Memory", n, v);
       char ratio[32] = "-", peak[64] = "-";
-      if (r && w) std::snprintf(ratio, sizeof ratio, "%.1f×", w->seconds / r->seconds);
+      if (r && w) std::snprintf(ratio, sizeof ratio, "%.1f×", w->cpuSeconds / r->cpuSeconds);
       if (mem) std::snprintf(peak, sizeof peak, "%.2f bytes/cell", mem->counters.at("peak_bytes_per_cell"));
-      std::printf("| %d×%d | %s | %s | %s | %s |\n", n, n, r ? timeText(r->seconds).c_str() : "-",
-                  w ? timeText(w->seconds).c_str() : "-", ratio, peak);
+      std::printf("| %d×%d | %s | %s | %s | %s |\n", n, n, r ? cpuWallText(*r).c_str() : "-",
+                  w ? cpuWallText(*w).c_str() : "-", ratio, peak);
     }
   }
 }
