@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <type_traits>
+#include <unordered_set>
 
 namespace btsynth::interp {
 
@@ -220,19 +221,43 @@ int strategyMove(const Game& g, const Attractor& a, CellIndex c) {
 }
 
 CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts, CellBits* visited) {
+  // The cells this leg touches: a hash set while they are few (a path),
+  // a bitset of the grid once they are many (slips fan out), so that a
+  // leg on a 10^8-cell grid does not clear 12.5 MB.
   std::vector<CellIndex> ends, work;
-  CellBits seen(g.cellCount());
+  std::unordered_set<CellIndex> few;
+  CellBits many;
+  bool big = false;
+  const size_t limit = std::max<size_t>(1024, g.cellCount() / 256);
+  auto mark = [&](CellIndex c) {
+    if (big) {
+      if (many.test(c)) return false;
+      many.set(c);
+      return true;
+    }
+    if (!few.insert(c).second) return false;
+    if (few.size() > limit) {
+      big = true;
+      many = CellBits(g.cellCount());
+      for (CellIndex x : few) many.set(x);
+      few = {};
+    }
+    return true;
+  };
   for (CellIndex s : starts)
-    if (a.cells.test(s) && !seen.test(s)) { seen.set(s); work.push_back(s); }
+    if (a.cells.test(s) && mark(s)) work.push_back(s);
   while (!work.empty()) {
     CellIndex c = work.back();
     work.pop_back();
     if (a.layerOf(c) == 0) { ends.push_back(c); continue; }
-    auto visit = [&](CellIndex n) { if (!seen.test(n)) { seen.set(n); work.push_back(n); } };
+    auto visit = [&](CellIndex n) { if (mark(n)) work.push_back(n); };
     if (g.isSlippery(c)) g.forEachSuccessor(c, visit);
     else visit(g.step(c, strategyMove(g, a, c)));
   }
-  if (visited) *visited |= seen;
+  if (visited) {
+    if (big) *visited |= many;
+    else for (CellIndex c : few) visited->set(c);
+  }
   return CellSet(std::move(ends));
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 
 namespace btsynth::interp {
 
@@ -106,20 +105,34 @@ class Solver {
   // The safe set for one prediction: the G conjuncts (and G (q -> G s),
   // checked as G s), then the next-step responses' fixpoint inside it.
   const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}) {
-    std::string key;
-    for (uint32_t f : st.facts) key += std::to_string(f) + ",";
-    key += "|";
-    for (const auto& o : st.objects) {
-      key += o.present ? "p" : "-";
-      for (CellIndex c : o.cells) key += std::to_string(c) + ",";
+    // The key holds only what the formulas read: predictions that differ
+    // in facts, objects or events no G conjunct mentions share one set
+    // (each costs passes over the whole grid).
+    bool facts = false, objects = false, readsEvents = false;
+    for (const auto& item : spec_.items) {
+      if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse &&
+          item.kind != ConjunctKind::NextResponse)
+        continue;
+      for (const StateFormula* f : {&item.body, &item.trigger}) {
+        facts = facts || f->mentions(AtomRef::Kind::Fact);
+        objects = objects || f->mentions(AtomRef::Kind::ObjectIn);
+        readsEvents = readsEvents || f->mentions(AtomRef::Kind::Event);
+      }
     }
+    std::string key;
+    if (facts) for (uint32_t f : st.facts) key += std::to_string(f) + ",";
     key += "|";
-    for (uint32_t e : events) key += std::to_string(e) + ",";
+    if (objects)
+      for (const auto& o : st.objects) {
+        key += o.present ? "p" : "-";
+        for (CellIndex c : o.cells) key += std::to_string(c) + ",";
+      }
+    key += "|";
+    if (readsEvents) for (uint32_t e : events) key += std::to_string(e) + ",";
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
-    if (!free_) free_ = freeCells(g_);   // once per solve: the world keeps them cell by cell
-    const CellBits& free = *free_;
+    const CellBits free = freeCells(g_);   // the world keeps them cell by cell
     CellBits good = free;
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
@@ -239,7 +252,6 @@ class Solver {
   const world::GridSpec& grid_;
   WinningResult res_;
   std::map<std::string, CellBits> safe_cache_;
-  std::optional<CellBits> free_;
 };
 
 WinningResult Solver::run() {
