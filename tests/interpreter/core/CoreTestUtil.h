@@ -3,6 +3,7 @@
 // (row, col), and a Session run that captures its transcript.
 #pragma once
 
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <string>
