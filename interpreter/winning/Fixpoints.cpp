@@ -144,22 +144,21 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
   int64_t delta[8] = {};
   for (int d = 0; d < dirs; ++d) delta[d] = int64_t(g.step(mid, d)) - int64_t(mid);
   uint64_t* ow = open.words().data();
-  // The scan of one round, unrolled for the grid's 4 or 8 directions.
+  // The scan of one round, unrolled for the grid's 4 or 8 directions: it
+  // takes every open neighbour; slippery ones are sorted out after it.
   auto scan = [&]<int Dirs>(std::integral_constant<int, Dirs>) {
     size_t k = 0;
+    CellIndex* out = next.data();
     for (CellIndex c : cur) {
       const unsigned m = g.moveMask(c);
       for (int d = 0; d < Dirs; ++d) {
         if (!(m & (1u << d))) continue;
         const CellIndex p = CellIndex(int64_t(c) + delta[d]);
         const uint64_t bit = uint64_t{1} << (p & 63);
-        if (!(ow[p >> 6] & bit)) continue;
-        if (g.isSlippery(p)) {
-          slippery.push_back(p);
-          continue;
-        }
-        ow[p >> 6] &= ~bit;
-        next[k++] = p;
+        const uint64_t w = ow[p >> 6];
+        if (!(w & bit)) continue;
+        ow[p >> 6] = w & ~bit;
+        out[k++] = p;
       }
     }
     return k;
@@ -171,8 +170,19 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
     const uint32_t nextLayer = layer + 1;
     next.resize(cur.size() * size_t(dirs));
     slippery.clear();
-    const size_t k = dirs == 8 ? scan(std::integral_constant<int, 8>{}) : scan(std::integral_constant<int, 4>{});
-    next.resize(k);
+    size_t k = dirs == 8 ? scan(std::integral_constant<int, 8>{}) : scan(std::integral_constant<int, 4>{});
+    // A slippery cell joins only after the check below: open again.
+    size_t kept = 0;
+    for (size_t i = 0; i < k; ++i) {
+      const CellIndex p = next[i];
+      if (g.isSlippery(p)) {
+        slippery.push_back(p);
+        open.set(p);
+      } else {
+        next[kept++] = p;
+      }
+    }
+    next.resize(kept);
     if (!slippery.empty()) {
       if (!haveFresh) {
         fresh = CellBits(n);
