@@ -218,6 +218,19 @@ BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
 BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& st, int depth,
                                                PlanNode& out) {
   if (holdsIn(goal, st)) {
+    if (keep_places_ && !goal.negated && goal.atom.kind == AtomRef::Kind::RobotIn) {
+      for (auto& [schema, binding] : achievers(goal)) {
+        std::string why;
+        auto action = groundAction(schema, binding, st, why);
+        if (!action || !plan_.actions[*action].isMotion()) continue;
+        if (std::find(plan_.standby.begin(), plan_.standby.end(), *action) == plan_.standby.end())
+          plan_.standby.push_back(*action);
+        out = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
+        out.kids.push_back(conditionNode(goal));
+        out.kids.push_back({bt::NodeKind::Action, plan_.actions[*action].label, *action, {}});
+        return {};
+      }
+    }
     out = conditionNode(goal);
     return {};
   }

@@ -43,6 +43,9 @@ struct Plan {
   std::vector<StateFormula> conditions;    // deduplicated by text
   std::vector<PlanStep> steps;
   std::map<uint32_t, AtomRef> factAtoms;   // fact id -> its atom, for binding parameters
+  // Moves kept in the tree although the prediction says the robot is
+  // already there: a reaction may take it away (BackChainer::keepPlaces).
+  std::vector<uint32_t> standby;
   uint32_t condition(StateFormula f);
   uint32_t condition(const Literal& l);
 };
@@ -59,6 +62,11 @@ class BackChainer {
     std::string error;
   };
   Result expand(const StateFormula& goal, PlanState& state);
+
+  // When a reaction can move the robot at any time, a place the prediction
+  // says already holds is still guarded by its move: Fallback(at(R, p),
+  // MoveTo(p)) rather than a bare condition that a detour would falsify.
+  void keepPlaces(bool on) { keep_places_ = on; }
 
   static constexpr int kMaxDepth = 64;
 
@@ -98,6 +106,7 @@ class BackChainer {
   std::vector<Protected> protected_;
   std::vector<std::string> goal_stack_;
   int next_level_ = 0;
+  bool keep_places_ = false;
 };
 
 }  // namespace btsynth::interp

@@ -45,9 +45,10 @@ struct Pass {
 };
 
 Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const Model& model,
-              const Resolver& resolver, Plan& plan, PlanState& st) {
+              const Resolver& resolver, Plan& plan, PlanState& st, bool keepPlaces) {
   Pass p;
   BackChainer chainer(model, resolver, plan);
+  chainer.keepPlaces(keepPlaces);
   for (size_t k = 0; k < order.size(); ++k) {
     const auto& item = spec.items[order[k]];
     size_t begin = plan.steps.size();
@@ -92,7 +93,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   for (size_t attempt = 0;; ++attempt) {
     m.plan.steps.clear();
     st = start;
-    pass = planPass(order, spec, model, resolver, m.plan, st);
+    pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty());
     if (pass.error.empty()) break;
     size_t k = pass.failedAt;
     const bool recurring = spec.items[order[k]].kind == ConjunctKind::Recur;
@@ -113,7 +114,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     PlanState cyc = st;
     for (int round = 0; round < 3; ++round) {
       size_t begin = m.plan.steps.size();
-      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc);
+      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty());
       if (!again.error.empty()) {
         m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;
         return m;

@@ -285,6 +285,8 @@ WinningResult Solver::run() {
   for (const auto& r : m_.reactions)
     for (size_t i = r.steps.begin; i < r.steps.end; ++i)
       if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, everySafe);
+  // Moves that only a reaction's detour makes necessary can run any time.
+  for (uint32_t action : m_.plan.standby) use(action, everySafe);
 
   auto t0 = Clock::now();
   for (const auto& [action, safe] : within) {

@@ -233,15 +233,11 @@ TEST(Execution, ReactionPlannedFromWhereverTheRobotMayBe) {
 }
 
 // DISABLED: a bug reported, not fixed (it needs a synthesis design choice).
-// The robot starts at p1, so the F sub-tree is planned with at(R, p1) as a
-// bare condition (no MoveTo behind it). The alarm halts TakeImage(p1) and
-// moves the robot to base; back in the main tree at(R, p1) fails, nothing
-// can restore it, the tree returns failure and the mission FAILS although
-// it was reported realizable. The same happens in a patrol whose two
-// points coincide (GF image(a) & GF image(b), a = b: b's sub-tree keeps a
-// bare at(R, b)). Planning the main goals with the robot's place unknown
-// when a reaction can move it would fix both, at the price of plan lines.
-TEST(Execution, DISABLED_ReactionFalsifiesABareCondition) {
+// The robot starts at p1, so the prediction says at(R, p1) holds. The alarm
+// halts TakeImage(p1) and moves the robot to base; back in the main tree
+// at(R, p1) must be restorable, so with a reaction in the mission a place
+// is always guarded by its move (BackChainer::keepPlaces).
+TEST(Execution, ReactionFalsifiesABareCondition) {
   auto r = runSession(
       "world 3 by 3\nregion p1 = (1,1)\nregion base = (3,3)\nrobot R at (1,1)\ninput alarm\n"
       "action MoveTo(p)     pre -         eff at(R, p)\n"

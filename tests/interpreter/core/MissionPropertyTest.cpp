@@ -161,11 +161,10 @@ TEST(MissionProperty, RealizableReactionsAnswerEveryAlarm) {
     std::mt19937 rng(seed);
     const size_t n = s.rz.size();
     const int32_t cols = int32_t(s.rows[0].size());
-    // a and b differ: with a == b the second sub-tree keeps a bare
-    // at(R, b) condition that a reaction can falsify (the disabled test
-    // Execution.DISABLED_ReactionFalsifiesABareCondition).
+    // a and b may coincide: b's place is then guarded by its move, since a
+    // reaction can take the robot away (Execution.ReactionFalsifiesABareCondition).
     const uint32_t a = uint32_t(rng() % n);
-    const uint32_t b = uint32_t((a + 1 + rng() % (n - 1)) % n);
+    const uint32_t b = uint32_t(rng() % n);   // the same cell twice is allowed
     std::string extra = "region a = " + cell(cols, a) + "\nregion b = " + cell(cols, b) +
                         "\nregion base = " + cell(cols, uint32_t(rng() % n)) +
                         "\ninput alarm\naction TakeImage(p)  pre at(R, p)  emits image(p)  takes 1\n";
