@@ -2,13 +2,15 @@
 // The whole process: `btsynth` on each sample script (samples/*.bts), and
 // start-up to the first prompt (target: at most 20 ms), measured twice:
 // `btsynth -e quit` from exec to exit, and `btsynth` on a pseudo-terminal
-// from fork to the prompt appearing on it. Wall time, as a user sees it.
+// from fork to the prompt appearing on it. Wall time, as a user sees it,
+// and the child's CPU time, which the shared machine's load does not stretch.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,8 +29,13 @@ namespace {
 const std::string kBinary = BTSYNTH_BINARY;
 const std::string kSamples = BTSYNTH_SAMPLES;
 
-// Runs btsynth with `args`, output to /dev/null; its exit status.
-int runProcess(const std::vector<std::string>& args) {
+double cpuOf(const rusage& ru) {
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
+}
+
+// Runs btsynth with `args`, output to /dev/null; its exit status. `cpu`
+// gets the child's CPU seconds (user + system).
+int runProcess(const std::vector<std::string>& args, double& cpu) {
   std::vector<char*> argv;
   std::string bin = kBinary;
   argv.push_back(bin.data());
@@ -45,7 +52,9 @@ int runProcess(const std::vector<std::string>& args) {
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) return -1;
   int status = 0;
-  waitpid(pid, &status, 0);
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  cpu = cpuOf(ru);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -56,22 +65,30 @@ void BM_Sample(benchmark::State& state, std::string file) {
   std::string cwd = std::string(dir);
   char old[4096];
   if (!getcwd(old, sizeof old) || chdir(cwd.c_str()) != 0) { state.SkipWithError("chdir"); return; }
+  double cpu = 0, total = 0;
   for (auto _ : state) {
-    int rc = runProcess({kSamples + "/" + file});
+    int rc = runProcess({kSamples + "/" + file}, cpu);
+    total += cpu;
     if (rc < 0 || rc > 1) { state.SkipWithError(("btsynth exited " + std::to_string(rc)).c_str()); break; }
   }
+  state.counters["child_cpu_s"] = total / double(state.iterations());
   if (chdir(old) != 0) state.SkipWithError("chdir back");
   std::string rm = "rm -rf '" + cwd + "'";
   if (std::system(rm.c_str()) != 0) state.SkipWithError("cleanup");
 }
 
 void BM_QuitProcess(benchmark::State& state) {
-  for (auto _ : state)
-    if (runProcess({"-e", "quit"}) != 0) { state.SkipWithError("btsynth -e quit failed"); break; }
+  double cpu = 0, total = 0;
+  for (auto _ : state) {
+    if (runProcess({"-e", "quit"}, cpu) != 0) { state.SkipWithError("btsynth -e quit failed"); break; }
+    total += cpu;
+  }
+  state.counters["child_cpu_s"] = total / double(state.iterations());
 }
 
 // Fork on a pseudo-terminal, exec btsynth, read until the prompt shows.
 void BM_PromptOnPty(benchmark::State& state) {
+  double total = 0;
   for (auto _ : state) {
     int master = -1;
     pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
@@ -97,11 +114,15 @@ void BM_PromptOnPty(benchmark::State& state) {
     state.PauseTiming();
     kill(pid, SIGKILL);
     int status = 0;
-    waitpid(pid, &status, 0);
+    rusage ru{};
+    wait4(pid, &status, 0, &ru);
+    total += cpuOf(ru);
     close(master);
     state.ResumeTiming();
     if (!prompted) { state.SkipWithError("no prompt on the pseudo-terminal"); return; }
   }
+  // Up to the kill, just after the prompt showed.
+  state.counters["child_cpu_s"] = total / double(state.iterations());
 }
 
 void registerAll() {
@@ -112,8 +133,10 @@ void registerAll() {
 }
 
 void summary(const Medians& m) {
-  std::printf("\n| end to end | median wall time |\n| --- | --- |\n");
-  for (const auto& [name, v] : m) std::printf("| %s | %s |\n", name.c_str(), timeText(v.seconds).c_str());
+  std::printf("\n| end to end | btsynth's CPU time (user + system) | wall time |\n| --- | --- | --- |\n");
+  for (const auto& [name, v] : m)
+    std::printf("| %s | %s | %s |\n", name.c_str(), timeText(v.counters.at("child_cpu_s")).c_str(),
+                timeText(v.seconds).c_str());
 }
 
 }  // namespace

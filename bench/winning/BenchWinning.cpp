@@ -289,7 +289,7 @@ void summary(const Medians& m) {
   for (int v : {0, 1}) {
     std::printf("\nTable 2, %s (medians; paper \\| ours; ours as CPU time, wall in brackets;\n"
                 "Safety and Reachable are GetWinningRegion's own wall-clock split)\n\n",
-                v == 0 ? "open grid as in the paper" : "10 %% obstacles, 5 %% slippery");
+                v == 0 ? "open grid as in the paper" : "10 % obstacles, 5 % slippery");
     std::printf("| n×n | BT synthesis | Safety (Alg. 6) | Reachable (Algs. 7, 8) | GetWinningRegion | "
                 "Execution (Alg. 10) | literal Algs. 6+8 | ratio |\n");
     std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
