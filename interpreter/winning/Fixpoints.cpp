@@ -2,6 +2,7 @@
 #include "interpreter/winning/Fixpoints.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <type_traits>
 #include <unordered_set>
@@ -124,14 +125,17 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
   // attractor is within minus open, computed in place.
   CellBits open = within;
   std::vector<CellIndex> cur, next, slippery;
-  CellBits seeds = within;
-  seeds &= target;
-  seeds.forEach([&](CellIndex c) {
-    if (!g.isFree(c)) return;
-    open.reset(c);
-    a.layers.set(c, 0);
-    cur.push_back(c);
-  });
+  // Layer 0: target ∩ within ∩ free, read a word at a time (no copy).
+  const auto& tw = target.words();
+  const auto& iw = within.words();
+  for (size_t i = 0; i < iw.size(); ++i)
+    for (uint64_t w = tw[i] & iw[i]; w; w &= w - 1) {
+      const CellIndex c = CellIndex(i * 64 + std::countr_zero(w));
+      if (!g.isFree(c)) continue;
+      open.reset(c);
+      a.layers.set(c, 0);
+      cur.push_back(c);
+    }
 
   // Breadth first, one layer a round. A deterministic cell joins with the
   // first successor that has; a slippery one only once all of its
