@@ -58,7 +58,12 @@ void checkExample(const std::string& dir, const Example& e) {
   EXPECT_EQ(missions, e.missions);
 }
 
+// The spec folder sits beside the checkout (as in CI); a bare clone
+// elsewhere has only the copies in samples/.
+bool haveSpec() { return std::ifstream(std::string(BTSYNTH_SPEC_EXAMPLES_DIR) + "/paper_scenario1.bts").good(); }
+
 TEST(Examples, SpecExamplesParseClean) {
+  if (!haveSpec()) GTEST_SKIP() << "no " << BTSYNTH_SPEC_EXAMPLES_DIR << " beside this checkout";
   for (const Example& e : kExamples) checkExample(BTSYNTH_SPEC_EXAMPLES_DIR, e);
 }
 
@@ -67,7 +72,7 @@ TEST(Examples, SampleCopiesParseClean) {
 }
 
 TEST(Examples, Scenario1Details) {
-  SourceBuffer source("s1", readFile(std::string(BTSYNTH_SPEC_EXAMPLES_DIR) + "/paper_scenario1.bts"));
+  SourceBuffer source("s1", readFile(std::string(BTSYNTH_SAMPLES_DIR) + "/paper_scenario1.bts"));
   ParseResult r = parse(source);
   ASSERT_EQ(r.statements.size(), 24u);
   const auto& w = std::get<WorldStmt>(r.statements[0].body);
