@@ -20,11 +20,12 @@ if(NOT BTSYNTH_SANITIZE)
   message(WARNING "BTSYNTH_FUZZ without -DBTSYNTH_SANITIZE=ON: the libraries lack ASan and UBSan")
 endif()
 
-# Coverage for the fuzzer's guidance, in all the code under test.
+# Coverage for the fuzzer's guidance, in all the code under test, and the
+# asserts on whatever the build type: a failed assert is a bug found.
 foreach(lib btsynth_lang btsynth_world btsynth_check btsynth_interpreter btsynth_render btsynth_help
             btsynth_fuzz_targets)
   if(TARGET ${lib})
-    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link -UNDEBUG)
   endif()
 endforeach()
 
