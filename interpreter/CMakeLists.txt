@@ -39,13 +39,16 @@ target_link_libraries(btsynth_interpreter
   PUBLIC btsynth_lang btsynth_world Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE btsynth_check btsynth_render btsynth_help)
 
-# `export bt NAME "F.svg"|"F.png"` draws with Graphviz's library when it is
-# installed (Debian: libgraphviz-dev); without it those two say so. GLOBAL,
-# so the tests can see whether the build has it.
+# `export bt NAME "F.svg"|"F.png"` draws with Graphviz's library when its
+# headers are installed (Debian: libgraphviz-dev); without them those two say
+# so. Only the headers are used: bt/DotRender.cpp dlopen()s libcgraph and libgvc
+# on the first drawing, so they cost nothing at start-up (docs/performance.md).
+# GLOBAL, so the tests can see whether the build has it.
 pkg_check_modules(GVC QUIET IMPORTED_TARGET GLOBAL libgvc libcgraph)
 if(GVC_FOUND)
-  target_link_libraries(btsynth_interpreter PRIVATE PkgConfig::GVC)
-  set_source_files_properties(bt/DotRender.cpp PROPERTIES COMPILE_DEFINITIONS BTSYNTH_HAVE_GRAPHVIZ)
+  set_source_files_properties(bt/DotRender.cpp PROPERTIES COMPILE_DEFINITIONS BTSYNTH_HAVE_GRAPHVIZ
+                                                           INCLUDE_DIRECTORIES "${GVC_INCLUDE_DIRS}")
+  target_link_libraries(btsynth_interpreter PRIVATE ${CMAKE_DL_LIBS})
 endif()
 
 add_subdirectory(check)

@@ -9,8 +9,13 @@ target_link_libraries(export_tests PRIVATE btsynth_interpreter EXPAT::EXPAT nloh
 target_compile_definitions(export_tests PRIVATE
   EXPORT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   BTSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Only libcgraph, which the DOT check reads with: libgvc stays unlinked, so the
+# drawing tests load it the way btsynth does (dlopen, bt/DotRender.cpp).
 if(TARGET PkgConfig::GVC)
-  target_link_libraries(export_tests PRIVATE PkgConfig::GVC)
+  pkg_check_modules(CGRAPH QUIET IMPORTED_TARGET libcgraph)
+endif()
+if(TARGET PkgConfig::CGRAPH)
+  target_link_libraries(export_tests PRIVATE PkgConfig::CGRAPH)
   target_compile_definitions(export_tests PRIVATE BTSYNTH_TEST_CGRAPH)
 endif()
 find_program(DOT_EXECUTABLE dot)

@@ -431,6 +431,45 @@ TEST_F(ExportTest, SvgAndPngAreDrawnWithGraphvizOrRefused) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// Graphviz is dlopen()ed on the first drawing (bt/DotRender.h). Where its
+// library is missing at run time, or is not Graphviz, drawing is an error that
+// names the library and the way out, nothing is written, and once the names
+// are right again it draws. The overrides point dlopen at other libraries.
+TEST_F(ExportTest, SvgWithoutGraphvizLibrariesIsAClearError) {
+  if (!interp::bt::dotRenderingBuiltIn()) GTEST_SKIP() << "this build has no Graphviz to load";
+  loadSample("paper_scenario1");
+  struct Case {
+    const char* cgraph;
+    const char* gvc;
+    std::string why;
+  };
+  const std::vector<Case> cases = {
+      {"libbtsynth-missing-cgraph.so.6", "",
+       "cannot load libbtsynth-missing-cgraph.so.6 (cannot open shared object file: No such file or directory)"},
+      {"", "libbtsynth-missing-gvc.so.6",
+       "cannot load libbtsynth-missing-gvc.so.6 (cannot open shared object file: No such file or directory)"},
+      // zlib is always there (libpng needs it) and is not Graphviz.
+      {"libz.so.1", "", "libz.so.1 lacks libcgraph's entry points"},
+      {"", "libz.so.1", "libz.so.1 lacks libgvc's entry points"}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.why);
+    setenv("BTSYNTH_CGRAPH_LIBRARY", c.cgraph, 1);
+    setenv("BTSYNTH_GVC_LIBRARY", c.gvc, 1);
+    // Twice: the failure is remembered, and says the same.
+    for (int i = 0; i < 2; ++i) {
+      run("export bt phi1 \"" + (dir_ / "phi1.svg").string() + "\"\n", RunStatus::Error);
+      EXPECT_NE(err_.str().find("error: cannot draw .svg without Graphviz's library: " + c.why +
+                                "; install it (Debian: libgvc6) or export .dot and run `dot -Tsvg`"),
+                std::string::npos)
+          << err_.str();
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "phi1.svg"));
+  }
+  unsetenv("BTSYNTH_CGRAPH_LIBRARY");
+  unsetenv("BTSYNTH_GVC_LIBRARY");
+  EXPECT_NE(exported("export bt phi1", "phi1.svg").find("<svg"), std::string::npos);
+}
+
 TEST_F(ExportTest, BadExportsAreErrors) {
   loadSample("paper_scenario1");
   run("export bt phi1 \"" + (dir_ / "phi1.json").string() + "\"\n", RunStatus::Error);
