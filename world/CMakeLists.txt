@@ -4,7 +4,9 @@
 add_library(btsynth_world STATIC
   CollisionScene.cpp
   GridWorld.cpp
+  LargeArray.cpp
   Obstacle.cpp
+  Tiles.cpp
 )
 target_include_directories(btsynth_world PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btsynth_world PUBLIC Eigen3::Eigen PRIVATE fcl)

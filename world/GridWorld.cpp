@@ -5,7 +5,6 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace btsynth::world {
@@ -40,13 +39,12 @@ GridWorld::GridWorld(GridSpec spec, double robotRadius)
   halfDirs_ = {Dir::E, Dir::S};
   if (spec.moves == 8) halfDirs_.insert(halfDirs_.end(), {Dir::SE, Dir::SW});
 
-  // Written once below, so skip the zero fill: 10^8 cells is 125 MB.
-  free_ = std::make_unique_for_overwrite<uint64_t[]>(words_);
-  slippery_ = std::make_unique_for_overwrite<uint64_t[]>(words_);
-  moves_ = std::make_unique_for_overwrite<uint8_t[]>(cellCount_);
-  std::memset(free_.get(), 0xFF, words_ * sizeof(uint64_t));
+  // 10^8 cells hold 75-125 MB: huge pages (world/LargeArray.h).
+  free_.assign(words_, ~uint64_t{0});
   if (cellCount_ % 64 != 0) free_[words_ - 1] = (uint64_t(1) << (cellCount_ % 64)) - 1;
-  std::memset(slippery_.get(), 0, words_ * sizeof(uint64_t));
+  slippery_.assign(words_, 0);
+  tiles_ = TileGrid(spec.rows, spec.cols);
+  moves_.resize(tiles_.tileCount() * size_t(spec.moves));
   resetMoves();
 }
 
@@ -54,26 +52,34 @@ GridWorld::~GridWorld() = default;
 GridWorld::GridWorld(GridWorld&&) noexcept = default;
 GridWorld& GridWorld::operator=(GridWorld&&) noexcept = default;
 
-// Every in-grid move. Rows 2..rows-1 are alike, so one is computed and copied.
+// Every in-grid move: in direction d, the cells whose row and column both
+// have a neighbour that way, a row mask per tile row and a column mask per
+// tile column (padding cells are in neither).
 void GridWorld::resetMoves() {
-  const int32_t rows = spec_.rows, cols = spec_.cols;
-  auto computeRow = [&](int32_t r) {
-    uint8_t* row = moves_.get() + size_t(r - 1) * size_t(cols);
-    for (int32_t c = 1; c <= cols; ++c) {
-      uint8_t m = 0;
-      for (int d = 0; d < spec_.moves; ++d) {
-        const int32_t nr = r + dirRowStep(Dir(d)), nc = c + dirColStep(Dir(d));
-        if (nr >= 1 && nr <= rows && nc >= 1 && nc <= cols) m |= dirBit(Dir(d));
+  const TileGrid& tg = tiles_;
+  std::vector<uint64_t> rowMask(tg.tileRows()), colMask(tg.tileCols());
+  for (int d = 0; d < spec_.moves; ++d) {
+    const int32_t dr = dirRowStep(Dir(d)), dc = dirColStep(Dir(d));
+    for (uint32_t tr = 0; tr < tg.tileRows(); ++tr) {
+      uint64_t m = 0;
+      for (int32_t i = 0; i < 8; ++i) {
+        const int32_t r = int32_t(tr) * 8 + i, nr = r + dr;
+        if (r < spec_.rows && nr >= 0 && nr < spec_.rows) m |= TileGrid::kRow0 << (8 * i);
       }
-      row[c - 1] = m;
+      rowMask[tr] = m;
     }
-  };
-  computeRow(1);
-  if (rows >= 2) computeRow(rows);
-  if (rows >= 3) {
-    computeRow(2);
-    const uint8_t* interior = moves_.get() + size_t(cols);
-    for (int32_t r = 3; r < rows; ++r) std::memcpy(moves_.get() + size_t(r - 1) * size_t(cols), interior, size_t(cols));
+    for (uint32_t tc = 0; tc < tg.tileCols(); ++tc) {
+      uint64_t m = 0;
+      for (int32_t j = 0; j < 8; ++j) {
+        const int32_t c = int32_t(tc) * 8 + j, nc = c + dc;
+        if (c < spec_.cols && nc >= 0 && nc < spec_.cols) m |= TileGrid::kCol0 << j;
+      }
+      colMask[tc] = m;
+    }
+    for (uint32_t tr = 0; tr < tg.tileRows(); ++tr) {
+      uint64_t* row = moves_.data() + size_t(tr) * tg.tileCols() * size_t(spec_.moves);
+      for (uint32_t tc = 0; tc < tg.tileCols(); ++tc) row[size_t(tc) * size_t(spec_.moves) + size_t(d)] = rowMask[tr] & colMask[tc];
+    }
   }
 }
 
@@ -118,14 +124,15 @@ void GridWorld::setFree(CellIndex c, bool on) {
 // Moves are kept at both ends, so a mask answers for one cell alone.
 void GridWorld::setMove(CellIndex a, Dir d, bool on) {
   const CellIndex b = CellIndex(int64_t(a) + offset_[unsigned(d)]);
-  const uint8_t ab = dirBit(d), ba = dirBit(opposite(d));
-  if (on) {
-    moves_[a] |= ab;
-    moves_[b] |= ba;
-  } else {
-    moves_[a] &= uint8_t(~ab);
-    moves_[b] &= uint8_t(~ba);
-  }
+  auto put = [&](CellIndex c, Dir dir) {
+    size_t t;
+    unsigned bit;
+    tiles_.locate(c, t, bit);
+    uint64_t& plane = moves_[t * size_t(spec_.moves) + unsigned(dir)];
+    plane = on ? (plane | (uint64_t{1} << bit)) : (plane & ~(uint64_t{1} << bit));
+  };
+  put(a, d);
+  put(b, opposite(d));
 }
 
 // A new obstacle can only block, so cells and moves already blocked stay so
@@ -146,7 +153,7 @@ void GridWorld::blockNear(ObstacleId id) {
     for (int32_t c = moves.c0; c <= moves.c1; ++c) {
       const CellIndex a = indexOf(r, c);
       for (Dir d : halfDirs_) {
-        if (!(moves_[a] & dirBit(d))) continue;
+        if (!(moveMask(a) & dirBit(d))) continue;
         const CellIndex b = CellIndex(int64_t(a) + offset_[unsigned(d)]);
         const bool keep = isFree(a) && isFree(b) &&
                           !scene_.capsuleTouches(id, centreOf(r, c), centreOf(r + dirRowStep(d), c + dirColStep(d)));
@@ -173,7 +180,7 @@ void GridWorld::reopenNear(const Aabb2& box) {
       if (!isFree(a)) continue;
       for (Dir d : halfDirs_) {
         const int32_t nr = r + dirRowStep(d), nc = c + dirColStep(d);
-        if (nr > spec_.rows || nc < 1 || nc > spec_.cols || (moves_[a] & dirBit(d))) continue;
+        if (nr > spec_.rows || nc < 1 || nc > spec_.cols || (moveMask(a) & dirBit(d))) continue;
         if (!isFree(indexOf(nr, nc))) continue;
         if (!scene_.anyCapsuleContact(centreOf(r, c), centreOf(nr, nc))) setMove(a, d, true);
       }
@@ -229,7 +236,9 @@ std::vector<CellIndex> GridWorld::blockedCells() const {
   return out;
 }
 
-size_t GridWorld::abstractionBytes() const { return 2 * words_ * sizeof(uint64_t) + cellCount_; }
+size_t GridWorld::abstractionBytes() const {
+  return (2 * words_ + tiles_.tileCount() * size_t(spec_.moves)) * sizeof(uint64_t);
+}
 
 std::optional<ObstacleId> GridWorld::footprintCollision(const Eigen::Vector2d& centre) const {
   return scene_.firstDiskContact(centre);

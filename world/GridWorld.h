@@ -3,8 +3,11 @@
 // restricted to what geometry decides: which cells the robot may stand in and
 // which moves between neighbouring cells its swept footprint may make. FCL
 // collision geometry decides both (world/CollisionScene.h); the result is kept
-// in flat per-cell arrays (1.25 bytes a cell) and updated incrementally, only
-// in the window of cells an added or removed obstacle can reach.
+// in flat arrays and updated incrementally, only in the window of cells an
+// added or removed obstacle can reach: free and slippery cells as row-major
+// bitsets, the moves as one bit plane per direction in 8×8 tiles
+// (world/Tiles.h), which the attractor's search shifts a tile at a time.
+// That is 0.75 bytes a cell on a 4-move grid, 1.25 on an 8-move one.
 //
 // World frame: origin at the outer corner of cell (rows, 1), x along the
 // columns, y towards row 1, z up; the centre of (r, c) is ((c-0.5)s, (rows-r+0.5)s).
@@ -22,8 +25,10 @@
 #include <Eigen/Core>
 
 #include "world/CollisionScene.h"
+#include "world/LargeArray.h"
 #include "world/Grid.h"
 #include "world/Obstacle.h"
+#include "world/Tiles.h"
 
 namespace btsynth::world {
 
@@ -78,12 +83,29 @@ class GridWorld {
   // Bit dirBit(d): the move to that neighbour exists (both cells free, the
   // swept footprint touches nothing). 0 on non-free cells; only the four low
   // bits on a 4-move grid.
-  uint8_t moveMask(CellIndex c) const { return moves_[c]; }
+  uint8_t moveMask(CellIndex c) const {
+    size_t t;
+    unsigned b;
+    tiles_.locate(c, t, b);
+    const uint64_t* p = moves_.data() + t * size_t(spec_.moves);
+    unsigned m = 0;
+    for (int d = 0; d < spec_.moves; ++d) m |= unsigned((p[d] >> b) & 1u) << d;
+    return uint8_t(m);
+  }
   // Only a flag here: the game solver applies its non-deterministic delta.
   bool isSlippery(CellIndex c) const { return (slippery_[c >> 6] >> (c & 63)) & 1u; }
   std::vector<CellIndex> blockedCells() const;   // sorted
-  // Bytes held by the per-cell arrays (free and slippery bitsets, move masks).
+  // Bytes held by the per-cell arrays (free and slippery bitsets, move planes).
   size_t abstractionBytes() const;
+
+  // ---- The arrays, for the solver's word-at-a-time passes -------------------
+  // Row-major bitsets of (cellCount() + 63) / 64 words.
+  const uint64_t* freeWords() const { return free_.data(); }
+  const uint64_t* slipperyWords() const { return slippery_.data(); }
+  // The move planes: word t * spec().moves + d holds, for each cell of tile
+  // t, whether its move in direction d exists (the bits of moveMask).
+  const TileGrid& tiles() const { return tiles_; }
+  const uint64_t* movePlanes() const { return moves_.data(); }
 
   // ---- Queries during execution ---------------------------------------------
   // The lowest-id obstacle the footprint centred at `centre` touches.
@@ -116,9 +138,10 @@ class GridWorld {
   double footprintRadius_;
   size_t cellCount_;
   size_t words_;                                  // 64-bit words per bitset
-  std::unique_ptr<uint64_t[]> free_;
-  std::unique_ptr<uint64_t[]> slippery_;
-  std::unique_ptr<uint8_t[]> moves_;
+  LargeVector<uint64_t> free_;
+  LargeVector<uint64_t> slippery_;
+  TileGrid tiles_;
+  LargeVector<uint64_t> moves_;                   // tileCount * moves words
   int64_t offset_[kDirCount];                     // index delta per direction
   std::vector<Dir> halfDirs_;                     // each undirected move once
   std::vector<Obstacle> obstacles_;

@@ -19,9 +19,9 @@ namespace btsynth::world {
 class TransitionSystem {
  public:
   explicit TransitionSystem(const GridWorld& w)
-      : free_(w.free_.get()),
-        slippery_(w.slippery_.get()),
-        moves_(w.moves_.get()),
+      : free_(w.free_.data()),
+        slippery_(w.slippery_.data()),
+        world_(&w),
         cellCount_(w.cellCount_),
         rows_(w.spec_.rows),
         cols_(w.spec_.cols),
@@ -35,7 +35,7 @@ class TransitionSystem {
   int moves() const { return moveCount_; }    // 4 or 8
 
   bool isFree(CellIndex c) const { return (free_[c >> 6] >> (c & 63)) & 1u; }
-  uint8_t moveMask(CellIndex c) const { return moves_[c]; }
+  uint8_t moveMask(CellIndex c) const { return world_->moveMask(c); }
   bool isSlippery(CellIndex c) const { return (slippery_[c >> 6] >> (c & 63)) & 1u; }
 
   // Signed index delta of a move: -cols for N, +1 for E, -cols+1 for NE, ...
@@ -46,7 +46,7 @@ class TransitionSystem {
  private:
   const uint64_t* free_;
   const uint64_t* slippery_;
-  const uint8_t* moves_;
+  const GridWorld* world_;
   size_t cellCount_;
   int32_t rows_, cols_;
   int moveCount_;

@@ -7,7 +7,11 @@ namespace btsynth::bench {
 
 using interp::kNoLayer;
 
-CellBits literalCPre(const Game& g, const CellBits& x) {
+ByteGame::ByteGame(const Game& g) : g_(&g), masks_(g.cellCount()), dirs_(g.directions()) {
+  for (CellIndex c = 0; c < g.cellCount(); ++c) masks_[c] = g.moveMask(c);
+}
+
+CellBits literalCPre(const ByteGame& g, const CellBits& x) {
   CellBits out(g.cellCount());
   for (CellIndex b = 0; b < g.cellCount(); ++b) {
     if (!g.isFree(b)) continue;                 // not a state
@@ -25,7 +29,7 @@ CellBits literalCPre(const Game& g, const CellBits& x) {
   return out;
 }
 
-CellBits literalSafety(const Game& g, const CellBits& wr, const std::vector<CellBits>& goods) {
+CellBits literalSafety(const ByteGame& g, const CellBits& wr, const std::vector<CellBits>& goods) {
   CellBits wa = wr;
   for (const CellBits& good : goods) {
     CellBits pre = good;            // [[C]] restricted to W_A
@@ -40,7 +44,7 @@ CellBits literalSafety(const Game& g, const CellBits& wr, const std::vector<Cell
   return wa;
 }
 
-LiteralReach literalReach(const Game& g, const CellBits& wa, const CellBits& target) {
+LiteralReach literalReach(const ByteGame& g, const CellBits& wa, const CellBits& target) {
   LiteralReach r;
   const size_t n = g.cellCount();
   r.layer.assign(n, kNoLayer);
@@ -66,7 +70,7 @@ LiteralReach literalReach(const Game& g, const CellBits& wa, const CellBits& tar
   return r;
 }
 
-WorklistReach worklistReach(const Game& g, const CellBits& within, const CellBits& target) {
+WorklistReach worklistReach(const ByteGame& g, const CellBits& within, const CellBits& target) {
   const size_t n = g.cellCount();
   WorklistReach a;
   a.cells = CellBits(n);

@@ -27,12 +27,37 @@ using interp::CellBits;
 using interp::CellIndex;
 using interp::Game;
 
+// The game as the baselines read it: a move byte per cell, row-major, as
+// GridWorld stored moves before its tile planes. Built once from a Game,
+// outside the timed loops, so that the baselines pay nothing for the
+// product's layout (a cell's mask from the planes is a gather of 4 or 8
+// bits; here it is one load, as the baselines were measured before).
+class ByteGame {
+ public:
+  explicit ByteGame(const Game& g);
+  size_t cellCount() const { return g_->cellCount(); }
+  bool isFree(CellIndex c) const { return g_->isFree(c); }
+  bool isSlippery(CellIndex c) const { return g_->isSlippery(c); }
+  uint8_t moveMask(CellIndex c) const { return masks_[c]; }
+  template <class F> void forEachSuccessor(CellIndex c, F&& f) const {
+    const unsigned m = masks_[c];
+    for (int d = 0; d < dirs_; ++d)
+      if (m & (1u << d)) f(g_->step(c, d));
+  }
+  template <class F> void forEachPredecessor(CellIndex c, F&& f) const { forEachSuccessor(c, f); }
+
+ private:
+  const Game* g_;
+  std::vector<uint8_t> masks_;
+  int dirs_;
+};
+
 // CPre(X) = { b ∈ S | ∃a: δ(b, a) ⊆ X } over every free cell, stay included.
-CellBits literalCPre(const Game& g, const CellBits& x);
+CellBits literalCPre(const ByteGame& g, const CellBits& x);
 
 // Algorithm 6: W_A = W_R; for each □C: S_pre = [[C]] ∩ W_A, iterated
 // S_pre = S_pre ∩ CPre(S_pre) to its fixpoint, W_A = W_A ∩ S_pre.
-CellBits literalSafety(const Game& g, const CellBits& wr, const std::vector<CellBits>& goods);
+CellBits literalSafety(const ByteGame& g, const CellBits& wr, const std::vector<CellBits>& goods);
 
 struct LiteralReach {
   CellBits cells;
@@ -41,14 +66,14 @@ struct LiteralReach {
   uint32_t rounds = 0;
 };
 // Algorithm 8 from Γ[0] = target ∩ W_A ∩ S.
-LiteralReach literalReach(const Game& g, const CellBits& wa, const CellBits& target);
+LiteralReach literalReach(const ByteGame& g, const CellBits& wa, const CellBits& target);
 
 struct WorklistReach {
   CellBits cells;
   std::vector<uint32_t> layer;
   uint32_t depth = 0;
 };
-WorklistReach worklistReach(const Game& g, const CellBits& within, const CellBits& target);
+WorklistReach worklistReach(const ByteGame& g, const CellBits& within, const CellBits& target);
 
 // "" when `a` has exactly these cells, layers and depth; else the first difference.
 std::string compareAttractor(const interp::Attractor& a, const CellBits& cells,

@@ -12,6 +12,7 @@
 #include "bench/common/Scenario.h"
 #include "bench/common/Table.h"
 #include "interpreter/bt/Engine.h"
+#include "interpreter/session/Allocator.h"
 
 namespace btsynth::bench {
 namespace {
@@ -108,6 +109,7 @@ void summary(const Medians& m) {
 }  // namespace btsynth::bench
 
 int main(int argc, char** argv) {
+  btsynth::interp::configureAllocator();   // as btsynth does
   btsynth::bench::registerAll();
   return btsynth::bench::runWithSummary(argc, argv, btsynth::bench::summary);
 }

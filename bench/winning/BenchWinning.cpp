@@ -22,6 +22,7 @@
 #include "bench/common/Scenario.h"
 #include "bench/common/Table.h"
 #include "interpreter/exec/Executor.h"
+#include "interpreter/session/Allocator.h"
 #include "interpreter/trace/TraceWriter.h"
 #include "interpreter/winning/Fixpoints.h"
 
@@ -44,6 +45,7 @@ struct Prepared {
   WinningResult product;
   std::vector<CellBits> goods;    // [[!RZ1]], [[!RZ2]] over the free cells
   CellBits freeBits;
+  std::unique_ptr<ByteGame> baselineGame;   // what the baselines read
 };
 
 Prepared& prepared(int32_t n, int variant) {
@@ -63,6 +65,7 @@ Prepared& prepared(int32_t n, int variant) {
   Scenario& sc = *p->s.scenario;
   p->product = getWinningRegion(sc.request(p->s.mission));
   p->freeBits = freeCells(*sc.game);
+  p->baselineGame = std::make_unique<ByteGame>(*sc.game);
   for (const char* rz : {"RZ1", "RZ2"}) {
     CellBits good = p->freeBits;
     for (CellIndex c : sc.model.regions.at(rz).cells) good.reset(c);
@@ -123,6 +126,21 @@ void BM_GetWinningRegion(benchmark::State& state) {
   state.counters["escapes"] = double(escapes);
 }
 
+// The same, as the first call in a process pays it: every freed page
+// goes back to the kernel before each call (malloc_trim), so the call
+// faults its memory in afresh (20–25 µs a page on the project's machine).
+void BM_GetWinningRegionCold(benchmark::State& state) {
+  Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
+  const WinningRequest req = p.s.scenario->request(p.s.mission);
+  for (auto _ : state) {
+    state.PauseTiming();
+    malloc_trim(0);
+    state.ResumeTiming();
+    WinningResult r = getWinningRegion(req);
+    benchmark::DoNotOptimize(r.realizable);
+  }
+}
+
 // Algorithm 10: the tree ticked every 0.1 s of simulated time until the
 // robot has imaged p1 once and p2 once (the first G F cycle).
 void BM_Execution(benchmark::State& state) {
@@ -157,7 +175,7 @@ void BM_Execution(benchmark::State& state) {
 
 void BM_Literal(benchmark::State& state) {
   Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
-  const Game& g = *p.s.scenario->game;
+  const ByteGame& g = *p.baselineGame;
   const auto targets = attractorTargets(p);
   double safetyS = 0, reachS = 0;
   uint32_t rounds = 0;
@@ -187,7 +205,7 @@ void BM_Literal(benchmark::State& state) {
 
 void BM_Worklist(benchmark::State& state) {
   Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
-  const Game& g = *p.s.scenario->game;
+  const ByteGame& g = *p.baselineGame;
   const auto targets = attractorTargets(p);
   for (auto _ : state) {
     std::vector<WorklistReach> reach;
@@ -259,6 +277,7 @@ void registerAll() {
       };
       medianOf5(reg("Synthesis", BM_Synthesis)->Unit(benchmark::kMicrosecond));
       medianOf5(reg("GetWinningRegion", BM_GetWinningRegion));
+      medianOf5(reg("GetWinningRegionCold", BM_GetWinningRegionCold));
       medianOf5(reg("Reach", BM_Reach));
       if (n <= 4000 || hugeRun()) medianOf5(reg("Worklist", BM_Worklist));
       if (n <= kLiteralMaxN) {
@@ -291,13 +310,14 @@ void summary(const Medians& m) {
                 "Safety and Reachable are GetWinningRegion's own wall-clock split)\n\n",
                 v == 0 ? "open grid as in the paper" : "10 % obstacles, 5 % slippery");
     std::printf("| n×n | BT synthesis | Safety (Alg. 6) | Reachable (Algs. 7, 8) | GetWinningRegion | "
-                "Execution (Alg. 10) | literal Algs. 6+8 | ratio |\n");
-    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+                "first call in a process | Execution (Alg. 10) | literal Algs. 6+8 | ratio |\n");
+    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (int32_t n : sizes()) {
       const PaperRow* paper = nullptr;
       for (const auto& r : kPaper) if (r.n == n && v == 0) paper = &r;
       const Median* syn = get("Synthesis", n, v);
       const Median* gwr = get("GetWinningRegion", n, v);
+      const Median* cold = get("GetWinningRegionCold", n, v);
       const Median* ex = get("Execution", n, v);
       const Median* lit = get("Literal", n, v);
       auto cell = [&](double paperMs, const std::string& ours) {
@@ -307,6 +327,7 @@ void summary(const Medians& m) {
       std::string safT = gwr ? ms(gwr->counters.at("safety_ms")) : "-";
       std::string reaT = gwr ? ms(gwr->counters.at("reach_ms")) : "-";
       std::string gwrT = gwr ? cpuWallText(*gwr) : "-";
+      std::string coldT = cold ? cpuWallText(*cold) : "-";
       std::string exT = "-";
       if (ex) {
         char b[96];
@@ -321,10 +342,10 @@ void summary(const Medians& m) {
         std::snprintf(b, sizeof b, "%.0f× (wall %.0f×)", lit->cpuSeconds / gwr->cpuSeconds, lit->seconds / gwr->seconds);
         ratio = b;
       }
-      std::printf("| %d×%d | %s | %s | %s | %s | %s | %s | %s |\n", n, n,
+      std::printf("| %d×%d | %s | %s | %s | %s | %s | %s | %s | %s |\n", n, n,
                   cell(paper ? paper->synth : 0, synT).c_str(), cell(paper ? paper->safety : 0, safT).c_str(),
-                  cell(paper ? paper->reach : 0, reaT).c_str(), gwrT.c_str(), exT.c_str(), litT.c_str(),
-                  ratio.c_str());
+                  cell(paper ? paper->reach : 0, reaT).c_str(), gwrT.c_str(), coldT.c_str(), exT.c_str(),
+                  litT.c_str(), ratio.c_str());
     }
     std::printf("\n| n×n | product attractors | previous worklist | ratio | peak above abstraction |\n");
     std::printf("| --- | --- | --- | --- | --- |\n");
@@ -345,6 +366,7 @@ void summary(const Medians& m) {
 }  // namespace btsynth::bench
 
 int main(int argc, char** argv) {
+  btsynth::interp::configureAllocator();   // as btsynth does
   btsynth::bench::registerAll();
   return btsynth::bench::runWithSummary(argc, argv, btsynth::bench::summary);
 }

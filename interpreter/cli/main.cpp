@@ -15,6 +15,7 @@
 #include "interpreter/cli/Driver.h"
 #include "interpreter/cli/HistoryFile.h"
 #include "interpreter/cli/ReadlineLineReader.h"
+#include "interpreter/session/Allocator.h"
 #include "interpreter/session/Session.h"
 
 using namespace btsynth;
@@ -40,6 +41,7 @@ cli::RunnerStart startSession(const cli::CommandLine& cl, bool interactive) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  interp::configureAllocator();
   cli::DriverRequest request;
   request.stdinIsTerminal = ::isatty(STDIN_FILENO) == 1;
   request.stdinFd = STDIN_FILENO;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A set of cells as a bitset: a 10^8-cell grid's set costs 12.5 MB, and
-// intersections run a word (64 cells) at a time.
+// A set of cells as a bitset: a 10^8-cell grid's set costs 12.5 MB (in
+// huge pages, world/LargeArray.h), and intersections run a word (64 cells)
+// at a time.
 #pragma once
 
 #include <bit>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "interpreter/model/CellSet.h"
+#include "world/LargeArray.h"
 
 namespace btsynth::interp {
 
@@ -65,8 +67,9 @@ class CellBits {
       }
     }
   }
-  const std::vector<uint64_t>& words() const { return w_; }
-  std::vector<uint64_t>& words() { return w_; }
+  using Words = world::LargeVector<uint64_t>;
+  const Words& words() const { return w_; }
+  Words& words() { return w_; }
   friend bool operator==(const CellBits&, const CellBits&) = default;
 
  private:
@@ -74,7 +77,7 @@ class CellBits {
     if (n_ % 64 && !w_.empty()) w_.back() &= (uint64_t{1} << (n_ % 64)) - 1;
   }
   size_t n_ = 0;
-  std::vector<uint64_t> w_;
+  Words w_;
 };
 
 }  // namespace btsynth::interp

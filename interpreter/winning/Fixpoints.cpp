@@ -2,24 +2,17 @@
 #include "interpreter/winning/Fixpoints.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cassert>
-#include <type_traits>
 #include <unordered_set>
 
 namespace btsynth::interp {
 
 CellBits freeCells(const Game& g) {
-  const size_t n = g.cellCount();
-  CellBits out(n);
+  CellBits out(g.cellCount());
   auto& w = out.words();
-  for (size_t i = 0; i < w.size(); ++i) {
-    const CellIndex first = CellIndex(i * 64);
-    const unsigned k = unsigned(std::min<size_t>(64, n - first));
-    uint64_t x = 0;
-    for (unsigned j = 0; j < k; ++j) x |= uint64_t(g.isFree(first + j)) << j;
-    w[i] = x;
-  }
+  std::copy_n(g.world().freeWords(), w.size(), w.begin());
   return out;
 }
 
@@ -90,13 +83,13 @@ CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits&
 
 // ---- Γ layers -------------------------------------------------------------------
 
-LayerMap::LayerMap(size_t cells, int32_t rows, int32_t cols)
-    : cols_(uint64_t(cols)),
-      tiles_per_row_((uint64_t(cols) + 7) / 8),
-      magic_(cols > 1 ? ~uint64_t{0} / uint64_t(cols) + 1 : 0),
-      nibbles_((cells + 1) / 2, 0),
-      base_(size_t((uint64_t(rows) + 7) / 8 * tiles_per_row_), kNoLayer) {
-  assert(uint64_t(rows) * uint64_t(cols) == cells);
+LayerMap::LayerMap(const world::TileGrid& tiles)
+    : tiles_(tiles), nibbles_(tiles.tileCount() * 4, 0), base_(tiles.tileCount(), kNoLayer) {}
+
+void LayerMap::escape(size_t tile, uint64_t bits, uint32_t layer) {
+  for (uint64_t b = bits; b; b &= b - 1)
+    escapes_.emplace_back(tiles_.cellOf(tile, unsigned(std::countr_zero(b))), layer);
+  sorted_ = false;
 }
 
 void LayerMap::finish() {
@@ -115,108 +108,205 @@ uint32_t LayerMap::escaped(CellIndex c) const {
 
 // ---- Algorithm 8 ------------------------------------------------------------------
 
-Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& target) {
-  const size_t n = g.cellCount();
-  const auto& spec = g.world().spec();
-  Attractor a;
-  a.layers = LayerMap(n, spec.rows, spec.cols);
-  // `open`: within and not yet in the attractor. A blocked cell has no
-  // moves, so one left in `within` is never reached; at the end the
-  // attractor is within minus open, computed in place.
-  CellBits open = within;
-  std::vector<CellIndex> cur, next, slippery;
-  // Layer 0: target ∩ within ∩ free, read a word at a time (no copy).
-  const auto& tw = target.words();
-  const auto& iw = within.words();
-  for (size_t i = 0; i < iw.size(); ++i)
-    for (uint64_t w = tw[i] & iw[i]; w; w &= w - 1) {
-      const CellIndex c = CellIndex(i * 64 + std::countr_zero(w));
-      if (!g.isFree(c)) continue;
-      open.reset(c);
-      a.layers.set(c, 0);
-      cur.push_back(c);
-    }
+using world::TileGrid;
 
-  // Breadth first, one layer a round. A deterministic cell joins with the
-  // first successor that has; a slippery one only once all of its
-  // successors are in from earlier rounds, so it is checked after the round
-  // against `fresh` (the cells that joined in it). `fresh` exists only once
-  // a slippery cell shows up. The layers are written after each round, so
-  // the scan itself stores nothing but bits and cell numbers.
-  const int dirs = g.directions();
-  const CellIndex mid = CellIndex(spec.cols) + 1;   // offsets measured from (2,2)
-  int64_t delta[8] = {};
-  for (int d = 0; d < dirs; ++d) delta[d] = int64_t(g.step(mid, d)) - int64_t(mid);
-  uint64_t* ow = open.words().data();
-  // The scan of one round, unrolled for the grid's 4 or 8 directions: it
-  // takes every open neighbour; slippery ones are sorted out after it.
-  auto scan = [&]<int Dirs>(std::integral_constant<int, Dirs>) {
-    size_t k = 0;
-    CellIndex* out = next.data();
-    for (CellIndex c : cur) {
-      const unsigned m = g.moveMask(c);
-      for (int d = 0; d < Dirs; ++d) {
-        if (!(m & (1u << d))) continue;
-        const CellIndex p = CellIndex(int64_t(c) + delta[d]);
-        const uint64_t bit = uint64_t{1} << (p & 63);
-        const uint64_t w = ow[p >> 6];
-        if (!(w & bit)) continue;
-        ow[p >> 6] = w & ~bit;
-        out[k++] = p;
+namespace {
+
+// The search of reachFixpoint, a tile at a time. Layer 0 is seeded by the
+// caller (seed), then run() does the rounds.
+class TiledSearch {
+ public:
+  TiledSearch(const Game& g, const CellBits& within, const SearchControl* control = nullptr)
+      : g_(g), world_(g.world()), tg_(world_.tiles()), within_(within), control_(control),
+        open_(tg_.tileCount()), cand_(tg_.tileCount(), 0) {
+    // `open`: within and not yet in the attractor. A blocked cell has no
+    // moves, so one left in `within` is never reached.
+    tg_.toTiles(within.words().data(), open_.data());
+    // Slippery cells are few and checked one by one; `slip` exists only if
+    // there are any.
+    if (const uint64_t* sw = g.slipperyWords()) {
+      const size_t words = within.words().size();
+      if (std::any_of(sw, sw + words, [](uint64_t w) { return w != 0; })) {
+        slip_.resize(tg_.tileCount());
+        tg_.toTiles(sw, slip_.data());
       }
     }
-    return k;
+    a_.layers = LayerMap(tg_);
+  }
+
+  // A cell of layer 0 (the caller checks it is in within and free).
+  void seed(CellIndex c) {
+    size_t t;
+    unsigned b;
+    tg_.locate(c, t, b);
+    add(t, uint64_t{1} << b);
+  }
+
+  Attractor run();
+
+ private:
+  // Part of a wavefront: cells of one tile.
+  struct TileBits {
+    uint32_t tile;
+    uint64_t bits;
   };
-  CellBits fresh;
-  bool haveFresh = false;
+
+  void add(size_t t, uint64_t v) {
+    if (!v) return;   // also keeps t in range: moves never leave the grid
+    uint64_t& c = cand_[t];
+    if (!c) touched_.push_back(uint32_t(t));
+    c |= v;
+  }
+  void spread(const TileBits& f);
+  void joinSlippery(const TileBits& s);
+
+  const Game& g_;
+  const world::GridWorld& world_;
+  const TileGrid& tg_;
+  const CellBits& within_;
+  const SearchControl* control_;
+  world::LargeVector<uint64_t> open_;
+  // Per tile, the round's candidates; after the round's first pass, the
+  // cells that joined in it. Only `touched_` tiles are non-zero.
+  world::LargeVector<uint64_t> cand_;
+  world::LargeVector<uint64_t> slip_;
+  std::vector<uint32_t> touched_;
+  std::vector<TileBits> cur_, next_, slippery_;
+  Attractor a_;
+};
+
+// A frontier cell c with a move in direction d makes c + d a candidate
+// (moves are symmetric, so c + d has a move to c): a shift of the tile's
+// bits masked by its plane for d; bits that cross the tile's edge go to
+// the neighbouring tile.
+void TiledSearch::spread(const TileBits& f) {
+  constexpr uint64_t kCol0 = TileGrid::kCol0, kCol7 = TileGrid::kCol7;
+  constexpr uint64_t kRow0 = TileGrid::kRow0, kRow7 = TileGrid::kRow7;
+  const int dirs = g_.directions();
+  const size_t t = f.tile, tc = tg_.tileCols();
+  const uint64_t* m = world_.movePlanes() + t * size_t(dirs);
+  const uint64_t n = f.bits & m[0], e = f.bits & m[1], s = f.bits & m[2], w = f.bits & m[3];
+  uint64_t inside = (n >> 8) | (s << 8) | ((e & ~kCol7) << 1) | ((w & ~kCol0) >> 1);
+  uint64_t up = n << 56, down = s >> 56, right = (e & kCol7) >> 7, left = (w & kCol0) << 7;
+  if (dirs == 8) {
+    const uint64_t ne = f.bits & m[4], se = f.bits & m[5], sw = f.bits & m[6], nw = f.bits & m[7];
+    inside |= ((ne & ~kCol7 & ~kRow0) >> 7) | ((se & ~kCol7 & ~kRow7) << 9) |
+              ((sw & ~kCol0 & ~kRow7) << 7) | ((nw & ~kCol0 & ~kRow0) >> 9);
+    up |= ((ne & kRow0 & ~kCol7) << 57) | ((nw & kRow0 & ~kCol0) << 55);
+    down |= ((se & kRow7 & ~kCol7) >> 55) | ((sw & kRow7 & ~kCol0) >> 57);
+    right |= ((ne & kCol7 & ~kRow0) >> 15) | ((se & kCol7 & ~kRow7) << 1);
+    left |= ((sw & kCol0 & ~kRow7) << 15) | ((nw & kCol0 & ~kRow0) >> 1);
+    add(t - tc + 1, (ne & (uint64_t{1} << 7)) << 49);
+    add(t + tc + 1, se >> 63);
+    add(t + tc - 1, (sw & (uint64_t{1} << 56)) >> 49);
+    add(t - tc - 1, nw << 63);
+  }
+  add(t, inside);
+  add(t - tc, up);
+  add(t + tc, down);
+  add(t + 1, right);
+  add(t - 1, left);
+}
+
+// A slippery candidate joins once every successor is in from an earlier
+// round: not open, in within, not among this round's (cand_).
+void TiledSearch::joinSlippery(const TileBits& s) {
+  for (uint64_t bits = s.bits; bits; bits &= bits - 1) {
+    const unsigned b = unsigned(std::countr_zero(bits));
+    const uint64_t bit = uint64_t{1} << b;
+    bool all = true;
+    g_.forEachSuccessor(tg_.cellOf(s.tile, b), [&](CellIndex q) {
+      size_t qt;
+      unsigned qb;
+      tg_.locate(q, qt, qb);
+      all = all && within_.test(q) && !((open_[qt] >> qb) & 1) && !((cand_[qt] >> qb) & 1);
+    });
+    if (!all) continue;
+    open_[s.tile] &= ~bit;
+    cand_[s.tile] |= bit;
+    next_.push_back({s.tile, bit});
+  }
+}
+
+Attractor TiledSearch::run() {
+  for (uint32_t t : touched_) {
+    open_[t] &= ~cand_[t];
+    a_.layers.setTile(t, cand_[t], 0);
+    cur_.push_back({t, cand_[t]});
+    cand_[t] = 0;
+  }
+  touched_.clear();
+  // Breadth first, one layer a round. A deterministic candidate joins at
+  // once; a slippery one after the round's other cells are known.
   uint32_t layer = 0;
-  while (!cur.empty()) {
+  size_t reached = 0, of = 0;
+  if (control_ && control_->progress) {
+    of = within_.count();
+    for (const TileBits& f : cur_) reached += size_t(std::popcount(f.bits));
+  }
+  while (!cur_.empty()) {
+    if (control_ && layer % 64 == 0) {
+      if (control_->cancelled()) {
+        a_.cancelled = true;
+        break;
+      }
+      if (control_->progress) control_->progress(reached, of);
+    }
+    for (const TileBits& f : cur_) spread(f);
+    next_.clear();
+    slippery_.clear();
+    for (uint32_t t : touched_) {
+      uint64_t joined = cand_[t] & open_[t];
+      const uint64_t sl = slip_.empty() ? 0 : joined & slip_[t];
+      joined &= ~sl;
+      open_[t] &= ~joined;
+      cand_[t] = joined;
+      if (sl) slippery_.push_back({t, sl});
+      if (joined) next_.push_back({t, joined});
+    }
+    for (const TileBits& s : slippery_) joinSlippery(s);
     const uint32_t nextLayer = layer + 1;
-    next.resize(cur.size() * size_t(dirs));
-    slippery.clear();
-    size_t k = dirs == 8 ? scan(std::integral_constant<int, 8>{}) : scan(std::integral_constant<int, 4>{});
-    // A slippery cell joins only after the check below: open again.
-    size_t kept = 0;
-    for (size_t i = 0; i < k; ++i) {
-      const CellIndex p = next[i];
-      if (g.isSlippery(p)) {
-        slippery.push_back(p);
-        open.set(p);
-      } else {
-        next[kept++] = p;
-      }
-    }
-    next.resize(kept);
-    if (!slippery.empty()) {
-      if (!haveFresh) {
-        fresh = CellBits(n);
-        haveFresh = true;
-      }
-      for (CellIndex p : next) fresh.set(p);
-      for (CellIndex p : slippery) {
-        if (!open.test(p)) continue;    // listed twice and already in
-        bool all = true;
-        g.forEachSuccessor(p, [&](CellIndex q) {
-          all = all && !open.test(q) && within.test(q) && !fresh.test(q);
-        });
-        if (!all) continue;
-        open.reset(p);
-        next.push_back(p);
-        fresh.set(p);
-      }
-      for (CellIndex p : next) fresh.reset(p);
-    }
-    for (CellIndex p : next) a.layers.set(p, nextLayer);
-    if (!next.empty()) a.depth = nextLayer;
-    std::swap(cur, next);
+    for (const TileBits& f : next_) a_.layers.setTile(f.tile, f.bits, nextLayer);
+    if (of)
+      for (const TileBits& f : next_) reached += size_t(std::popcount(f.bits));
+    if (!next_.empty()) a_.depth = nextLayer;
+    for (uint32_t t : touched_) cand_[t] = 0;
+    touched_.clear();
+    std::swap(cur_, next_);
     layer = nextLayer;
   }
-  a.layers.finish();
-  auto& w = open.words();
-  const auto& in = within.words();
-  for (size_t i = 0; i < w.size(); ++i) w[i] = in[i] & ~w[i];
-  a.cells = std::move(open);
-  return a;
+  a_.layers.finish();
+  // The attractor is within minus what stayed open; the scratch goes first.
+  cand_ = {};
+  slip_ = {};
+  a_.cells = CellBits(g_.cellCount());
+  auto& out = a_.cells.words();
+  tg_.fromTiles(open_.data(), out.data());
+  const auto& in = within_.words();
+  for (size_t i = 0; i < out.size(); ++i) out[i] = in[i] & ~out[i];
+  open_ = {};
+  return std::move(a_);
+}
+
+}  // namespace
+
+Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& target) {
+  TiledSearch search(g, within);
+  // Layer 0: target ∩ within ∩ free, read a word at a time.
+  const auto& tw = target.words();
+  const auto& iw = within.words();
+  const uint64_t* fw = g.world().freeWords();
+  for (size_t i = 0; i < iw.size(); ++i)
+    for (uint64_t w = tw[i] & iw[i] & fw[i]; w; w &= w - 1) search.seed(CellIndex(i * 64 + std::countr_zero(w)));
+  return search.run();
+}
+
+Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& target,
+                        const SearchControl* control) {
+  TiledSearch search(g, within, control);
+  for (CellIndex c : target)
+    if (within.test(c) && g.isFree(c)) search.seed(c);
+  return search.run();
 }
 
 int strategyMove(const Game& g, const Attractor& a, CellIndex c) {

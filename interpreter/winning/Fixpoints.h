@@ -6,7 +6,10 @@
 // (bench/winning keeps it and checks that both give the same sets).
 #pragma once
 
+#include <array>
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -18,7 +21,7 @@ namespace btsynth::interp {
 
 constexpr uint32_t kNoLayer = std::numeric_limits<uint32_t>::max();
 
-// The free cells as a bitset (the world keeps them per cell, not as words).
+// The free cells as a bitset (a copy of the world's words).
 CellBits freeCells(const Game& g);
 
 // CPre(X) = { c free | ∃a: δ(c, a) ⊆ X }, with `stay` among the actions.
@@ -38,55 +41,72 @@ CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits&
 
 // The Γ layers of an attractor in half a byte a cell: 10^8 cells in 56 MB
 // where 32-bit layers take 400 MB. Layers are assigned in increasing order,
-// so each 8×8 tile keeps the layer of its first cell (its smallest) and
-// each cell its offset from that in 4 bits. Without obstacles a tile spans
-// at most 14 layers (corner to corner); larger offsets go to a sorted list.
+// so each 8×8 tile (world/Tiles.h) keeps the layer of its first cells (its
+// smallest) and each cell its offset from that in 4 bits, stored per tile
+// (four words of sixteen nibbles) so that a whole tile's new cells are
+// written at once. Without obstacles a tile spans at most 15 layers on a
+// 4-move grid (corner to corner) and 8 on an 8-move one; larger offsets go
+// to a sorted list.
 class LayerMap {
  public:
   LayerMap() = default;
-  LayerMap(size_t cells, int32_t rows, int32_t cols);
+  explicit LayerMap(const world::TileGrid& tiles);
 
   // Layers must be set in non-decreasing order (a BFS does), each cell once.
-  void set(CellIndex c, uint32_t layer) {
-    const size_t t = tileOf(c);
-    if (base_[t] == kNoLayer) base_[t] = layer;
-    const uint32_t off = layer - base_[t];
-    uint32_t code = off;
-    if (off >= kEscape) {
+  // `bits`: cells of `tile` (world/Tiles.h) that all get `layer`.
+  void setTile(size_t tile, uint64_t bits, uint32_t layer) {
+    uint32_t& base = base_[tile];
+    if (base == kNoLayer) base = layer;
+    uint64_t code = layer - base;
+    if (code >= kEscape) {
       code = kEscape;
-      escapes_.emplace_back(c, layer);
+      escape(tile, bits, layer);
     }
-    uint8_t& b = nibbles_[c >> 1];
-    const unsigned shift = (c & 1) * 4;
-    b = uint8_t((b & ~(0xFu << shift)) | (code << shift));
+    uint64_t* w = &nibbles_[tile * 4];
+    for (unsigned k = 0; k < 4; ++k)
+      if (const uint32_t chunk = uint32_t(bits >> (16 * k)) & 0xFFFF) w[k] |= spreadNibbles(chunk) * code;
+  }
+  void set(CellIndex c, uint32_t layer) {
+    size_t t;
+    unsigned b;
+    tiles_.locate(c, t, b);
+    setTile(t, uint64_t{1} << b, layer);
   }
   void finish();   // sorts the escapes: get() works before, but slowly
   // The layer of a cell that was set.
   uint32_t get(CellIndex c) const {
-    const uint32_t code = (nibbles_[c >> 1] >> ((c & 1) * 4)) & 0xF;
-    if (code != kEscape) return base_[tileOf(c)] + code;
+    size_t t;
+    unsigned b;
+    tiles_.locate(c, t, b);
+    const uint32_t code = uint32_t(nibbles_[t * 4 + (b >> 4)] >> ((b & 15) * 4)) & 0xF;
+    if (code != kEscape) return base_[t] + code;
     return escaped(c);
   }
   size_t bytes() const {
-    return nibbles_.capacity() + base_.capacity() * sizeof(uint32_t) +
+    return nibbles_.capacity() * sizeof(uint64_t) + base_.capacity() * sizeof(uint32_t) +
            escapes_.capacity() * sizeof(escapes_[0]);
   }
   size_t escapes() const { return escapes_.size(); }
 
  private:
   static constexpr uint32_t kEscape = 15;
-  size_t tileOf(CellIndex c) const {
-    // row = c / cols by a multiply (Lemire's fastdiv: exact for 32-bit c).
-    const uint64_t row = cols_ == 1 ? c : uint64_t((unsigned __int128)magic_ * c >> 64);
-    const uint64_t col = c - row * cols_;
-    return size_t((row >> 3) * tiles_per_row_ + (col >> 3));
+  // Bit i of the 16-bit x becomes nibble i, of value 1 (times the code: no carries).
+  static constexpr std::array<uint32_t, 256> kSpreadByte = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t x = 0; x < 256; ++x)
+      for (unsigned i = 0; i < 8; ++i) t[x] |= ((x >> i) & 1u) << (4 * i);
+    return t;
+  }();
+  static uint64_t spreadNibbles(uint32_t x16) {
+    return uint64_t(kSpreadByte[x16 & 0xFF]) | uint64_t(kSpreadByte[x16 >> 8]) << 32;
   }
+  void escape(size_t tile, uint64_t bits, uint32_t layer);
   uint32_t escaped(CellIndex c) const;
 
-  uint64_t cols_ = 1, tiles_per_row_ = 1, magic_ = 0;
+  world::TileGrid tiles_;
   bool sorted_ = true;
-  std::vector<uint8_t> nibbles_;                          // two cells a byte
-  std::vector<uint32_t> base_;                            // per tile, kNoLayer before its first cell
+  world::LargeVector<uint64_t> nibbles_;                  // four words a tile
+  world::LargeVector<uint32_t> base_;                           // per tile, kNoLayer before its first cell
   std::vector<std::pair<CellIndex, uint32_t>> escapes_;   // offsets >= 15
 };
 
@@ -94,15 +114,31 @@ class LayerMap {
 // μX. (target ∩ within) ∪ (within ∩ CPre_move(X)), with its Γ layers:
 // layer 0 is the target; from a cell in layer k > 0 some move reaches
 // layers < k whatever the environment does (a deterministic cell's layer is
-// 1 + its lowest successor's, a slippery cell's 1 + its highest).
+// 1 + its lowest successor's, a slippery cell's 1 + its highest). A
+// breadth-first search a tile at a time: each round shifts the wavefront
+// through the world's move planes, 64 cells a word.
 struct Attractor {
+  bool cancelled = false;         // stopped by its SearchControl: incomplete
   CellBits cells;
   LayerMap layers;                // read with layerOf
   uint32_t depth = 0;             // the largest layer
   // The Γ layer of c, kNoLayer outside: what callers read.
   uint32_t layerOf(CellIndex c) const { return cells.test(c) ? layers.get(c) : kNoLayer; }
 };
+// How a long search is watched and stopped: progress on a terminal after
+// half a second, Ctrl-C at the prompt (docs/cli.md). Both are optional and
+// looked at every 64 rounds (about 5 ms on a 10^4×10^4 grid).
+struct SearchControl {
+  const std::atomic<bool>* cancel = nullptr;
+  // Cells in the attractor so far, of the cells of `within`.
+  std::function<void(size_t reached, size_t of)> progress;
+  bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+};
+
 Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& target);
+// The same with the target as a list: no grid-sized set for a few cells.
+Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& target,
+                        const SearchControl* control = nullptr);
 
 // The move the strategy takes from c: the successor with the lowest layer
 // (ties: direction order N E S W NE SE SW NW). -1 in the target or outside.

@@ -25,6 +25,8 @@ class Game {
   size_t cellCount() const { return cells_; }
   bool isFree(CellIndex c) const { return world_.isFree(c); }
   bool isSlippery(CellIndex c) const { return !ignore_slips_ && world_.isSlippery(c); }
+  // The slippery cells as row-major words; nullptr when slips are ignored.
+  const uint64_t* slipperyWords() const { return ignore_slips_ ? nullptr : world_.slipperyWords(); }
   uint8_t moveMask(CellIndex c) const { return world_.moveMask(c); }
   CellIndex step(CellIndex c, int dir) const { return static_cast<CellIndex>(int64_t(c) + delta_[dir]); }
   int directions() const { return dirs_; }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace btsynth::interp {
 
@@ -216,6 +217,24 @@ class Solver {
            list + " or an obstacle";
   }
 
+  // The result, with the start's safe set moved out of the cache.
+  WinningResult finish() {
+    if (safe0_) {
+      for (auto& [key, set] : safe_cache_)
+        if (&set == safe0_) res_.safe = std::move(set);
+      safe0_ = nullptr;
+    }
+    return std::move(res_);
+  }
+
+  WinningResult cancelled() {
+    res_ = WinningResult();
+    res_.cancelled = true;
+    res_.reason = "interrupted";
+    safe0_ = nullptr;
+    return std::move(res_);
+  }
+
   bool fail(std::string why) {
     res_.realizable = false;
     res_.reason = std::move(why);
@@ -252,54 +271,88 @@ class Solver {
   const world::GridSpec& grid_;
   WinningResult res_;
   std::map<std::string, CellBits> safe_cache_;
+  const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
 };
 
 WinningResult Solver::run() {
   res_.realizable = true;
   const size_t n = g_.cellCount();
-  res_.winning = CellBits(n);
-  res_.safe = safeFor(req_.startState);
+  // The safe sets live in safe_cache_ and are shared by reference: on a
+  // 10^8-cell grid each is 12.5 MB. The start's moves into res_.safe at the end.
+  const CellBits& safe0 = safeFor(req_.startState);
+  safe0_ = &safe0;
   for (CellIndex c : req_.startCells) {
-    if (!res_.safe.test(c)) {
+    if (!safe0.test(c)) {
       fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
-      return std::move(res_);
+      return finish();
     }
   }
   // Each motion action gets one attractor, inside the intersection of the
   // safe sets of every prediction it runs under (a reaction's: all of them).
-  std::map<uint32_t, CellBits> within;
+  // Most actions run under one prediction: a copy only where they differ.
+  struct Within {
+    const CellBits* set = nullptr;
+    std::optional<CellBits> own;
+  };
+  std::map<uint32_t, Within> within;
+  auto intersect = [](const CellBits*& set, std::optional<CellBits>& own, const CellBits& with) {
+    if (set == &with) return;
+    if (!own) {
+      own = *set;
+      set = &*own;
+    }
+    *own &= with;
+  };
   auto use = [&](uint32_t action, const CellBits& safe) {
-    auto [it, added] = within.try_emplace(action, safe);
-    if (!added) it->second &= safe;
+    auto [it, added] = within.try_emplace(action);
+    if (added) it->second.set = &safe;
+    else intersect(it->second.set, it->second.own, safe);
   };
   std::vector<StepRange> mainRanges;
   for (const auto& goal : m_.goals) mainRanges.push_back(goal.steps);
   mainRanges.push_back(m_.cycleSteps);
-  CellBits everySafe = res_.safe;
+  const CellBits* everySafe = &safe0;
+  std::optional<CellBits> everyOwn;
   for (const auto& r : mainRanges)
     for (size_t i = r.begin; i < r.end; ++i) {
       const PlanStep& step = m_.plan.steps[i];
-      everySafe &= safeFor(step.before);
-      if (m_.plan.actions[step.action].isMotion()) use(step.action, safeFor(step.before));
+      const CellBits& safe = safeFor(step.before);
+      intersect(everySafe, everyOwn, safe);
+      if (m_.plan.actions[step.action].isMotion()) use(step.action, safe);
     }
   for (const auto& r : m_.reactions)
     for (size_t i = r.steps.begin; i < r.steps.end; ++i)
-      if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, everySafe);
+      if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, *everySafe);
   // Moves that only a reaction's detour makes necessary can run any time.
-  for (uint32_t action : m_.plan.standby) use(action, everySafe);
+  for (uint32_t action : m_.plan.standby) use(action, *everySafe);
 
   auto t0 = Clock::now();
-  for (const auto& [action, safe] : within) {
+  for (const auto& [action, w] : within) {
     const GroundAction& a = m_.plan.actions[action];
-    CellBits target = CellBits::fromCellSet(n, *a.motionTarget);
-    target &= safe;
+    SearchControl control;
+    control.cancel = req_.cancel;
+    if (req_.progress) {
+      const size_t index = res_.attractors.size(), count = within.size();
+      control.progress = [&, index, count](size_t reached, size_t of) {
+        req_.progress(a.label, index, count, of ? double(reached) / double(of) : 1.0);
+      };
+    }
+    if (control.cancelled()) return cancelled();
     res_.attractorOf[action] = res_.attractors.size();
-    res_.attractors.push_back(reachFixpoint(g_, safe, target));
+    res_.attractors.push_back(reachFixpoint(g_, *w.set, *a.motionTarget, &control));
     res_.attractorLabels.push_back(a.label);
-    res_.winning |= res_.attractors.back().cells;
+    if (res_.attractors.back().cancelled) return cancelled();
+  }
+  within.clear();
+  // W: the union of the attractors, made once they are all there (the
+  // search's scratch is gone by then).
+  if (res_.attractors.empty()) {
+    res_.winning = safe0;
+  } else {
+    res_.winning = res_.attractors.front().cells;
+    for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
   }
   res_.reachMs += msSince(t0);
-  if (res_.attractors.empty()) res_.winning = res_.safe;
 
   // Algorithm 7: the legs in execution order, each starting where the last
   // can end; then the G F cycle again from its own end until the set of
@@ -308,13 +361,13 @@ WinningResult Solver::run() {
   CellBits visited(n);
   for (CellIndex c : current) visited.set(c);
   for (const auto& goal : m_.goals)
-    if (!walk(goal.steps, current, &visited)) return std::move(res_);
+    if (!walk(goal.steps, current, &visited)) return finish();
   if (m_.cycleSteps.end > m_.cycleSteps.begin) {
     // A G F mission gives way at the end of any cycle: where a cycle can end.
     CellSet seen = current;
     for (int round = 0; round < 64; ++round) {
       CellSet next = seen;
-      if (!walk(m_.cycleSteps, next, &visited)) return std::move(res_);
+      if (!walk(m_.cycleSteps, next, &visited)) return finish();
       CellSet grown = seen.unite(next);
       if (grown == seen) break;
       seen = std::move(grown);
@@ -338,7 +391,7 @@ WinningResult Solver::run() {
           if (!attr.cells.test(c)) {
             fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
                  ", where the robot may be when the trigger comes");
-            return std::move(res_);
+            return finish();
           }
       }
       from = legEnds(g_, attr, from);
@@ -352,7 +405,7 @@ WinningResult Solver::run() {
         if (!attr.cells.test(c)) {
           fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
                m_.plan.actions[action].label + " cannot resume from there");
-          return std::move(res_);
+          return finish();
         }
     }
   }
@@ -360,10 +413,10 @@ WinningResult Solver::run() {
   for (const auto& item : spec_.items) {
     if (item.kind != ConjunctKind::NextResponse) continue;
     CellBits answer = cellsWhere(g_, item.body, req_.startState, true);
-    answer &= everySafe;
+    answer &= *everySafe;
     res_.responseAnswers.push_back(std::move(answer));
   }
-  return std::move(res_);
+  return finish();
 }
 
 }  // namespace

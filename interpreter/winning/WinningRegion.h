@@ -7,6 +7,8 @@
 // realizable and, if not, why — in cells and names.
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,9 +28,15 @@ struct WinningRequest {
   const SynthesizedMission* mission = nullptr;
   CellSet startCells;          // where the robot will be when the mission starts
   PlanState startState;
+  // Optional: stops the computation (the result says `cancelled`), and
+  // hears how far it got: attractor `index` of `count`, its share of its
+  // safe set reached so far.
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const std::string& label, size_t index, size_t count, double share)> progress;
 };
 
 struct WinningResult {
+  bool cancelled = false;                     // by request.cancel: nothing else holds
   bool realizable = false;
   std::string reason;                         // when not realizable
   CellBits winning;                           // W: the union of the attractors (or the safe set)

@@ -4,6 +4,7 @@ add_executable(world_tests
   GridTest.cpp
   IncrementalTest.cpp
   QueryTest.cpp
+  TilesTest.cpp
 )
 target_link_libraries(world_tests PRIVATE btsynth_world GTest::gtest_main)
 gtest_discover_tests(world_tests)

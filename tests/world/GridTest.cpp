@@ -102,10 +102,15 @@ TEST(GridTest, SlipperyIsAFlag) {
   EXPECT_EQ(w.moveMask(w.indexOf(3, 5)), mask({Dir::N, Dir::W}));
 }
 
-TEST(GridTest, StorageIsAboutOneByteAndAQuarterPerCell) {
-  GridWorld w({1000, 1000, 1.0, 8}, 0.3);
-  // Two bitsets of 15625 words and one byte per cell.
-  EXPECT_EQ(w.abstractionBytes(), 2u * 15625u * 8u + 1000000u);
+TEST(GridTest, StorageIsABitACellPerBitsetAndPerMoveDirection) {
+  // Two bitsets of 15625 words, and 125 × 125 tiles of one word per direction.
+  GridWorld eight({1000, 1000, 1.0, 8}, 0.3);
+  EXPECT_EQ(eight.abstractionBytes(), 2u * 15625u * 8u + 15625u * 8u * 8u);   // 1.25 bytes a cell
+  GridWorld four({1000, 1000, 1.0, 4}, 0.3);
+  EXPECT_EQ(four.abstractionBytes(), 2u * 15625u * 8u + 15625u * 4u * 8u);    // 0.75 bytes a cell
+  // Ragged edges pad the last tile row and column.
+  GridWorld ragged({9, 17, 1.0, 4}, 0.3);
+  EXPECT_EQ(ragged.abstractionBytes(), 2u * 3u * 8u + 2u * 3u * 4u * 8u);
 }
 
 TEST(TransitionSystemTest, MirrorsTheWorld) {
