@@ -362,6 +362,9 @@ std::optional<std::string> SessionState::missionsStillWin(const std::vector<std:
       return std::string("this obstacle ") + (world_->isFree(c) ? "changes the moves from cell " : "blocks cell ") +
              cellText(c) + " inside the winning set of the running mission " + exec_->active()->name +
              "; add it before the mission starts or after it is done";
+  // Every queued mission is solved again before any is changed: a failure
+  // (or Ctrl-C) leaves them all as they were.
+  std::vector<WinningResult> solved;
   for (auto* m : exec_->queue()) {
     WinningRequest req;
     req.game = game_.get();
@@ -370,10 +373,14 @@ std::optional<std::string> SessionState::missionsStillWin(const std::vector<std:
     req.mission = &m->synth;
     req.startCells = m->startCells;
     req.startState = m->startState;
+    req.cancel = &cancel_;
     WinningResult w = getWinningRegion(req);
+    if (w.cancelled) return "interrupted while solving the queued mission " + m->name + " again";
     if (!w.realizable) return "this obstacle would make the queued mission " + m->name + " unrealizable: " + w.reason;
-    m->winning = std::move(w);
+    solved.push_back(std::move(w));
   }
+  size_t i = 0;
+  for (auto* m : exec_->queue()) m->winning = std::move(solved[i++]);
   return std::nullopt;
 }
 

@@ -2,6 +2,9 @@
 // `mission NAME: FORMULA`: classify (lang/Classifier.h), resolve, synthesize
 // the tree (Algorithm 2), compute the winning set (Algorithm 9), report, and
 // queue it if it is realizable (Algorithm 1).
+#include <unistd.h>
+
+#include <bit>
 #include <chrono>
 #include <cstdio>
 
@@ -95,7 +98,26 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   req.mission = &record->synth;
   req.startCells = predictedStartCells();
   req.startState = start;
+  // Ctrl-C at the prompt stops the search; on a terminal, a search that
+  // takes over half a second shows how far it got.
+  req.cancel = &cancel_;
+  bool shown = false;
+  if (options_.interactive && isatty(2)) {
+    req.progress = [&](const std::string& label, size_t index, size_t count, double share) {
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (secs < 0.5) return;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "\r  solving %s: %s (%zu of %zu), %.0f%% of its safe set (Ctrl-C stops)   ",
+                    record->name.c_str(), label.c_str(), index + 1, count, 100.0 * share);
+      err_ << buf << std::flush;
+      shown = true;
+    };
+  }
   record->winning = getWinningRegion(req);
+  if (shown) err_ << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  if (record->winning.cancelled)
+    return Diagnostic::error(s.keywordRange, "interrupted while solving the winning set of " + record->name +
+                                                 "; the mission is not added");
   record->startCells = req.startCells;
   record->startState = req.startState;
 
@@ -130,7 +152,8 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   for (const auto& r : record->synth.reactions)
     out_ << "  on " << record->spec.items[r.item].trigger.text << ": " << planText(r.steps) << '\n';
   size_t freeCells = 0;
-  for (CellIndex c = 0; c < world_->cellCount(); ++c) freeCells += world_->isFree(c);
+  for (size_t i = 0, words = (world_->cellCount() + 63) / 64; i < words; ++i)
+    freeCells += size_t(std::popcount(world_->freeWords()[i]));
   if (record->winning.realizable) {
     std::string from;
     for (CellIndex c : req.startCells) from += (from.empty() ? "" : ", ") + cellText(c);

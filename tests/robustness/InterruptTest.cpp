@@ -82,6 +82,37 @@ TEST(Interrupt, CtrlCStopsARunAtATickBoundary) {
   EXPECT_LE(parsed.events.back().t, std::stod(t));
 }
 
+// Solving a mission on the largest grid takes seconds: past half a second
+// it shows its progress, and Ctrl-C stops it with nothing added.
+TEST(Interrupt, CtrlCStopsSolvingAMissionAndAddsNothing) {
+  TempDir dir;
+  const std::string script = dir.write("big.bts",
+                                       "world 10000 by 10000\n"
+                                       "region p1 = (9000,9000)\n"
+                                       "region p2 = (9999,2)\n"
+                                       "robot R at (1,1)\n"
+                                       "action MoveTo(p)     pre -          eff at(R, p)\n"
+                                       "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n");
+  PtyChild p(BTSYNTH_BINARY, {"-i", script},
+             {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
+              "XDG_STATE_HOME=" + dir.path()});
+  ASSERT_TRUE(p.started());
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.output();
+  ASSERT_TRUE(p.send("mission m: F image(p1) & GF image(p2)\r"));
+  ASSERT_TRUE(p.expect("solving m: MoveTo(")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.expect("of its safe set (Ctrl-C stops)")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.send("\x03"));
+  ASSERT_TRUE(p.expect("error: interrupted while solving the winning set of m; the mission is not added"))
+      << p.sinceLastMatch();
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.sinceLastMatch();
+  // Nothing was added: the name is free, and the session goes on.
+  ASSERT_TRUE(p.send("show missions\r"));
+  ASSERT_TRUE(p.expect("no missions yet")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.send("\x04"));
+  p.wait();
+}
+
 TEST(Interrupt, KilledMidRunLeavesAValidPrefix) {
   TempDir dir;
   const std::string script = dir.write("patrol.bts", kPatrol);

@@ -148,6 +148,44 @@ TEST(ReachFixpoint, LongLayersInsideOneTile) {
   EXPECT_GT(a.layers.escapes(), 0u);
 }
 
+// The target given as a list: the same attractor as from the bitset, and
+// cells of the list outside `within` or blocked are not layer 0.
+TEST(ReachFixpoint, TargetListGivesTheSameAttractor) {
+  auto t = makeWorld({"..#..", ".....", "....."});
+  CellBits within = t.all();
+  within.reset(t.at(3, 5));
+  const CellSet target = t.set({{1, 1}, {1, 3}, {3, 5}});
+  Attractor fromBits = reachFixpoint(*t.game, within, t.bits({{1, 1}, {1, 3}, {3, 5}}));
+  Attractor fromList = reachFixpoint(*t.game, within, target);
+  EXPECT_EQ(layerMap(t, fromList), layerMap(t, fromBits));
+  EXPECT_EQ(fromList.cells, fromBits.cells);
+  EXPECT_EQ(fromList.depth, fromBits.depth);
+  EXPECT_EQ(fromList.layerOf(t.at(1, 3)), kNoLayer);
+}
+
+// A set cancel flag stops the search at its next check (the first round)
+// and says so; progress hears the share reached.
+TEST(ReachFixpoint, SearchControlCancelsAndReportsProgress) {
+  auto t = makeWorld({"....", "....", "...."});
+  std::atomic<bool> cancel{true};
+  SearchControl stop;
+  stop.cancel = &cancel;
+  Attractor a = reachFixpoint(*t.game, t.all(), t.set({{1, 1}}), &stop);
+  EXPECT_TRUE(a.cancelled);
+  EXPECT_FALSE(a.cells == t.all());
+
+  cancel = false;
+  std::vector<std::pair<size_t, size_t>> heard;
+  SearchControl watch;
+  watch.cancel = &cancel;
+  watch.progress = [&](size_t reached, size_t of) { heard.emplace_back(reached, of); };
+  Attractor b = reachFixpoint(*t.game, t.all(), t.set({{1, 1}}), &watch);
+  EXPECT_FALSE(b.cancelled);
+  EXPECT_EQ(b.cells, t.all());
+  ASSERT_EQ(heard.size(), 1u);   // every 64 rounds: the first only, here
+  EXPECT_EQ(heard[0], (std::pair<size_t, size_t>{1, 12}));
+}
+
 // ---- The strategy ------------------------------------------------------------
 
 // The lowest successor layer wins; ties go to the first direction in the
