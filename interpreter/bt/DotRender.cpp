@@ -34,7 +34,13 @@ struct GraphvizApi {
   decltype(&::gvRenderData) gvRenderData = nullptr;
   decltype(&::gvFreeRenderData) gvFreeRenderData = nullptr;
   decltype(&::gvFreeLayout) gvFreeLayout = nullptr;
-  decltype(&::gvFreeContext) gvFreeContext = nullptr;
+  // One context for the process, made on the first drawing and never
+  // freed. Graphviz 2.42's pango plugin (Debian 12) remembers the last
+  // font name as a pointer into the context's font dictionary and compares
+  // it with strcmp on the next drawing: freeing the context between two
+  // drawings makes that a use after free (AddressSanitizer caught it in
+  // ExportTest). Later Graphviz copies the name.
+  GVC_t* context = nullptr;
 };
 
 // BTSYNTH_CGRAPH_LIBRARY / BTSYNTH_GVC_LIBRARY override the names, as
@@ -70,7 +76,7 @@ std::string openGraphviz(const std::string& cgraphLibrary, const std::string& gv
   }
   if (!lookup(gvc, "gvContext", api.gvContext) || !lookup(gvc, "gvLayout", api.gvLayout) ||
       !lookup(gvc, "gvRenderData", api.gvRenderData) || !lookup(gvc, "gvFreeRenderData", api.gvFreeRenderData) ||
-      !lookup(gvc, "gvFreeLayout", api.gvFreeLayout) || !lookup(gvc, "gvFreeContext", api.gvFreeContext)) {
+      !lookup(gvc, "gvFreeLayout", api.gvFreeLayout)) {
     dlclose(gvc);
     dlclose(cgraph);
     return gvcLibrary + " lacks libgvc's entry points";
@@ -95,7 +101,7 @@ Registry& registry() {
 }
 
 // Caller holds the registry lock. The API, or nullptr and `error`.
-const GraphvizApi* acquire(Registry& reg, std::string& error) {
+GraphvizApi* acquire(Registry& reg, std::string& error) {
   const std::string cgraph = libraryName("BTSYNTH_CGRAPH_LIBRARY", "libcgraph.so.6");
   const std::string gvc = libraryName("BTSYNTH_GVC_LIBRARY", "libgvc.so.6");
   const std::string key = cgraph + "\n" + gvc;
@@ -131,7 +137,7 @@ DotRenderResult renderDot(const std::string& dot, const std::string& format) {
   Registry& reg = registry();
   std::lock_guard<std::mutex> lock(reg.mutex);
   std::string loadError;
-  const GraphvizApi* gv = acquire(reg, loadError);
+  GraphvizApi* gv = acquire(reg, loadError);
   if (!gv) {
     r.error = "cannot draw ." + format + " without Graphviz's library: " + loadError +
               "; install it (Debian: libgvc6) or export .dot and run `dot -T" + format + "`";
@@ -140,7 +146,8 @@ DotRenderResult renderDot(const std::string& dot, const std::string& format) {
   std::string messages;
   graphvizMessages = &messages;
   agusererrf previous = gv->agseterrf(collectMessage);
-  GVC_t* gvc = gv->gvContext();
+  if (!gv->context) gv->context = gv->gvContext();
+  GVC_t* gvc = gv->context;
   Agraph_t* g = gv->agmemread(dot.c_str());
   if (!g) {
     r.error = "Graphviz cannot read the tree's DOT";
@@ -159,7 +166,6 @@ DotRenderResult renderDot(const std::string& dot, const std::string& format) {
     gv->gvFreeLayout(gvc, g);
   }
   if (g) gv->agclose(g);
-  gv->gvFreeContext(gvc);
   gv->agseterrf(previous);
   graphvizMessages = nullptr;
   if (!r.ok && !messages.empty()) r.error += ": " + messages;

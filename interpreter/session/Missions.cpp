@@ -84,7 +84,26 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   }
 
   const PlanState start = predictedStart();
-  record->synth = synthesizeMission(record->spec, model_, resolver, start, fact_atoms_);
+  // Ctrl-C at the prompt stops synthesis and the winning-set search; on a
+  // terminal, either shows how far it got once it takes over half a second.
+  const bool watched = options_.interactive && isatty(2);
+  bool shown = false;
+  auto slow = [&] { return std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(500); };
+  SynthesisControl synthControl;
+  synthControl.cancel = &cancel_;
+  if (watched)
+    synthControl.progress = [&](uint64_t orders) {
+      if (!slow()) return;
+      err_ << "\r  synthesizing " << record->name << ": " << orders
+           << " orders of preconditions tried (Ctrl-C stops)   " << std::flush;
+      shown = true;
+    };
+  record->synth = synthesizeMission(record->spec, model_, resolver, start, fact_atoms_, &synthControl);
+  if (shown) err_ << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  shown = false;
+  if (record->synth.cancelled)
+    return Diagnostic::error(s.keywordRange, "interrupted while synthesizing the behavior tree of " +
+                                                 record->name + "; the mission is not added");
   for (const auto& [id, atom] : record->synth.plan.factAtoms) fact_atoms_.emplace(id, atom);
   if (!record->synth.ok())
     return Diagnostic::error(m.formula->range, "cannot synthesize " + record->name + ": " + record->synth.error);
@@ -98,14 +117,10 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   req.mission = &record->synth;
   req.startCells = predictedStartCells();
   req.startState = start;
-  // Ctrl-C at the prompt stops the search; on a terminal, a search that
-  // takes over half a second shows how far it got.
   req.cancel = &cancel_;
-  bool shown = false;
-  if (options_.interactive && isatty(2)) {
+  if (watched) {
     req.progress = [&](const std::string& label, size_t index, size_t count, double share) {
-      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (secs < 0.5) return;
+      if (!slow()) return;
       char buf[160];
       std::snprintf(buf, sizeof buf, "\r  solving %s: %s (%zu of %zu), %.0f%% of its safe set (Ctrl-C stops)   ",
                     record->name.c_str(), label.c_str(), index + 1, count, 100.0 * share);

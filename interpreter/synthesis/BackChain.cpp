@@ -296,6 +296,13 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   const size_t maxAttempts = pres.size() * pres.size() + 1;
   std::string lastConflict, firstFailure;
   for (size_t attempt = 0;; ++attempt) {
+    if (control_) {
+      if (interrupted_ || (control_->cancel && control_->cancel->load(std::memory_order_relaxed))) {
+        interrupted_ = true;
+        return {Outcome::Failed, "interrupted"};
+      }
+      if (control_->progress && (++orders_tried_ & 255) == 0) control_->progress(orders_tried_);
+    }
     Snapshot snap = snapshot(st);
     kids.clear();
     bool reordered = false;

@@ -9,6 +9,9 @@
 // undoes which condition.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -50,6 +53,14 @@ struct Plan {
   uint32_t condition(const Literal& l);
 };
 
+// How a long synthesis is watched and stopped (Ctrl-C at the prompt,
+// progress on a terminal): both optional, looked at once per order of a
+// sequence's preconditions tried.
+struct SynthesisControl {
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(uint64_t ordersTried)> progress;
+};
+
 class BackChainer {
  public:
   BackChainer(const Model& model, const Resolver& resolver, Plan& plan)
@@ -67,6 +78,9 @@ class BackChainer {
   // says already holds is still guarded by its move: Fallback(at(R, p),
   // MoveTo(p)) rather than a bare condition that a detour would falsify.
   void keepPlaces(bool on) { keep_places_ = on; }
+  // `control` outlives the chainer; after a cancel every expand fails.
+  void setControl(const SynthesisControl* control) { control_ = control; }
+  bool interrupted() const { return interrupted_; }
 
   static constexpr int kMaxDepth = 64;
 
@@ -107,6 +121,9 @@ class BackChainer {
   std::vector<std::string> goal_stack_;
   int next_level_ = 0;
   bool keep_places_ = false;
+  const SynthesisControl* control_ = nullptr;
+  bool interrupted_ = false;
+  uint64_t orders_tried_ = 0;
 };
 
 }  // namespace btsynth::interp

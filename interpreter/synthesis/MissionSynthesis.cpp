@@ -42,13 +42,16 @@ struct Pass {
   std::vector<StepRange> ranges;
   std::string error;
   size_t failedAt = 0;
+  bool interrupted = false;
 };
 
 Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const Model& model,
-              const Resolver& resolver, Plan& plan, PlanState& st, bool keepPlaces) {
+              const Resolver& resolver, Plan& plan, PlanState& st, bool keepPlaces,
+              const SynthesisControl* control) {
   Pass p;
   BackChainer chainer(model, resolver, plan);
   chainer.keepPlaces(keepPlaces);
+  chainer.setControl(control);
   for (size_t k = 0; k < order.size(); ++k) {
     const auto& item = spec.items[order[k]];
     size_t begin = plan.steps.size();
@@ -56,6 +59,7 @@ Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const M
     if (!r.node) {
       p.error = r.error;
       p.failedAt = k;
+      p.interrupted = chainer.interrupted();
       return p;
     }
     p.nodes.push_back(std::move(*r.node));
@@ -68,8 +72,14 @@ Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const M
 
 SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model,
                                      const Resolver& resolver, const PlanState& start,
-                                     const std::map<uint32_t, AtomRef>& factAtoms) {
+                                     const std::map<uint32_t, AtomRef>& factAtoms,
+                                     const SynthesisControl* control) {
   SynthesizedMission m;
+  auto interrupted = [&m] {
+    m.cancelled = true;
+    m.error = "interrupted";
+    return std::move(m);
+  };
   m.plan.factAtoms = factAtoms;
   std::vector<size_t> fs, gfs, rs;
   for (size_t i = 0; i < spec.items.size(); ++i) {
@@ -93,8 +103,9 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   for (size_t attempt = 0;; ++attempt) {
     m.plan.steps.clear();
     st = start;
-    pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty());
+    pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty(), control);
     if (pass.error.empty()) break;
+    if (pass.interrupted) return interrupted();
     size_t k = pass.failedAt;
     const bool recurring = spec.items[order[k]].kind == ConjunctKind::Recur;
     size_t groupBegin = recurring ? fs.size() : 0;
@@ -114,7 +125,8 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     PlanState cyc = st;
     for (int round = 0; round < 3; ++round) {
       size_t begin = m.plan.steps.size();
-      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty());
+      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty(), control);
+      if (again.interrupted) return interrupted();
       if (!again.error.empty()) {
         m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;
         return m;
@@ -148,7 +160,9 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     rst.robotTerm.clear();
     size_t begin = m.plan.steps.size();
     BackChainer chainer(model, resolver, m.plan);
+    chainer.setControl(control);
     auto res = chainer.expand(item.body, rst);
+    if (chainer.interrupted()) return interrupted();
     if (!res.node) {
       m.error = item.text + ": " + res.error;
       return m;

@@ -51,11 +51,13 @@ struct SynthesizedMission {
   std::vector<Reaction> reactions;
   PlanState endState;          // the prediction once every sub-tree has succeeded once
   std::string error;           // non-empty: synthesis failed, with the reason
+  bool cancelled = false;      // by the control's cancel flag (error says "interrupted")
   bool ok() const { return error.empty(); }
 };
 
 SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model,
                                      const Resolver& resolver, const PlanState& start,
-                                     const std::map<uint32_t, AtomRef>& factAtoms);
+                                     const std::map<uint32_t, AtomRef>& factAtoms,
+                                     const SynthesisControl* control = nullptr);
 
 }  // namespace btsynth::interp

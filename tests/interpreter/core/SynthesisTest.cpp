@@ -4,6 +4,10 @@
 // reports, each matched exactly.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <sstream>
+#include <thread>
+
 #include "CoreTestUtil.h"
 
 namespace btsynth::interp::test {
@@ -297,6 +301,36 @@ TEST(Synthesis, SafetyOnlyMissionHasNoTree) {
   EXPECT_TRUE(r.hasLine("  behavior tree: 0 nodes"));
   EXPECT_TRUE(r.linesStarting("plan: ").empty());
   EXPECT_TRUE(r.hasLine("(empty: the mission has only G conjuncts)"));
+}
+
+// A synthesis that takes seconds (400 actions, each undoing its left
+// neighbour's effect: the conflict handling's worst case, about n^3.6)
+// stops at the next order it tries once the session is asked to cancel,
+// and adds nothing.
+TEST(Synthesis, CancelStopsALongSynthesis) {
+  std::string text = "world 1 by 2\nrobot R at (1,1)\n";
+  std::string finish;
+  for (int i = 1; i <= 400; ++i) {
+    const std::string f = "f" + std::to_string(i);
+    text += "action A" + std::to_string(i) + "() pre - eff " + f + (i > 1 ? ", !f" + std::to_string(i - 1) : "") + "\n";
+    finish += (i > 1 ? ", " : "") + f;
+  }
+  text += "action Finish() pre " + finish + " eff done\nmission m: F done\nshow missions\n";
+  std::ostringstream out, err;
+  Session session(SessionOptions{}, out, err);
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    session.requestCancel();
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunStatus status = session.runSource(lang::SourceBuffer("t.bts", text));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stopper.join();
+  EXPECT_EQ(status, RunStatus::Error);
+  EXPECT_NE(err.str().find("error: interrupted while synthesizing the behavior tree of m; the mission is not added"),
+            std::string::npos) << err.str();
+  EXPECT_EQ(out.str().find("mission m:"), std::string::npos) << out.str();
+  EXPECT_LT(secs, 30.0);
 }
 
 }  // namespace
