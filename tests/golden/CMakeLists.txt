@@ -25,5 +25,5 @@ if(TARGET btsynth)
   # LSAN_OPTIONS only matters in sanitizer builds: Mesa's own leaks, in the
   # runner's probe and in btsynth's snapshots, would otherwise fail cases.
   gtest_discover_tests(golden_tests DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
 endif()

@@ -13,4 +13,4 @@ target_compile_definitions(render_tests PRIVATE
   BTSYNTH_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/render")
 # LSAN_OPTIONS only matters in sanitizer builds: it silences Mesa's own leaks.
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")

@@ -18,4 +18,4 @@ endif()
 # LSAN_OPTIONS only matters in sanitizer builds: Mesa leaks in the snapshot test.
 gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120
-             ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
+             ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")

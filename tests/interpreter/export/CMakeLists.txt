@@ -22,4 +22,7 @@ find_program(DOT_EXECUTABLE dot)
 if(DOT_EXECUTABLE)
   target_compile_definitions(export_tests PRIVATE DOT_EXECUTABLE="${DOT_EXECUTABLE}")
 endif()
-gtest_discover_tests(export_tests)
+# LSAN_OPTIONS only matters in sanitizer builds: fontconfig's cache, made
+# by Graphviz's pango plugin, lives as long as the process.
+gtest_discover_tests(export_tests
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
