@@ -2,6 +2,9 @@
 // The declaration statements: world, obstacle, region, slippery, robot,
 // object, fact, input, action. Each checks everything before it changes
 // anything.
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -74,7 +77,28 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
   // footprint: try, and take it back if so.
   std::vector<world::ObstacleId> ids;
   const auto before = activeWinningMasks();
-  for (const auto& ob : added) ids.push_back(world_->addObstacle(ob));
+  // Each cell is an FCL object: 10^5 of them take seconds. Ctrl-C at the
+  // prompt takes back what was added; a terminal sees how far it got.
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool watched = options_.interactive && isatty(2);
+  bool shown = false;
+  for (const auto& ob : added) {
+    if ((ids.size() & 1023) == 1023) {
+      if (cancel_.load(std::memory_order_relaxed)) {
+        for (auto id : ids) world_->removeObstacle(id);
+        if (shown) err_ << "\r" << std::string(70, ' ') << "\r" << std::flush;
+        return Diagnostic::error(s.keywordRange, "interrupted while adding " + std::to_string(added.size()) +
+                                                     " obstacle cells; none is added");
+      }
+      if (watched && std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(500)) {
+        err_ << "\r  adding obstacles: " << ids.size() << " of " << added.size() << " cells (Ctrl-C stops)   "
+             << std::flush;
+        shown = true;
+      }
+    }
+    ids.push_back(world_->addObstacle(ob));
+  }
+  if (shown) err_ << "\r" << std::string(70, ' ') << "\r" << std::flush;
   if (model_.robot && !world_->isFree(exec_->robotCell())) {
     for (auto id : ids) world_->removeObstacle(id);
     return Diagnostic::error(s.range, "these obstacles would touch the robot " + model_.robot->name +

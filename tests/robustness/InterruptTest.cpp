@@ -113,6 +113,32 @@ TEST(Interrupt, CtrlCStopsSolvingAMissionAndAddsNothing) {
   p.wait();
 }
 
+// 300 000 obstacle cells are as many FCL objects, seconds of work: past
+// half a second the prompt shows the count, and Ctrl-C takes them all back.
+TEST(Interrupt, CtrlCStopsAddingObstaclesAndAddsNone) {
+  TempDir dir;
+  PtyChild p(BTSYNTH_BINARY, {},
+             {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
+              "XDG_STATE_HOME=" + dir.path()});
+  ASSERT_TRUE(p.started());
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.output();
+  ASSERT_TRUE(p.send("world 2000 by 2000\r"));
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.send("obstacle (1,1)..(300,1000)\r"));
+  ASSERT_TRUE(p.expect("adding obstacles: ")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.expect("cells (Ctrl-C stops)")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.send("\x03"));
+  ASSERT_TRUE(p.expect("error: interrupted while adding 300000 obstacle cells; none is added")) << p.sinceLastMatch();
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.sinceLastMatch();
+  // (1,1) is free again: a robot can stand there.
+  ASSERT_TRUE(p.send("robot R at (1,1)\r"));
+  ASSERT_TRUE(p.expect("btsynth> ")) << p.sinceLastMatch();
+  EXPECT_EQ(p.sinceLastMatch().find("error"), std::string::npos);
+  EXPECT_EQ(p.output().find("error", p.output().find("none is added") + 14), std::string::npos) << p.output();
+  ASSERT_TRUE(p.send("\x04"));
+  p.wait();
+}
+
 TEST(Interrupt, KilledMidRunLeavesAValidPrefix) {
   TempDir dir;
   const std::string script = dir.write("patrol.bts", kPatrol);
