@@ -199,7 +199,7 @@ ObstacleId GridWorld::addObstacle(const Obstacle& o) {
   return id;
 }
 
-void GridWorld::addObstacles(const std::vector<Obstacle>& os) {
+bool GridWorld::addObstacles(const std::vector<Obstacle>& os, const std::atomic<bool>* cancel) {
   const auto first = ObstacleId(obstacles_.size());
   std::vector<ObstacleShape> shapes;
   shapes.reserve(os.size());
@@ -210,7 +210,11 @@ void GridWorld::addObstacles(const std::vector<Obstacle>& os) {
     alive_.push_back(1);
   }
   scene_.insertMany(first, shapes);
-  for (size_t i = 0; i < os.size(); ++i) blockNear(ObstacleId(first + i));
+  for (size_t i = 0; i < os.size(); ++i) {
+    if ((i & 1023) == 1023 && cancel && cancel->load(std::memory_order_relaxed)) return false;
+    blockNear(ObstacleId(first + i));
+  }
+  return true;
 }
 
 void GridWorld::removeObstacle(ObstacleId id) {

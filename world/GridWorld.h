@@ -15,6 +15,7 @@
 // Not thread-safe: const queries count narrow-phase calls.
 #pragma once
 
+#include <atomic>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -65,7 +66,9 @@ class GridWorld {
   // Ids are consecutive from obstacleSlots() and never reused.
   ObstacleId addObstacle(const Obstacle& o);
   // The same as adding one by one, but the broad phase is built in one go.
-  void addObstacles(const std::vector<Obstacle>& os);
+  // `cancel` (optional) is looked at every 1024 obstacles: false when it
+  // stopped the work, and the world is then half built (throw it away).
+  bool addObstacles(const std::vector<Obstacle>& os, const std::atomic<bool>* cancel = nullptr);
   // Re-queries only the cells and moves the obstacle could reach against the
   // obstacles that remain; asserts `id` is alive.
   void removeObstacle(ObstacleId id);

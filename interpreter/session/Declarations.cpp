@@ -43,7 +43,7 @@ StmtResult SessionState::doWorld(const lang::Statement& s, const lang::WorldStmt
   if (w.moves != 4 && w.moves != 8) return Diagnostic::error(s.range, "'moves' must be 4 or 8");
   model_.hasWorld = true;
   model_.grid = world::GridSpec{int32_t(w.rows), int32_t(w.cols), w.cell, w.moves};
-  rebuildWorld();
+  (void)rebuildWorld();   // no obstacles yet: nothing to stop
   return std::nullopt;
 }
 
@@ -188,7 +188,16 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
   auto previous = std::move(world_);
   auto previousGame = std::move(game_);
   model_.robot = robot;
-  rebuildWorld();
+  const bool built = rebuildWorld();
+  if (!built) {
+    // Ctrl-C: with 10^5 obstacles the rebuild takes seconds.
+    model_.robot.reset();
+    world_ = std::move(previous);
+    game_ = std::move(previousGame);
+    exec_->setWorld(world_.get(), game_.get());
+    return Diagnostic::error(s.keywordRange, "interrupted while building the world for the footprint of " +
+                                                 robot.name + "; the robot is not added");
+  }
   if (!world_->isFree(robot.start)) {
     model_.robot.reset();
     world_ = std::move(previous);

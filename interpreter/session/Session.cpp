@@ -204,15 +204,16 @@ MissionRecord* SessionState::findMission(const std::string& name) {
   return nullptr;
 }
 
-void SessionState::rebuildWorld() {
+bool SessionState::rebuildWorld() {
   const double radius = model_.robot ? model_.robot->radius : 0.3;
   auto w = std::make_unique<world::GridWorld>(model_.grid, radius);
-  w->addObstacles(model_.obstacles);
+  if (!w->addObstacles(model_.obstacles, &cancel_)) return false;
   for (CellIndex c : model_.slippery) w->setSlippery(c, true);
   world_ = std::move(w);
   game_ = std::make_unique<Game>(*world_);
   exec_->setWorld(world_.get(), game_.get());
   world_trace_stale_ = true;
+  return true;
 }
 
 void SessionState::traceWorldIfStale() {

@@ -87,7 +87,8 @@ class SessionState {
   std::string cellText(CellIndex c) const { return cellName(model_.grid, c); }
   MissionRecord* findMission(const std::string& name);
   // Builds (or rebuilds, for a new robot radius) the abstraction.
-  void rebuildWorld();
+  // false: Ctrl-C stopped it, and world_ is as it was.
+  bool rebuildWorld();
   void traceWorldIfStale();
   // After the obstacles changed: the running mission's winning set must be
   // untouched and every queued mission still realizable (re-solved).

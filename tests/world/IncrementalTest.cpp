@@ -5,6 +5,8 @@
 // (so a window that is too small shows up even if add and remove agree).
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <random>
 #include <string>
 #include <vector>
@@ -130,6 +132,24 @@ TEST(IncrementalTest, OverlappingObstaclesKeepACellBlockedUntilTheLastGoes) {
   w.removeObstacle(disk);
   EXPECT_TRUE(w.isFree(c));
   EXPECT_EQ(w.moveMask(c), 0x0F);
+}
+
+// A batch stops at its next 1024-obstacle check once cancel is set, and
+// says so; without a cancel flag, or with it clear, it adds everything.
+TEST(IncrementalTest, BatchAddStopsWhenCancelled) {
+  std::vector<Obstacle> os;
+  for (int32_t r = 1; r <= 40; ++r)
+    for (int32_t c = 1; c <= 60; ++c) os.push_back(test::cellObstacle(r, c));
+  std::atomic<bool> cancel{true};
+  GridWorld stopped({50, 60, 1.0, 4}, 0.3);
+  EXPECT_FALSE(stopped.addObstacles(os, &cancel));
+  cancel = false;
+  GridWorld whole({50, 60, 1.0, 4}, 0.3);
+  EXPECT_TRUE(whole.addObstacles(os, &cancel));
+  EXPECT_EQ(whole.blockedCells().size(), 2400u);
+  GridWorld plain({50, 60, 1.0, 4}, 0.3);
+  EXPECT_TRUE(plain.addObstacles(os));
+  EXPECT_EQ(plain.blockedCells(), whole.blockedCells());
 }
 
 }  // namespace
