@@ -29,6 +29,12 @@ const char* const kPatrol =
     "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n"
     "mission patrol: GF image(p1) & GF image(p2)\n";
 
+// A terminal session with no history or readline setup of the user's.
+std::vector<std::string> promptEnvironment(const TempDir& dir) {
+  return {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
+          "XDG_STATE_HOME=" + dir.path()};
+}
+
 // Every line of the file is complete and parses as a trace event.
 void expectWholeValidLines(const std::string& path, size_t atLeast) {
   const std::string text = slurp(path);
@@ -53,9 +59,7 @@ TEST(Interrupt, CtrlCStopsARunAtATickBoundary) {
   TempDir dir;
   const std::string script = dir.write("patrol.bts", kPatrol);
   const std::string trace = dir.file("t.jsonl");
-  PtyChild p(BTSYNTH_BINARY, {"--trace", trace, "-i", script},
-             {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
-              "XDG_STATE_HOME=" + dir.path()});
+  PtyChild p(BTSYNTH_BINARY, {"--trace", trace, "-i", script}, promptEnvironment(dir));
   ASSERT_TRUE(p.started());
   ASSERT_TRUE(p.expect("btsynth> ")) << p.output();
   // 10^6 ticks (the cap), printing as it goes: far longer than the test
@@ -93,9 +97,7 @@ TEST(Interrupt, CtrlCStopsSolvingAMissionAndAddsNothing) {
                                        "robot R at (1,1)\n"
                                        "action MoveTo(p)     pre -          eff at(R, p)\n"
                                        "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n");
-  PtyChild p(BTSYNTH_BINARY, {"-i", script},
-             {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
-              "XDG_STATE_HOME=" + dir.path()});
+  PtyChild p(BTSYNTH_BINARY, {"-i", script}, promptEnvironment(dir));
   ASSERT_TRUE(p.started());
   ASSERT_TRUE(p.expect("btsynth> ")) << p.output();
   ASSERT_TRUE(p.send("mission m: F image(p1) & GF image(p2)\r"));
@@ -117,9 +119,7 @@ TEST(Interrupt, CtrlCStopsSolvingAMissionAndAddsNothing) {
 // half a second the prompt shows the count, and Ctrl-C takes them all back.
 TEST(Interrupt, CtrlCStopsAddingObstaclesAndAddsNone) {
   TempDir dir;
-  PtyChild p(BTSYNTH_BINARY, {},
-             {"PATH=/usr/bin:/bin", "TERM=xterm", "INPUTRC=/dev/null", "NO_COLOR=1", "HOME=" + dir.path(),
-              "XDG_STATE_HOME=" + dir.path()});
+  PtyChild p(BTSYNTH_BINARY, {}, promptEnvironment(dir));
   ASSERT_TRUE(p.started());
   ASSERT_TRUE(p.expect("btsynth> ")) << p.output();
   ASSERT_TRUE(p.send("world 2000 by 2000\r"));
