@@ -219,6 +219,9 @@ class Solver {
 
   // The result, with the start's safe set moved out of the cache.
   WinningResult finish() {
+    // A mission refused before its attractors has an empty W, not none:
+    // `show winning` and the snapshots read it (a fuzz regression).
+    if (res_.winning.size() == 0) res_.winning = CellBits(g_.cellCount());
     if (safe0_) {
       for (auto& [key, set] : safe_cache_)
         if (&set == safe0_) res_.safe = std::move(set);
@@ -231,6 +234,7 @@ class Solver {
     res_ = WinningResult();
     res_.cancelled = true;
     res_.reason = "interrupted";
+    res_.winning = CellBits(g_.cellCount());
     safe0_ = nullptr;
     return std::move(res_);
   }
