@@ -66,12 +66,6 @@ class LayerMap {
     for (unsigned k = 0; k < 4; ++k)
       if (const uint32_t chunk = uint32_t(bits >> (16 * k)) & 0xFFFF) w[k] |= spreadNibbles(chunk) * code;
   }
-  void set(CellIndex c, uint32_t layer) {
-    size_t t;
-    unsigned b;
-    tiles_.locate(c, t, b);
-    setTile(t, uint64_t{1} << b, layer);
-  }
   void finish();   // sorts the escapes: get() works before, but slowly
   // The layer of a cell that was set.
   uint32_t get(CellIndex c) const {

@@ -133,7 +133,7 @@ class Solver {
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
-    const CellBits free = freeCells(g_);   // the world keeps them cell by cell
+    const CellBits free = freeCells(g_);   // one copy, shared by every conjunct below
     CellBits good = free;
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
@@ -167,10 +167,9 @@ class Solver {
     const std::string target = a.motionTerm;
     const std::string from = cellListText(grid_, starts);
     CellBits targetBits = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
-    CellBits freeCells(g_.cellCount(), true);
-    for (CellIndex c = 0; c < g_.cellCount(); ++c) if (!g_.isFree(c)) freeCells.reset(c);
+    const CellBits freeBits = freeCells(g_);
     CellBits freeTarget = targetBits;
-    freeTarget &= freeCells;
+    freeTarget &= freeBits;
     if (!freeTarget.any()) return target + " cannot be reached: every cell of it is blocked by an obstacle";
     CellBits safeTarget = freeTarget;
     safeTarget &= safe;
@@ -178,9 +177,9 @@ class Solver {
       CellIndex c = *a.motionTarget->begin();
       return target + " cannot be reached: it lies " + whyUnsafe(c, req_.startState, {});
     }
-    Attractor free = reachFixpoint(g_, freeCells, freeTarget);
+    Attractor free = reachFixpoint(g_, freeBits, freeTarget);
     if (!free.cells.containsAll(starts)) {
-      Attractor still = reachFixpoint(g_.withoutSlips(), freeCells, freeTarget);
+      Attractor still = reachFixpoint(g_.withoutSlips(), freeBits, freeTarget);
       if (still.cells.containsAll(starts))
         return target + " cannot be reached from " + from +
                ": every way crosses a slippery cell that may slide off it";
@@ -193,7 +192,7 @@ class Solver {
     const Game noSlips = g_.withoutSlips();
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
-      CellBits only = freeCells;
+      CellBits only = freeBits;
       only &= cellsWhere(g_, item.body, req_.startState, true);
       CellBits t = freeTarget;
       t &= only;
