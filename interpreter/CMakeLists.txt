@@ -30,6 +30,7 @@ add_library(btsynth_interpreter STATIC
   session/Session.cpp
   session/Declarations.cpp
   session/Missions.cpp
+  session/Changes.cpp
   session/Commands.cpp
   session/Show.cpp
   session/Snapshot.cpp

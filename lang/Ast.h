@@ -83,13 +83,18 @@ struct WorldStmt {            // world ROWS by COLS [cell SIDE] [moves 4|8]
   double cell = 1.0;
   int moves = 4;
 };
-struct ObstacleCellsStmt {    // obstacle CELLS...
+// Each obstacle form may be named (`obstacle crate = box at ...`), so that
+// `remove obstacle crate` can take it back.
+struct ObstacleCellsStmt {    // obstacle [NAME =] CELLS...
+  std::optional<Name> name;
   std::vector<CellItem> cells;
 };
-struct ObstacleBoxStmt {      // obstacle box at X Y size W H [yaw DEG]
+struct ObstacleBoxStmt {      // obstacle [NAME =] box at X Y size W H [yaw DEG]
+  std::optional<Name> name;
   double x = 0, y = 0, width = 0, height = 0, yawDeg = 0;
 };
-struct ObstacleCylinderStmt { // obstacle cylinder at X Y radius R
+struct ObstacleCylinderStmt { // obstacle [NAME =] cylinder at X Y radius R
+  std::optional<Name> name;
   double x = 0, y = 0, radius = 0;
 };
 struct RegionStmt {           // region NAME = CELLS...
@@ -134,6 +139,15 @@ struct MissionStmt {          // mission NAME: FORMULA
   Name name;
   FormulaPtr formula;
   std::string text;           // the formula as written (trimmed)
+};
+
+struct RemoveStmt {           // remove obstacle CELLS... | remove obstacle NAME | remove slippery CELLS...
+  enum class What { Obstacle, Slippery } what = What::Obstacle;
+  std::vector<CellItem> cells;
+  std::optional<Name> name;   // remove obstacle NAME
+};
+struct CancelStmt {           // cancel NAME
+  Name name;
 };
 
 struct RunStmt {              // run [N s|ticks|cycles]
@@ -182,8 +196,8 @@ struct QuitStmt {};
 using StatementBody = std::variant<
     WorldStmt, ObstacleCellsStmt, ObstacleBoxStmt, ObstacleCylinderStmt, RegionStmt,
     SlipperyStmt, RobotStmt, ObjectStmt, FactStmt, InputStmt, ActionStmt, MissionStmt,
-    RunStmt, StepStmt, SetStmt, ShowStmt, ExportStmt, SnapshotStmt, CheckStmt, LoadStmt,
-    HelpStmt, QuitStmt>;
+    RemoveStmt, CancelStmt, RunStmt, StepStmt, SetStmt, ShowStmt, ExportStmt, SnapshotStmt,
+    CheckStmt, LoadStmt, HelpStmt, QuitStmt>;
 
 struct Statement {
   StatementBody body;

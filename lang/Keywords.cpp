@@ -10,10 +10,10 @@ namespace btsynth::lang {
 const std::vector<std::string_view>& statementKeywords() {
   static const std::vector<std::string_view> words = [] {
     std::vector<std::string_view> w = {
-        "action", "at",   "check",  "exit",    "export",   "fact",     "help",
-        "input",  "load", "mission", "object", "obstacle", "quit",     "region",
-        "robot",  "run",  "set",    "show",    "slippery", "snapshot", "step",
-        "world"};
+        "action", "at",     "cancel", "check",   "exit",   "export",   "fact",
+        "help",   "input",  "load",   "mission", "object", "obstacle", "quit",
+        "region", "remove", "robot",  "run",     "set",    "show",     "slippery",
+        "snapshot", "step", "world"};
     std::sort(w.begin(), w.end());
     return w;
   }();

@@ -98,6 +98,7 @@ class StatementParser {
 
   StatementBody parseWorld();
   StatementBody parseObstacle();
+  StatementBody parseObstacleShape();
   StatementBody parseRegion();
   StatementBody parseSlippery();
   StatementBody parseRobot();
@@ -108,6 +109,8 @@ class StatementParser {
   std::vector<Literal> parseLiterals(std::string_view noun);
   std::vector<Atom> parseEvents();
   StatementBody parseMission();
+  StatementBody parseRemove();
+  StatementBody parseCancel();
   StatementBody parseRun();
   StatementBody parseStep();
   StatementBody parseSet();
@@ -229,7 +232,7 @@ Statement StatementParser::parseStatement() {
   }
 
   using Rule = StatementBody (StatementParser::*)();
-  static const std::array<std::pair<std::string_view, Rule>, 22> kRules = {{
+  static const std::array<std::pair<std::string_view, Rule>, 24> kRules = {{
       {"world", &StatementParser::parseWorld},       {"obstacle", &StatementParser::parseObstacle},
       {"region", &StatementParser::parseRegion},     {"slippery", &StatementParser::parseSlippery},
       {"robot", &StatementParser::parseRobot},       {"object", &StatementParser::parseObject},
@@ -241,6 +244,7 @@ Statement StatementParser::parseStatement() {
       {"snapshot", &StatementParser::parseSnapshot}, {"check", &StatementParser::parseCheck},
       {"load", &StatementParser::parseLoad},         {"help", &StatementParser::parseHelp},
       {"quit", &StatementParser::parseQuit},         {"exit", &StatementParser::parseQuit},
+      {"remove", &StatementParser::parseRemove},     {"cancel", &StatementParser::parseCancel},
   }};
   for (const auto& [name, rule] : kRules) {
     if (name != keyword) continue;
@@ -273,10 +277,24 @@ StatementBody StatementParser::parseWorld() {
   return w;
 }
 
-// obstacle ::= 'obstacle' cells
-//            | 'obstacle' 'box' 'at' NUMBER NUMBER 'size' NUMBER NUMBER ['yaw' NUMBER]
-//            | 'obstacle' 'cylinder' 'at' NUMBER NUMBER 'radius' NUMBER
+// obstacle ::= 'obstacle' [NAME '='] shape
+// shape    ::= cells
+//            | 'box' 'at' NUMBER NUMBER 'size' NUMBER NUMBER ['yaw' NUMBER]
+//            | 'cylinder' 'at' NUMBER NUMBER 'radius' NUMBER
 StatementBody StatementParser::parseObstacle() {
+  std::optional<Name> name;
+  if (cx_.check(TokenKind::Identifier) && cx_.peek(1).kind == TokenKind::Equals) {
+    name = expectName("expected an obstacle name");
+    cx_.advance();   // '='
+  }
+  StatementBody body = parseObstacleShape();
+  if (auto* o = std::get_if<ObstacleCellsStmt>(&body)) o->name = name;
+  if (auto* o = std::get_if<ObstacleBoxStmt>(&body)) o->name = name;
+  if (auto* o = std::get_if<ObstacleCylinderStmt>(&body)) o->name = name;
+  return body;
+}
+
+StatementBody StatementParser::parseObstacleShape() {
   if (cx_.acceptWord("box")) {
     ObstacleBoxStmt b;
     cx_.expectWord("at", "expected 'at' after 'box'");
@@ -623,6 +641,40 @@ StatementBody StatementParser::parseCheck() {
   CheckStmt c;
   c.name = expectName("expected a mission name after 'check'");
   expectEnd("check");
+  return c;
+}
+
+// remove ::= 'remove' 'obstacle' (cells | NAME) | 'remove' 'slippery' cells
+StatementBody StatementParser::parseRemove() {
+  RemoveStmt r;
+  if (cx_.acceptWord("obstacle")) {
+    r.what = RemoveStmt::What::Obstacle;
+    if (cx_.check(TokenKind::Identifier)) {
+      r.name = expectName("expected an obstacle name or cells after 'obstacle'");
+      expectEnd("remove");
+      return r;
+    }
+    if (!cx_.check(TokenKind::LParen))
+      cx_.failHere("expected a cell '(row, col)' or an obstacle's name after 'remove obstacle'");
+    r.cells = parseCellList(cx_, "obstacle");
+  } else if (cx_.acceptWord("slippery")) {
+    r.what = RemoveStmt::What::Slippery;
+    if (!cx_.check(TokenKind::LParen)) cx_.failHere("expected a cell '(row, col)' after 'remove slippery'");
+    r.cells = parseCellList(cx_, "slippery");
+  } else if (cx_.check(TokenKind::Identifier)) {
+    cx_.failAt(cx_.peek().range, unknownWord("thing to remove", cx_.peek().text, {"obstacle", "slippery"}));
+  } else {
+    cx_.failHere("expected 'obstacle' or 'slippery' after 'remove'");
+  }
+  expectEnd("remove");
+  return r;
+}
+
+// cancel ::= 'cancel' NAME
+StatementBody StatementParser::parseCancel() {
+  CancelStmt c;
+  c.name = expectName("expected a mission name after 'cancel'");
+  expectEnd("cancel");
   return c;
 }
 

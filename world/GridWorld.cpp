@@ -252,4 +252,10 @@ bool GridWorld::sweptFree(const Eigen::Vector2d& a, const Eigen::Vector2d& b) co
   return !scene_.anyCapsuleContact(a, b);
 }
 
+size_t GridWorld::freeCellCount() const {
+  size_t n = 0;
+  for (size_t w = 0; w < words_; ++w) n += size_t(std::popcount(free_[w]));
+  return n;
+}
+
 }  // namespace btsynth::world

@@ -98,6 +98,7 @@ class GridWorld {
   // Only a flag here: the game solver applies its non-deterministic delta.
   bool isSlippery(CellIndex c) const { return (slippery_[c >> 6] >> (c & 63)) & 1u; }
   std::vector<CellIndex> blockedCells() const;   // sorted
+  size_t freeCellCount() const;                   // a popcount over the free words
   // Bytes held by the per-cell arrays (free and slippery bitsets, move planes).
   size_t abstractionBytes() const;
 

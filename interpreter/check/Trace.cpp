@@ -269,6 +269,19 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.integer("cycles", d.cycles, false, 0, kMaxCount);
     return d;
   }
+  if (ev == "failed" || ev == "cancelled") {
+    StopEvent e;
+    e.cancelled = ev == "cancelled";
+    f.str("mission", e.mission, true);
+    f.str("reason", e.reason, false);
+    f.boolean("after_change", e.afterChange, false);
+    return e;
+  }
+  if (ev == "end") {
+    EndEvent e;
+    f.str("reason", e.reason, false);
+    return e;
+  }
   if (ev == "action") {
     ActionEvent a;
     f.str("robot", a.robot, false);

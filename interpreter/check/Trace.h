@@ -63,6 +63,10 @@ struct MissionEvent   { std::string name, formula, status, robot; int64_t btNode
 struct WinningEvent   { std::string mission; int64_t cells = 0; bool realizable = true; std::string reason; };
 struct StartEvent     { std::string mission; };
 struct DoneEvent      { std::string mission; int64_t cycles = 0; };
+// `failed` / `cancelled`: the mission stopped without success (a project addition).
+struct StopEvent      { std::string mission, reason; bool cancelled = false; bool afterChange = false; };
+// `end`: a run or step stopped (a project addition): done, amount, cap, interrupted.
+struct EndEvent       { std::string reason; };
 struct ActionEvent    { std::string robot, action, status; };
 struct CellEvent      { std::string robot; GridCell cell; };
 // `to` is where the robot will arrive; `intended` differs only on a slippery
@@ -76,8 +80,8 @@ struct ErrorEvent     { std::string message; };
 struct OtherEvent     { std::string ev; };   // a kind this checker does not know
 
 using EventBody = std::variant<WorldEvent, MissionEvent, WinningEvent, StartEvent, DoneEvent,
-                               ActionEvent, CellEvent, MoveEvent, FactEvent, EmitEvent,
-                               InputEvent, CollisionEvent, ErrorEvent, OtherEvent>;
+                               StopEvent, EndEvent, ActionEvent, CellEvent, MoveEvent, FactEvent,
+                               EmitEvent, InputEvent, CollisionEvent, ErrorEvent, OtherEvent>;
 
 struct TraceEvent {
   size_t line = 0;      // 1-based line of the trace it came from (0: built in memory)

@@ -17,11 +17,16 @@ const char* missionVerdictText(MissionVerdict v) {
     case MissionVerdict::NotStarted: return "not started";
     case MissionVerdict::NotDeclared: return "no mission of that name in the trace";
     case MissionVerdict::Unreadable: return "cannot be checked";
+    case MissionVerdict::Failed: return "FAILED";
+    case MissionVerdict::Cancelled: return "cancelled";
   }
   return "";
 }
 
 namespace {
+
+// The world, cell, move, fact and collision lines among events[0, end).
+size_t gridEventCount(const std::vector<TraceEvent>& events, size_t end);
 
 constexpr size_t kShownViolations = 20;
 
@@ -119,6 +124,14 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
       rep.cycles = d->cycles;
       break;
     }
+    if (auto* st = std::get_if<StopEvent>(&events[j].body); st && st->mission == start.mission) {
+      close = j + 1;
+      rep.stopped = true;
+      rep.stopReason = st->cancelled ? "cancelled" : st->reason;
+      rep.stopAfterChange = st->afterChange;
+      rep.verdict = st->cancelled ? MissionVerdict::Cancelled : MissionVerdict::Failed;
+      break;
+    }
     if (auto* s = std::get_if<StartEvent>(&events[j].body)) {
       close = j;
       rep.endedBy = s->mission;
@@ -179,14 +192,27 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
   if (gridRules) {
     if (close == events.size()) replay.finish();
     rep.gridChecked = true;
-    rep.gridEvents = close;
+    // The lines the grid rules read: a count that other kinds of line
+    // (reports, re-plans) do not change.
+    rep.gridEvents = gridEventCount(events, close);
     rep.gridViolations = replay.violations();
     failed |= !rep.gridViolations.empty();
   }
-  rep.verdict = failed ? MissionVerdict::Violated
-                : (rep.done && !open) ? MissionVerdict::Satisfied
-                                      : MissionVerdict::SatisfiedSoFar;
+  // A stopped mission keeps its Failed / Cancelled verdict unless what it
+  // ran broke a conjunct or a grid rule; the open conjuncts of a stopped
+  // run are not failures (it never claimed them).
+  if (failed) rep.verdict = MissionVerdict::Violated;
+  else if (!rep.stopped) rep.verdict = (rep.done && !open) ? MissionVerdict::Satisfied : MissionVerdict::SatisfiedSoFar;
   return rep;
+}
+
+size_t gridEventCount(const std::vector<TraceEvent>& events, size_t end) {
+  size_t n = 0;
+  for (size_t k = 0; k < end && k < events.size(); ++k)
+    n += std::holds_alternative<WorldEvent>(events[k].body) || std::holds_alternative<CellEvent>(events[k].body) ||
+         std::holds_alternative<MoveEvent>(events[k].body) || std::holds_alternative<FactEvent>(events[k].body) ||
+         std::holds_alternative<CollisionEvent>(events[k].body);
+  return n;
 }
 
 std::string violationText(const GridViolation& v) {
@@ -224,6 +250,7 @@ std::string CheckReport::text() const {
   for (const ConjunctReport& c : conjuncts) out += c.line() + "\n";
   std::string how;
   if (done) how = recurs ? "done after " + std::to_string(cycles) + (cycles == 1 ? " cycle" : " cycles") : "done";
+  else if (stopped) how = verdict == MissionVerdict::Cancelled || stopReason == "cancelled" ? "cancelled" : "failed: " + stopReason;
   else if (!endedBy.empty()) how = "ended by the start of " + endedBy;
   else how = "still running";
   out += mission + ": " + missionVerdictText(verdict) + " (t=" + timeText(begin, tick) + ".." + timeText(end, tick) +
@@ -279,7 +306,7 @@ TraceCheckResult checkTrace(const TraceParseResult& trace, const std::string& na
 
   const std::vector<TraceEvent>& events = trace.events;
   result.gridViolations = checkGridRules(events);
-  if (result.gridViolations.empty()) out += gridOkLine(events.size());
+  if (result.gridViolations.empty()) out += gridOkLine(gridEventCount(events, events.size()));
   for (size_t i = 0; i < result.gridViolations.size() && i < kShownViolations; ++i)
     out += "  FAIL grid: " + violationText(result.gridViolations[i]) + "\n";
   if (result.gridViolations.size() > kShownViolations)

@@ -27,6 +27,8 @@ enum class MissionVerdict {
   NotStarted,       // declared, but no start line
   NotDeclared,      // no mission line of that name
   Unreadable,       // its formula does not parse or is outside the fragment
+  Failed,           // it stopped without success (a `failed` line); nothing it ran violated it
+  Cancelled,        // it was cancelled while it ran (a `cancelled` line); nothing violated it
 };
 
 // "satisfied", "satisfied so far", "VIOLATED", ...
@@ -49,17 +51,24 @@ struct CheckReport {
   bool done = false;
   int64_t cycles = 0;
   std::string endedBy;          // the mission that started and closed it, if any
+  bool stopped = false;         // closed by its `failed` or `cancelled` line
+  std::string stopReason;
+  bool stopAfterChange = false; // ... which a change of the session caused
   bool recurs = false;          // has a G F conjunct (the summary names cycles)
   uint64_t observations = 0;
 
   std::vector<ConjunctReport> conjuncts;   // in formula order
 
   bool gridChecked = false;
-  size_t gridEvents = 0;                    // events checked
+  size_t gridEvents = 0;                    // world, cell, move, fact and collision lines checked
   std::vector<GridViolation> gridViolations;
 
+  // Nothing it ran broke it: satisfied (so far), cancelled, or failed
+  // because a change of the session left it no way to win (a failure with
+  // no change behind it is a bug of btsynth, and does not pass).
   bool passed() const {
-    return verdict == MissionVerdict::Satisfied || verdict == MissionVerdict::SatisfiedSoFar;
+    return verdict == MissionVerdict::Satisfied || verdict == MissionVerdict::SatisfiedSoFar ||
+           verdict == MissionVerdict::Cancelled || (verdict == MissionVerdict::Failed && stopAfterChange);
   }
   // The grid line (when checked), one line per conjunct, and the summary;
   // every line ends in '\n'.

@@ -59,7 +59,7 @@ int runCommandLine(const DriverRequest& req, interp::StatementRunner& runner,
     std::optional<CancelScope> cancel;
     if (prompt) cancel.emplace(runner);
     const RunStatus status = runItem(item, req, runner, err);
-    if (status == RunStatus::Quit) return kExitOk;
+    if (status == RunStatus::Quit) return !prompt && runner.verdictFailed() ? kExitError : kExitOk;
     if (status == RunStatus::Error) {
       if (!prompt) return kExitError;
       break;
@@ -76,9 +76,9 @@ int runCommandLine(const DriverRequest& req, interp::StatementRunner& runner,
   }
   if (cl.scripts.empty() || cl.stayInteractive) {
     const RunStatus status = runItem({ScriptItem::Kind::Stdin, ""}, req, runner, err);
-    return status == RunStatus::Error ? kExitError : kExitOk;
+    return status == RunStatus::Error || runner.verdictFailed() ? kExitError : kExitOk;
   }
-  return kExitOk;
+  return runner.verdictFailed() ? kExitError : kExitOk;
 }
 
 int btsynthMain(const std::vector<std::string>& args, DriverRequest request,

@@ -43,24 +43,58 @@ constexpr std::array kTopics = {
   See also: obstacle, region, slippery, show world.
 )~"},
     Topic{"obstacle", true, "block whole cells, or place a box or a cylinder in metres",
-          R"~(obstacle CELLS...
-obstacle box at X Y size W H [yaw DEG]
-obstacle cylinder at X Y radius R
+          R"~(obstacle [NAME =] CELLS...
+obstacle [NAME =] box at X Y size W H [yaw DEG]
+obstacle [NAME =] cylinder at X Y radius R
 
   Adds collision geometry to the world. The first form blocks whole cells;
   (r1,c1)..(r2,c2) is the rectangle of cells between the two corners. The
   other forms place free geometry, in metres in the world frame (see
   `help world`): a W by H box centred at (X, Y), turned by DEG degrees, or a
   cylinder of radius R. Any cell or move whose footprint touches an obstacle
-  is unusable.
+  is unusable. A name lets `remove obstacle NAME` take it back.
+
+  An obstacle may appear at any time: the running mission is re-planned
+  from where the robot is (or stops at its next cell centre, failed with the
+  reason, when it can no longer win), and every queued mission is solved
+  again; a change that would make a queued mission unrealizable is refused.
 
   Examples:
     obstacle (2,2) (2,3) (5,4)..(5,6)
     obstacle box at 3.5 2.0 size 1.0 0.4
-    obstacle box at 3.5 2.0 size 1.0 0.4 yaw 30
+    obstacle crate = box at 3.5 2.0 size 1.0 0.4 yaw 30
     obstacle cylinder at 6.0 6.0 radius 0.45
 
-  See also: world, show world.
+  See also: remove, world, show world.
+)~"},
+    Topic{"remove", true, "take back an obstacle or slippery cells",
+          R"~(remove obstacle CELLS...
+remove obstacle NAME
+remove slippery CELLS...
+
+  Takes back whole-cell obstacles on the cells given, an obstacle by the
+  name it was declared with (every part of it), or slippery cells. Like
+  every change, it re-plans the running mission and solves the queued ones
+  again, or is refused and changes nothing.
+
+  Examples:
+    remove obstacle (2,2)..(2,4)
+    remove obstacle crate
+    remove slippery (3,3)
+
+  See also: obstacle, slippery, cancel.
+)~"},
+    Topic{"cancel", true, "drop a queued mission, or stop the running one",
+          R"~(cancel MISSION
+
+  A queued mission is dropped and never runs; the running one stops when
+  the robot reaches its next cell centre. The missions after it are planned
+  again from where the robot will then be.
+
+  Examples:
+    cancel patrol
+
+  See also: mission, show missions.
 )~"},
     Topic{"region", true, "name a set of cells (restricted zones, targets, waypoints)",
           R"~(region NAME = CELLS...

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 
 #include "interpreter/winning/Fixpoints.h"
 
@@ -27,8 +28,15 @@ const char* missionStatusName(MissionRecord::Status s) {
     case MissionRecord::Status::Running: return "running";
     case MissionRecord::Status::Done: return "done";
     case MissionRecord::Status::Failed: return "failed";
+    case MissionRecord::Status::Cancelled: return "cancelled";
   }
   return "?";
+}
+
+const char* runEndReason(const RunOutcome& r, const RunLimit& limit) {
+  if (r.cancelled) return "interrupted";
+  if (r.capped) return "cap";
+  return limit.kind == RunLimit::Kind::UntilDone ? "done" : "amount";
 }
 
 Executor::Executor(const Model& model, Symbols& symbols, TraceWriter& trace, std::ostream& out,
@@ -63,6 +71,13 @@ void Executor::placeObject(uint32_t object, CellIndex cell) {
   objects_[object] = cell;
   trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")"},
                               {"value", true}});
+}
+
+void Executor::unplaceObject(uint32_t object) {
+  if (object >= objects_.size() || !objects_[object]) return;
+  trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(*objects_[object]) + ")"},
+                              {"value", false}});
+  objects_[object].reset();
 }
 
 void Executor::setFact(uint32_t id, bool value) {
@@ -109,6 +124,10 @@ PlanState Executor::currentPrediction(size_t objectCount) const {
 
 void Executor::enqueue(MissionRecord* m) { queue_.push_back(m); }
 
+void Executor::dequeue(MissionRecord* m) {
+  queue_.erase(std::remove(queue_.begin(), queue_.end(), m), queue_.end());
+}
+
 // ---- Missions ---------------------------------------------------------------
 
 void Executor::startNextMission() {
@@ -118,19 +137,100 @@ void Executor::startNextMission() {
   active_->startTick = now_;
   trace_.write(now_, "start", {{"mission", active_->name}});
   say(active_->name + " starts");
+  active_->witnessed.assign(active_->classified.conjuncts.size(), 0);
+  latches_.assign(active_->synth.reactions.size(), {});
+  buildEngine();
+}
+
+void Executor::buildEngine() {
   runs_.assign(active_->synth.plan.actions.size(), {});
   current_motion_ = -1;
+  engine_.reset();
   if (active_->synth.tree.size() == 0) {
     // Only G conjuncts: nothing to do but stay, which the winning set allows.
     emitDone(*active_, "done");
     return;
   }
-  latches_.assign(active_->synth.reactions.size(), {});
   main_node_.reset();
   for (bt::NodeId n = 0; n < active_->synth.tree.size(); ++n)
     if (active_->synth.tree.node(n).kind == bt::NodeKind::SequenceWithMemory) { main_node_ = n; break; }
   engine_ = std::make_unique<bt::Engine>(active_->synth.tree, static_cast<bt::Host&>(*this), active_->synth.oneTimeFlags,
                                          active_->synth.reactions.size());
+}
+
+void Executor::haltAll() {
+  if (!active_) return;
+  for (size_t id = 0; id < runs_.size(); ++id)
+    if (runs_[id].started) halt(static_cast<uint32_t>(id));
+}
+
+void Executor::stopActive(MissionRecord::Status status, const std::string& reason, bool afterChange) {
+  MissionRecord& m = *active_;
+  haltAll();
+  m.status = status;
+  m.failure = reason;
+  m.endTick = now_;
+  m.pending.reset();
+  const bool cancelled = status == MissionRecord::Status::Cancelled;
+  trace_.write(now_, cancelled ? "cancelled" : "failed",
+               {{"mission", m.name}, {"reason", reason}, {"after_change", afterChange}});
+  say(m.name + (cancelled ? std::string(" is cancelled") : " FAILED: " + reason) + "; " + robotName() +
+      " stops at " + cellText(robot_cell_));
+  active_ = nullptr;
+  engine_.reset();
+}
+
+void Executor::settle() {
+  if (!active_ || moving_) return;
+  MissionRecord& m = *active_;
+  if (m.status == MissionRecord::Status::Cancelled) {
+    stopActive(MissionRecord::Status::Cancelled, "cancelled", true);
+    return;
+  }
+  if (!m.pending) return;
+  std::unique_ptr<PendingPlan> p = std::move(m.pending);
+  if (!p->realizable) {
+    stopActive(MissionRecord::Status::Failed, "unrealizable after " + p->cause + ": " + p->reason, true);
+    return;
+  }
+  haltAll();
+  // Reactions keep what they owe across the swap (matched by conjunct):
+  // a trigger seen before the change is still answered after it.
+  struct Carried {
+    ReactionLatch latch;
+    bool pending = false;
+  };
+  std::map<size_t, Carried> carried;
+  for (size_t r = 0; r < m.synth.reactions.size() && r < latches_.size(); ++r)
+    carried[m.spec.items[m.synth.reactions[r].item].conjunct] =
+        Carried{latches_[r], engine_ && engine_->pending(uint32_t(r))};
+  m.spec = std::move(p->spec);
+  m.synth = std::move(p->synth);
+  m.winning = std::move(p->winning);
+  m.startCells = std::move(p->startCells);
+  m.startState = std::move(p->startState);
+  ++m.replans;
+  latches_.assign(m.synth.reactions.size(), {});
+  buildEngine();
+  if (!engine_) return;
+  for (size_t r = 0; r < m.synth.reactions.size(); ++r) {
+    auto it = carried.find(m.spec.items[m.synth.reactions[r].item].conjunct);
+    if (it == carried.end()) continue;
+    latches_[r] = it->second.latch;
+    if (it->second.pending) {
+      engine_->trigger(uint32_t(r));
+      latches_[r].wasPending = true;
+    }
+  }
+}
+
+void Executor::noteWitnessed() {
+  if (!active_) return;
+  MissionRecord& m = *active_;
+  for (const auto& item : m.spec.items)
+    if (item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() &&
+        !m.witnessed[item.conjunct] && item.body.eval(*this))
+      m.witnessed[item.conjunct] = 1;
 }
 
 void Executor::emitDone(MissionRecord& m, const char* why) {
@@ -149,12 +249,10 @@ void Executor::emitDone(MissionRecord& m, const char* why) {
 void Executor::finishPass(bt::Status s) {
   MissionRecord& m = *active_;
   if (s == bt::Status::Failure) {
-    m.status = MissionRecord::Status::Failed;
-    m.endTick = now_;
+    // Never for a mission that the winning set called realizable: the
+    // session property test looks for `failed` lines with no change behind.
     trace_.write(now_, "error", {{"message", m.name + " failed: its tree returned failure"}});
-    say(m.name + " FAILED: its tree returned failure");
-    active_ = nullptr;
-    engine_.reset();
+    stopActive(MissionRecord::Status::Failed, "its tree returned failure", false);
     return;
   }
   if (!m.hasGoals()) {
@@ -181,6 +279,7 @@ void Executor::tickOnce() {
     scheduled_.erase(scheduled_.begin());
     setInput(input, value);
   }
+  settle();
   if (!active_ && !queue_.empty()) startNextMission();
   if (active_ && engine_) {
     // Reactions G (q -> F s). A rising q triggers at once. While q stays
@@ -212,6 +311,7 @@ void Executor::tickOnce() {
       }
     }
     if (active_ && atRest) enforceResponses(moving_);
+    noteWitnessed();
     if (s != bt::Status::Running && active_) finishPass(s);
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
@@ -252,6 +352,7 @@ RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel,
   }
   // A cancelled or bounded run may stop mid-move; the robot finishes the
   // move at the next run, never teleports.
+  trace_.write(now_, "end", {{"reason", runEndReason(r, limit)}, {"ticks", r.ticks}});
   return r;
 }
 
@@ -385,7 +486,22 @@ void Executor::startMove(int dir) {
       uint32_t l = attr ? attr->layerOf(game_->step(robot_cell_, d)) : 0;
       if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
     }
-    if (best < 0) return;   // staying answers (the winning set guarantees one of the two)
+    if (best < 0) {
+      // Staying must answer every due response: the response fixpoint
+      // keeps only cells where moving or staying does (Algorithm 6).
+      bool stayAnswers = true;
+      size_t k = 0;
+      for (const auto& item : active_->spec.items) {
+        if (item.kind != lang::ConjunctKind::NextResponse) continue;
+        const CellBits& answer = active_->winning.responseAnswers[k++];
+        if (item.trigger.eval(*this) && !answer.test(robot_cell_)) stayAnswers = false;
+      }
+      assert(stayAnswers && "the response fixpoint left a cell that can neither move nor stay");
+      if (!stayAnswers)
+        trace_.write(now_, "error", {{"message", "no move of " + robotName() + " at " + cellText(robot_cell_) +
+                                                     " answers a due next-step response (a bug)"}});
+      return;
+    }
     dir = best;
   }
   const CellIndex from = robot_cell_;

@@ -38,6 +38,9 @@ struct RunOutcome {
   bool cancelled = false;    // Ctrl-C
 };
 
+// Why a run stopped: the `end` trace event's `reason`.
+const char* runEndReason(const RunOutcome& r, const RunLimit& limit);
+
 class Executor final : private bt::Host, private WorldView {
  public:
   static constexpr uint64_t kDefaultTickCap = 1'000'000;   // 27.7 hours of simulated time
@@ -50,11 +53,21 @@ class Executor final : private bt::Host, private WorldView {
   // The robot was declared: it stands at the centre of its cell.
   void placeRobot(CellIndex cell);
   void placeObject(uint32_t object, CellIndex cell);
+  // Takes a just-placed object back (a refused `object` statement).
+  void unplaceObject(uint32_t object);
+  // A state formula in the state now (for checks before a change commits).
+  bool holdsNow(const StateFormula& f) const { return f.eval(*this); }
   void setFact(uint32_t fact, bool value);
   void setInput(uint32_t input, bool value);
   void scheduleInput(uint64_t tick, uint32_t input, bool value);
 
   void enqueue(MissionRecord* m);
+  // Takes a queued mission out of the queue (it never starts).
+  void dequeue(MissionRecord* m);
+  // A change left work for the running mission's next decision point (its
+  // `pending` plan, or a cancel request): done now if the robot is at a
+  // cell centre, else on its arrival.
+  void settle();
   RunOutcome run(const RunLimit& limit, const std::atomic<bool>& cancel,
                  uint64_t tickCap = kDefaultTickCap);
   // Called after every tick of a run (animation frames).
@@ -97,6 +110,13 @@ class Executor final : private bt::Host, private WorldView {
   void enforceResponses(bool movedThisTick);
   void applyEffects(const GroundAction& a);
   void emitDone(MissionRecord& m, const char* why);
+  // Ends the running mission without success: halts what it was doing,
+  // writes `failed` (or `cancelled`) with the reason, frees the robot.
+  void stopActive(MissionRecord::Status status, const std::string& reason, bool afterChange);
+  // Builds the engine for the running mission's current tree.
+  void buildEngine();
+  void haltAll();
+  void noteWitnessed();
   void say(const std::string& line);
   std::string robotName() const;
   std::string cellText(CellIndex c) const;

@@ -12,18 +12,45 @@
 
 namespace btsynth::interp {
 
+// A plan made for a running mission after a change (interpreter/session/
+// Changes.cpp): the executor swaps it in at the robot's next decision point
+// (a cell centre), or, when the mission cannot be won from there, stops the
+// robot at that centre and fails the mission with `reason`.
+struct PendingPlan {
+  bool realizable = false;
+  std::string reason;            // !realizable: why, in cells and names
+  std::string cause;             // the change that asked for it, e.g. "obstacle (2,3)"
+  // The conjuncts the current plan is for: all of them at first; after a
+  // re-plan, less the F conjuncts already witnessed (Item::conjunct says
+  // which conjunct of `classified` each item is).
+  MissionSpec spec;
+  SynthesizedMission synth;
+  WinningResult winning;
+  CellSet startCells;
+  PlanState startState;
+};
+
 struct MissionRecord {
   std::string name;
   std::string formulaText;       // as written
   std::string spotText;          // printed back in Spot's form
   lang::ClassifiedMission classified;
+  // The conjuncts the current plan is for: all of them at first; after a
+  // re-plan, less the F conjuncts already witnessed (Item::conjunct says
+  // which conjunct of `classified` each item is).
   MissionSpec spec;
   SynthesizedMission synth;
   WinningResult winning;
   CellSet startCells;            // where it was checked to start from
   PlanState startState;
-  enum class Status { Unrealizable, Queued, Running, Done, Failed } status = Status::Queued;
+  enum class Status { Unrealizable, Queued, Running, Done, Failed, Cancelled } status = Status::Queued;
+  std::string failure;           // Failed: why
   uint64_t cycles = 0;           // completed G F cycles
+  // Per conjunct of `classified`: an F conjunct whose body held at an
+  // observation since the mission started (a re-plan drops it).
+  std::vector<uint8_t> witnessed;
+  std::unique_ptr<PendingPlan> pending;   // a re-plan not yet swapped in
+  uint64_t replans = 0;
   uint64_t startTick = 0, endTick = 0;
   bool recurring() const {
     for (const auto& g : synth.goals) if (g.recurring) return true;

@@ -9,6 +9,7 @@ Model::NameKind Model::kindOf(const std::string& name) const {
   if (objects.count(name)) return NameKind::Object;
   if (inputs.count(name)) return NameKind::Input;
   if (action(name)) return NameKind::Action;
+  if (obstacleNames.count(name)) return NameKind::Obstacle;
   return NameKind::None;
 }
 
@@ -27,6 +28,7 @@ const char* nameKindNoun(Model::NameKind k) {
     case Model::NameKind::Input: return "an input";
     case Model::NameKind::Action: return "an action";
     case Model::NameKind::Mission: return "a mission";
+    case Model::NameKind::Obstacle: return "an obstacle";
   }
   return "?";
 }

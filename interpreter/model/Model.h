@@ -71,6 +71,9 @@ struct Model {
   bool hasWorld = false;
   world::GridSpec grid;
   std::vector<world::Obstacle> obstacles;       // in declaration order
+  // Names given as `obstacle NAME = ...`; such an obstacle's label is its
+  // name (every cell of a named cell list carries it).
+  std::set<std::string> obstacleNames;
   std::map<std::string, Region> regions;
   std::set<CellIndex> slippery;
   std::optional<Robot> robot;
@@ -80,7 +83,7 @@ struct Model {
   std::vector<ActionSchema> actions;
 
   // Which kind of thing a name denotes, for "wrong kind" diagnostics.
-  enum class NameKind { None, Region, Robot, Object, Input, Action, Mission };
+  enum class NameKind { None, Region, Robot, Object, Input, Action, Mission, Obstacle };
   NameKind kindOf(const std::string& name) const;
   const ActionSchema* action(const std::string& name) const;
 };

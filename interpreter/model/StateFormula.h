@@ -58,6 +58,31 @@ class StateFormula {
   template <class F> bool evalWith(F&& value) const {
     return nodes_.empty() ? true : evalWithNode(root_, value);
   }
+  // Three-valued evaluation for a partial assignment: `value(atom)` says
+  // True, False or Unknown; Unknown where the known atoms do not decide.
+  // One pass over the nodes in order (kids come before their parents), so
+  // shared sub-formulas cost once.
+  enum class Tri : uint8_t { False, True, Unknown };
+  template <class F> Tri evalPartial(F&& value) const {
+    if (nodes_.empty()) return Tri::True;
+    std::vector<Tri> v(nodes_.size());
+    for (size_t i = 0; i < nodes_.size(); ++i) {
+      const Node& node = nodes_[i];
+      switch (node.op) {
+        case Op::Atom: v[i] = value(atoms_[node.a]); break;
+        case Op::Not: v[i] = v[node.a] == Tri::Unknown ? Tri::Unknown : (v[node.a] == Tri::True ? Tri::False : Tri::True); break;
+        case Op::And:
+          v[i] = (v[node.a] == Tri::False || v[node.b] == Tri::False) ? Tri::False
+                 : (v[node.a] == Tri::True && v[node.b] == Tri::True) ? Tri::True : Tri::Unknown;
+          break;
+        case Op::Or:
+          v[i] = (v[node.a] == Tri::True || v[node.b] == Tri::True) ? Tri::True
+                 : (v[node.a] == Tri::False && v[node.b] == Tri::False) ? Tri::False : Tri::Unknown;
+          break;
+      }
+    }
+    return v[root_];
+  }
   const std::vector<AtomRef>& atoms() const { return atoms_; }
   bool mentions(AtomRef::Kind k) const;
   bool empty() const { return nodes_.empty(); }

@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The commands: run, step, set, check, load, help, export.
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include "interpreter/check/Trace.h"
 #include "interpreter/check/TraceCheck.h"
 #include "interpreter/cli/HelpText.h"
+#include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "lang/Parser.h"
 
@@ -47,18 +46,14 @@ void SessionState::runAndReport(const RunLimit& limit) {
   const uint64_t before = exec_->now();
   const auto t0 = std::chrono::steady_clock::now();
   // Progress only where someone watches: on a terminal, after half a second.
-  bool shown = false;
-  if (options_.interactive && isatty(2)) {
+  ProgressLine progress(err_, watchedTerminal());
+  if (progress.watched())
     exec_->onProgress = [&](uint64_t ticks) {
-      double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (secs < 0.5) return;
-      err_ << "\r  running: " << ticks << " ticks, t=" << seconds(exec_->now()) << " (Ctrl-C stops)   " << std::flush;
-      shown = true;
+      progress.show("running: " + std::to_string(ticks) + " ticks, t=" + seconds(exec_->now()));
     };
-  }
   RunOutcome r = exec_->run(limit, cancel_, limits_.tickCap);
   exec_->onProgress = nullptr;
-  if (shown) err_ << "\r" << std::string(60, ' ') << "\r" << std::flush;
+  progress.clear();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   out_ << "ran " << r.ticks << (r.ticks == 1 ? " tick" : " ticks") << " to t=" << seconds(exec_->now())
        << "; " << model_.robot->name << " at " << cellText(exec_->robotCell())
@@ -156,10 +151,13 @@ StmtResult SessionState::doCheck(const lang::Statement& s, const lang::CheckStmt
                                                : "'" + c.name.text + "' is " + nameKindNoun(k) + ", not a mission");
   }
   auto parsed = check::parseTraceLines(trace_.lines());
-  check::CheckReport report = check::checkMission(parsed.events, c.name.text);
-  out_ << report.text();
-  if (report.verdict == check::MissionVerdict::Violated)
-    return Diagnostic::error(s.range, "the executed run violates " + c.name.text);
+  check::CheckReport rep = check::checkMission(parsed.events, c.name.text);
+  out_ << rep.text();
+  if (rep.verdict == check::MissionVerdict::Violated) {
+    // Reported, and the script goes on to its end; it then exits 1.
+    verdict_failed_ = true;
+    report(Diagnostic::error(s.range, "the executed run violates " + c.name.text), *current_source_);
+  }
   return std::nullopt;
 }
 

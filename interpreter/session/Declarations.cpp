@@ -2,12 +2,10 @@
 // The declaration statements: world, obstacle, region, slippery, robot,
 // object, fact, input, action. Each checks everything before it changes
 // anything.
-#include <unistd.h>
-
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
+#include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/WinningRegion.h"
 
@@ -49,6 +47,8 @@ StmtResult SessionState::doWorld(const lang::Statement& s, const lang::WorldStmt
 
 StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::ObstacleCellsStmt& o) {
   if (auto e = needWorld(s)) return e;
+  if (o.name)
+    if (auto e = checkNewName(*o.name)) return e;
   auto cells = cellsOf(o.cells, limits_.maxObstacleCells, "obstacles");
   if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
   const auto& list = std::get<std::vector<CellIndex>>(cells);
@@ -58,7 +58,7 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
     return Diagnostic::error(s.range, "more than " + std::to_string(limits_.maxObstacleCells) +
                                           " obstacle cells in one world (the limit)");
   for (CellIndex c : list) {
-    if (model_.robot && exec_->robotCell() == c)
+    if (model_.robot && (exec_->robotCell() == c || exec_->restCell() == c))
       return Diagnostic::error(s.range, "obstacle " + cellText(c) + " would cover the robot " + model_.robot->name);
     for (const auto& [name, obj] : model_.objects)
       if (exec_->objectCell(symbols_.objects.find(name)) == std::optional<CellIndex>(c))
@@ -70,52 +70,48 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
     ob.kind = world::Obstacle::Kind::Cell;
     ob.row = int32_t(c / model_.grid.cols + 1);
     ob.col = int32_t(c % model_.grid.cols + 1);
-    ob.label = "obstacle " + cellText(c);
+    ob.label = o.name ? o.name->text : "obstacle " + cellText(c);
     added.push_back(ob);
   }
-  // An obstacle next to the robot can make its cell unusable for a wide
-  // footprint: try, and take it back if so.
-  std::vector<world::ObstacleId> ids;
-  const auto before = activeWinningMasks();
   // Each cell is an FCL object: 10^5 of them take seconds. Ctrl-C at the
   // prompt takes back what was added; a terminal sees how far it got.
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool watched = options_.interactive && isatty(2);
-  bool shown = false;
+  std::vector<world::ObstacleId> ids;
+  ProgressLine progress(err_, watchedTerminal());
   for (const auto& ob : added) {
     if ((ids.size() & 1023) == 1023) {
       if (cancel_.load(std::memory_order_relaxed)) {
         for (auto id : ids) world_->removeObstacle(id);
-        if (shown) err_ << "\r" << std::string(70, ' ') << "\r" << std::flush;
         return Diagnostic::error(s.keywordRange, "interrupted while adding " + std::to_string(added.size()) +
                                                      " obstacle cells; none is added");
       }
-      if (watched && std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(500)) {
-        err_ << "\r  adding obstacles: " << ids.size() << " of " << added.size() << " cells (Ctrl-C stops)   "
-             << std::flush;
-        shown = true;
-      }
+      progress.show("adding obstacles: " + std::to_string(ids.size()) + " of " + std::to_string(added.size()) +
+                    " cells");
     }
     ids.push_back(world_->addObstacle(ob));
   }
-  if (shown) err_ << "\r" << std::string(70, ' ') << "\r" << std::flush;
-  if (model_.robot && !world_->isFree(exec_->robotCell())) {
-    for (auto id : ids) world_->removeObstacle(id);
-    return Diagnostic::error(s.range, "these obstacles would touch the robot " + model_.robot->name +
-                                          "'s footprint at " + cellText(exec_->robotCell()));
-  }
-  if (auto why = missionsStillWin(before)) {
-    for (auto id : ids) world_->removeObstacle(id);
-    missionsStillWin({});   // re-solve against the restored world
-    return Diagnostic::error(s.range, *why);
-  }
+  progress.clear();
+  const size_t first = model_.obstacles.size();
   model_.obstacles.insert(model_.obstacles.end(), added.begin(), added.end());
-  world_trace_stale_ = true;
-  return std::nullopt;
+  obstacle_ids_.insert(obstacle_ids_.end(), ids.begin(), ids.end());
+  if (o.name) model_.obstacleNames.insert(o.name->text);
+  Change change;
+  change.cause = o.name ? "obstacle " + o.name->text
+                        : "obstacle " + cellText(list.front()) + (list.size() > 1 ? " and more" : "");
+  change.world = true;
+  change.undo = [this, first, name = o.name ? o.name->text : std::string()] {
+    for (size_t i = first; i < obstacle_ids_.size(); ++i) world_->removeObstacle(obstacle_ids_[i]);
+    model_.obstacles.resize(first);
+    obstacle_ids_.resize(first);
+    if (!name.empty()) model_.obstacleNames.erase(name);
+  };
+  return commitChange(s, std::move(change));
 }
 
-StmtResult SessionState::doObstacleShape(const lang::Statement& s, const world::Obstacle& in) {
+StmtResult SessionState::doObstacleShape(const lang::Statement& s, const std::optional<lang::Name>& name,
+                                         const world::Obstacle& in) {
   if (auto e = needWorld(s)) return e;
+  if (name)
+    if (auto e = checkNewName(*name)) return e;
   world::Obstacle o = in;
   const double W = model_.grid.cols * model_.grid.cellSize, H = model_.grid.rows * model_.grid.cellSize;
   if (o.kind == world::Obstacle::Kind::Box) {
@@ -126,26 +122,26 @@ StmtResult SessionState::doObstacleShape(const lang::Statement& s, const world::
     if (!(o.radius > 0)) return Diagnostic::error(s.range, "a cylinder needs a positive radius");
     o.label = "cylinder at " + number(o.x) + " " + number(o.y);
   }
+  if (name) o.label = name->text;
   const double reach = std::max({o.width, o.height, o.radius * 2});
   if (o.x < -reach || o.y < -reach || o.x > W + reach || o.y > H + reach)
     return Diagnostic::error(s.range, "this obstacle lies outside the world (" + number(W) + " by " +
                                           number(H) + " metres, origin at the corner of cell (" +
                                           std::to_string(model_.grid.rows) + ",1))");
-  const auto before = activeWinningMasks();
-  auto id = world_->addObstacle(o);
-  if (model_.robot && !world_->isFree(exec_->robotCell())) {
-    world_->removeObstacle(id);
-    return Diagnostic::error(s.range, "this obstacle would touch the robot " + model_.robot->name +
-                                          "'s footprint at " + cellText(exec_->robotCell()));
-  }
-  if (auto why = missionsStillWin(before)) {
-    world_->removeObstacle(id);
-    missionsStillWin({});
-    return Diagnostic::error(s.range, *why);
-  }
+  const auto id = world_->addObstacle(o);
   model_.obstacles.push_back(o);
-  world_trace_stale_ = true;
-  return std::nullopt;
+  obstacle_ids_.push_back(id);
+  if (name) model_.obstacleNames.insert(name->text);
+  Change change;
+  change.cause = name ? "obstacle " + name->text : o.label;
+  change.world = true;
+  change.undo = [this, id, n = name ? name->text : std::string()] {
+    world_->removeObstacle(id);
+    model_.obstacles.pop_back();
+    obstacle_ids_.pop_back();
+    if (!n.empty()) model_.obstacleNames.erase(n);
+  };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doRegion(const lang::Statement& s, const lang::RegionStmt& r) {
@@ -156,19 +152,31 @@ StmtResult SessionState::doRegion(const lang::Statement& s, const lang::RegionSt
   Region reg{r.name.text, CellSet(std::get<std::vector<CellIndex>>(std::move(cells))), r.name.range};
   model_.regions.emplace(r.name.text, std::move(reg));
   world_trace_stale_ = true;
-  return std::nullopt;
+  Change change;
+  change.cause = "region " + r.name.text;
+  change.undo = [this, n = r.name.text] { model_.regions.erase(n); };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doSlippery(const lang::Statement& s, const lang::SlipperyStmt& r) {
   if (auto e = needWorld(s)) return e;
   auto cells = cellsOf(r.cells, limits_.maxRegionCells, "slippery cells");
   if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
-  for (CellIndex c : std::get<std::vector<CellIndex>>(cells)) {
-    model_.slippery.insert(c);
-    world_->setSlippery(c, true);
-  }
-  world_trace_stale_ = true;
-  return std::nullopt;
+  std::vector<CellIndex> added;
+  for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
+    if (model_.slippery.insert(c).second) added.push_back(c);
+  for (CellIndex c : added) world_->setSlippery(c, true);
+  if (added.empty()) return std::nullopt;   // nothing new
+  Change change;
+  change.cause = "slippery " + cellText(added.front()) + (added.size() > 1 ? " and more" : "");
+  change.world = true;
+  change.undo = [this, added] {
+    for (CellIndex c : added) {
+      model_.slippery.erase(c);
+      world_->setSlippery(c, false);
+    }
+  };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt& r) {
@@ -187,6 +195,7 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
   // keep it only if the robot's cell is free.
   auto previous = std::move(world_);
   auto previousGame = std::move(game_);
+  auto previousIds = obstacle_ids_;
   model_.robot = robot;
   const bool built = rebuildWorld();
   if (!built) {
@@ -194,6 +203,7 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
     model_.robot.reset();
     world_ = std::move(previous);
     game_ = std::move(previousGame);
+    obstacle_ids_ = previousIds;
     exec_->setWorld(world_.get(), game_.get());
     return Diagnostic::error(s.keywordRange, "interrupted while building the world for the footprint of " +
                                                  robot.name + "; the robot is not added");
@@ -202,6 +212,7 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
     model_.robot.reset();
     world_ = std::move(previous);
     game_ = std::move(previousGame);
+    obstacle_ids_ = previousIds;
     exec_->setWorld(world_.get(), game_.get());
     return Diagnostic::error(r.at.range, "the robot " + robot.name + " at " + cellText(robot.start) +
                                              " would stand in an obstacle (radius " + number(robot.radius) + " m)");
@@ -222,7 +233,13 @@ StmtResult SessionState::doObject(const lang::Statement& s, const lang::ObjectSt
   uint32_t id = symbols_.objects.intern(o.name.text);
   traceWorldIfStale();
   exec_->placeObject(id, c);
-  return std::nullopt;
+  Change change;
+  change.cause = "object " + o.name.text;
+  change.undo = [this, id, n = o.name.text] {
+    exec_->unplaceObject(id);
+    model_.objects.erase(n);
+  };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doFact(const lang::Statement& s, const lang::FactStmt& f) {
@@ -245,11 +262,19 @@ StmtResult SessionState::doFact(const lang::Statement& s, const lang::FactStmt& 
   if (a.kind == AtomRef::Kind::Event)
     return Diagnostic::error(f.atom.range, "'" + a.text + "' is an event (an action emits it); events "
                                            "happen, they are not facts");
+  const bool wasFact = model_.initialFacts.count(a.text) > 0, wasTrue = exec_->fact(a.id);
   model_.initialFacts.insert(a.text);
   fact_atoms_.emplace(a.id, a);
   traceWorldIfStale();
   exec_->setFact(a.id, true);
-  return std::nullopt;
+  Change change;
+  change.cause = "fact " + a.text;
+  change.facts = {a.id};
+  change.undo = [this, wasFact, wasTrue, id = a.id, text = a.text] {
+    if (!wasFact) model_.initialFacts.erase(text);
+    exec_->setFact(id, wasTrue);
+  };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doInput(const lang::Statement& s, const lang::InputStmt& i) {
@@ -258,7 +283,10 @@ StmtResult SessionState::doInput(const lang::Statement& s, const lang::InputStmt
   model_.inputs.emplace(i.name.text, i.name.range);
   symbols_.inputs.intern(i.name.text);
   world_trace_stale_ = true;
-  return std::nullopt;
+  Change change;
+  change.cause = "input " + i.name.text;
+  change.undo = [this, n = i.name.text] { model_.inputs.erase(n); };
+  return commitChange(s, std::move(change));
 }
 
 StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionStmt& a) {
@@ -270,9 +298,8 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
   for (const auto& p : a.params) {
     for (const auto& q : schema.params)
       if (q == p.text) return Diagnostic::error(p.range, "parameter '" + p.text + "' appears twice");
-    if (model_.kindOf(p.text) != Model::NameKind::None)
-      return Diagnostic::error(p.range, "parameter '" + p.text + "' hides " +
-                                            nameKindNoun(model_.kindOf(p.text)) + " of that name");
+    // A parameter shadows a region, object or robot of the same name inside
+    // the action (lexical scoping: parameters are looked up first, below).
     schema.params.push_back(p.text);
   }
   auto convert = [&](const lang::Atom& at, SchemaAtom& out) -> StmtResult {
@@ -371,50 +398,10 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
   if (schema.motionEffect && schema.durationTicks)
     return Diagnostic::error(a.takesRange, "a motion action takes as long as its path: drop 'takes'");
   model_.actions.push_back(std::move(schema));
-  return std::nullopt;
-}
-
-}  // namespace btsynth::interp
-
-namespace btsynth::interp {
-
-std::vector<std::pair<CellIndex, uint8_t>> SessionState::activeWinningMasks() const {
-  std::vector<std::pair<CellIndex, uint8_t>> out;
-  const MissionRecord* m = exec_->active();
-  if (!m || !world_) return out;
-  m->winning.winning.forEach([&](CellIndex c) { out.emplace_back(c, world_->moveMask(c)); });
-  return out;
-}
-
-std::optional<std::string> SessionState::missionsStillWin(const std::vector<std::pair<CellIndex, uint8_t>>& before) {
-  // The running mission is mid-plan, so its winning set cannot simply be
-  // solved again from its start: the change must leave it alone.
-  for (const auto& [c, mask] : before)
-    if (!world_->isFree(c) || world_->moveMask(c) != mask)
-      // Say which: the cell named is often a neighbour of the new obstacle.
-      return std::string("this obstacle ") + (world_->isFree(c) ? "changes the moves from cell " : "blocks cell ") +
-             cellText(c) + " inside the winning set of the running mission " + exec_->active()->name +
-             "; add it before the mission starts or after it is done";
-  // Every queued mission is solved again before any is changed: a failure
-  // (or Ctrl-C) leaves them all as they were.
-  std::vector<WinningResult> solved;
-  for (auto* m : exec_->queue()) {
-    WinningRequest req;
-    req.game = game_.get();
-    req.model = &model_;
-    req.spec = &m->spec;
-    req.mission = &m->synth;
-    req.startCells = m->startCells;
-    req.startState = m->startState;
-    req.cancel = &cancel_;
-    WinningResult w = getWinningRegion(req);
-    if (w.cancelled) return "interrupted while solving the queued mission " + m->name + " again";
-    if (!w.realizable) return "this obstacle would make the queued mission " + m->name + " unrealizable: " + w.reason;
-    solved.push_back(std::move(w));
-  }
-  size_t i = 0;
-  for (auto* m : exec_->queue()) m->winning = std::move(solved[i++]);
-  return std::nullopt;
+  Change change;
+  change.cause = "action " + a.name.text;
+  change.undo = [this] { model_.actions.pop_back(); };
+  return commitChange(s, std::move(change));
 }
 
 }  // namespace btsynth::interp

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `mission NAME: FORMULA`: classify (lang/Classifier.h), resolve, synthesize
 // the tree (Algorithm 2), compute the winning set (Algorithm 9), report, and
-// queue it if it is realizable (Algorithm 1).
+// queue it if it is realizable (Algorithm 1). The resolve and plan steps are
+// shared with the re-plans after a change (Changes.cpp).
 #include <unistd.h>
 
-#include <bit>
 #include <chrono>
 #include <cstdio>
 
+#include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
 #include "interpreter/winning/WinningRegion.h"
@@ -25,48 +26,46 @@ std::string ms(double v) {
   return buf;
 }
 
+bool live(const MissionRecord& m) {
+  return m.status == MissionRecord::Status::Queued || m.status == MissionRecord::Status::Running;
+}
+
 }  // namespace
+
+PlanState SessionState::predictionAfter(const MissionRecord& m) const {
+  const bool replanned = m.pending && m.pending->realizable;
+  if (m.pending && !m.pending->realizable) {
+    // It stops at its next cell centre.
+    return exec_->currentPrediction(symbols_.objects.size());
+  }
+  PlanState s = replanned ? m.pending->synth.endState : m.synth.endState;
+  s.robot = replanned ? m.pending->winning.endCells : m.winning.endCells;
+  // Objects declared after its plan was made lie where they were put: its
+  // plan cannot move what it does not name.
+  for (size_t i = s.objects.size(); i < symbols_.objects.size(); ++i) {
+    PlanState::ObjectPlace place;
+    if (auto c = exec_->objectCell(uint32_t(i))) place = {true, CellSet::single(*c), cellText(*c)};
+    s.objects.push_back(std::move(place));
+  }
+  return s;
+}
 
 PlanState SessionState::predictedStart() const {
   // A queued mission starts where the one before it gives way.
-  for (auto it = missions_.rbegin(); it != missions_.rend(); ++it) {
-    const auto& m = **it;
-    if (m.status == MissionRecord::Status::Queued || m.status == MissionRecord::Status::Running) {
-      PlanState s = m.synth.endState;
-      s.robot = m.winning.endCells;
-      return s;
-    }
-  }
+  for (auto it = missions_.rbegin(); it != missions_.rend(); ++it)
+    if (live(**it)) return predictionAfter(**it);
   return exec_->currentPrediction(symbols_.objects.size());
 }
 
-CellSet SessionState::predictedStartCells() const {
-  for (auto it = missions_.rbegin(); it != missions_.rend(); ++it) {
-    const auto& m = **it;
-    if (m.status == MissionRecord::Status::Queued || m.status == MissionRecord::Status::Running)
-      return m.winning.endCells;
-  }
-  // Mid-move, a mission starts once the robot reaches the next centre.
-  return CellSet::single(exec_->restCell());
-}
-
-StmtResult SessionState::doMission(const lang::Statement& s, const lang::MissionStmt& m) {
-  if (auto e = needRobot(s)) return e;
-  if (auto e = checkNewName(m.name)) return e;
-  auto t0 = std::chrono::steady_clock::now();
-  auto classified = lang::classifyMission(*m.formula);
-  if (auto* d = std::get_if<Diagnostic>(&classified)) return *d;
-  auto record = std::make_unique<MissionRecord>();
-  record->name = m.name.text;
-  record->formulaText = m.text;
-  record->spotText = lang::toSpotString(*m.formula);
-  record->classified = std::get<lang::ClassifiedMission>(std::move(classified));
-
+std::variant<MissionSpec, Diagnostic> SessionState::resolveSpec(const lang::ClassifiedMission& classified) {
+  MissionSpec spec;
   Resolver resolver(model_, symbols_);
-  for (const auto& c : record->classified.conjuncts) {
+  for (size_t i = 0; i < classified.conjuncts.size(); ++i) {
+    const auto& c = classified.conjuncts[i];
     MissionSpec::Item item;
     item.kind = c.kind;
     item.text = lang::toSpotString(*c.source);
+    item.conjunct = i;
     if (c.trigger) {
       auto q = resolver.stateFormula(*c.trigger);
       if (auto* d = std::get_if<Diagnostic>(&q)) return *d;
@@ -80,61 +79,87 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
         item.body.mentions(AtomRef::Kind::Input))
       return Diagnostic::error(c.body->range, "'" + item.body.text + "' reads an input, which the environment "
                                               "controls: the robot cannot guarantee it");
-    record->spec.items.push_back(std::move(item));
+    spec.items.push_back(std::move(item));
   }
+  return spec;
+}
 
-  const PlanState start = predictedStart();
+SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
+                                                const PlanState& start, const CellSet& startCells) {
+  Planned p;
+  const auto t0 = std::chrono::steady_clock::now();
   // Ctrl-C at the prompt stops synthesis and the winning-set search; on a
   // terminal, either shows how far it got once it takes over half a second.
-  const bool watched = options_.interactive && isatty(2);
-  bool shown = false;
-  auto slow = [&] { return std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(500); };
+  ProgressLine progress(err_, watchedTerminal());
   SynthesisControl synthControl;
   synthControl.cancel = &cancel_;
-  if (watched)
+  if (progress.watched())
     synthControl.progress = [&](uint64_t orders) {
-      if (!slow()) return;
-      err_ << "\r  synthesizing " << record->name << ": " << orders
-           << " orders of preconditions tried (Ctrl-C stops)   " << std::flush;
-      shown = true;
+      progress.show("synthesizing " + name + ": " + std::to_string(orders) + " orders of preconditions tried");
     };
-  record->synth = synthesizeMission(record->spec, model_, resolver, start, fact_atoms_, &synthControl);
-  if (shown) err_ << "\r" << std::string(100, ' ') << "\r" << std::flush;
-  shown = false;
-  if (record->synth.cancelled)
-    return Diagnostic::error(s.keywordRange, "interrupted while synthesizing the behavior tree of " +
-                                                 record->name + "; the mission is not added");
-  for (const auto& [id, atom] : record->synth.plan.factAtoms) fact_atoms_.emplace(id, atom);
-  if (!record->synth.ok())
-    return Diagnostic::error(m.formula->range, "cannot synthesize " + record->name + ": " + record->synth.error);
-  const double synthMs =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  Resolver resolver(model_, symbols_);
+  p.synth = synthesizeMission(spec, model_, resolver, start, fact_atoms_, &synthControl);
+  progress.clear();
+  p.synthMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (p.synth.cancelled) {
+    p.cancelled = true;
+    return p;
+  }
+  for (const auto& [id, atom] : p.synth.plan.factAtoms) fact_atoms_.emplace(id, atom);
+  if (!p.synth.ok()) return p;
 
   WinningRequest req;
   req.game = game_.get();
   req.model = &model_;
-  req.spec = &record->spec;
-  req.mission = &record->synth;
-  req.startCells = predictedStartCells();
+  req.spec = &spec;
+  req.mission = &p.synth;
+  req.startCells = startCells;
   req.startState = start;
   req.cancel = &cancel_;
-  if (watched) {
+  if (progress.watched()) {
     req.progress = [&](const std::string& label, size_t index, size_t count, double share) {
-      if (!slow()) return;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "\r  solving %s: %s (%zu of %zu), %.0f%% of its safe set (Ctrl-C stops)   ",
-                    record->name.c_str(), label.c_str(), index + 1, count, 100.0 * share);
-      err_ << buf << std::flush;
-      shown = true;
+      std::snprintf(buf, sizeof buf, "solving %s: %s (%zu of %zu), %.0f%% of its safe set", name.c_str(),
+                    label.c_str(), index + 1, count, 100.0 * share);
+      progress.show(buf);
     };
   }
-  record->winning = getWinningRegion(req);
-  if (shown) err_ << "\r" << std::string(100, ' ') << "\r" << std::flush;
-  if (record->winning.cancelled)
-    return Diagnostic::error(s.keywordRange, "interrupted while solving the winning set of " + record->name +
-                                                 "; the mission is not added");
-  record->startCells = req.startCells;
-  record->startState = req.startState;
+  p.winning = getWinningRegion(req);
+  progress.clear();
+  p.cancelled = p.winning.cancelled;
+  p.startCells = startCells;
+  p.startState = start;
+  return p;
+}
+
+StmtResult SessionState::doMission(const lang::Statement& s, const lang::MissionStmt& m) {
+  if (auto e = needRobot(s)) return e;
+  if (auto e = checkNewName(m.name)) return e;
+  auto classified = lang::classifyMission(*m.formula);
+  if (auto* d = std::get_if<Diagnostic>(&classified)) return *d;
+  auto record = std::make_unique<MissionRecord>();
+  record->name = m.name.text;
+  record->formulaText = m.text;
+  record->spotText = lang::toSpotString(*m.formula);
+  record->classified = std::get<lang::ClassifiedMission>(std::move(classified));
+  auto spec = resolveSpec(record->classified);
+  if (auto* d = std::get_if<Diagnostic>(&spec)) return *d;
+  record->spec = std::get<MissionSpec>(std::move(spec));
+
+  const PlanState start = predictedStart();
+  const CellSet startCells = start.robot;
+  Planned planned = planMission(record->name, record->spec, start, startCells);
+  if (planned.cancelled)
+    return Diagnostic::error(s.keywordRange, std::string("interrupted while ") +
+                                                 (planned.synth.cancelled ? "synthesizing the behavior tree of "
+                                                                          : "solving the winning set of ") +
+                                                 record->name + "; the mission is not added");
+  if (!planned.synth.ok())
+    return Diagnostic::error(m.formula->range, "cannot synthesize " + record->name + ": " + planned.synth.error);
+  record->synth = std::move(planned.synth);
+  record->winning = std::move(planned.winning);
+  record->startCells = std::move(planned.startCells);
+  record->startState = std::move(planned.startState);
 
   // Report, then trace, then queue.
   traceWorldIfStale();
@@ -166,19 +191,16 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
     out_ << "  each cycle: " << planText(record->synth.cycleSteps) << '\n';
   for (const auto& r : record->synth.reactions)
     out_ << "  on " << record->spec.items[r.item].trigger.text << ": " << planText(r.steps) << '\n';
-  size_t freeCells = 0;
-  for (size_t i = 0, words = (world_->cellCount() + 63) / 64; i < words; ++i)
-    freeCells += size_t(std::popcount(world_->freeWords()[i]));
   if (record->winning.realizable) {
     std::string from;
-    for (CellIndex c : req.startCells) from += (from.empty() ? "" : ", ") + cellText(c);
-    out_ << "  winning set: " << record->winning.winning.count() << " of " << freeCells
+    for (CellIndex c : record->startCells) from += (from.empty() ? "" : ", ") + cellText(c);
+    out_ << "  winning set: " << record->winning.winning.count() << " of " << world_->freeCellCount()
          << " free cells; realizable from " << from << '\n';
   } else {
     out_ << "  UNREALIZABLE: " << record->winning.reason << '\n';
   }
   if (options_.timing)
-    out_ << "  took: synthesis " << ms(synthMs) << ", safety " << ms(record->winning.safetyMs)
+    out_ << "  took: synthesis " << ms(planned.synthMs) << ", safety " << ms(record->winning.safetyMs)
          << ", reachable " << ms(record->winning.reachMs) << '\n';
   if (record->winning.realizable) {
     size_t ahead = exec_->queue().size() + (exec_->active() ? 1 : 0);
@@ -189,6 +211,7 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   } else {
     out_ << "  not queued: it will not run\n";
     record->status = MissionRecord::Status::Unrealizable;
+    verdict_failed_ = true;
   }
   missions_.push_back(std::move(record));
   return std::nullopt;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/session/Session.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <iostream>
 
@@ -22,6 +24,7 @@ std::vector<std::string> Session::completions(std::string_view prefix) const {
   return state_->completions(prefix);
 }
 void Session::requestCancel() { state_->requestCancel(); }
+bool Session::verdictFailed() const { return state_->verdictFailed(); }
 
 // ---- SessionState ----------------------------------------------------------------
 
@@ -59,7 +62,10 @@ RunStatus SessionState::runStatements(const std::vector<lang::Statement>& stmts,
                                       const lang::SourceBuffer& source) {
   for (const auto& s : stmts) {
     bool quit = false;
+    current_source_ = &source;
     StmtResult r = execute(s, source, quit);
+    for (const auto& m : missions_)
+      if (m->status == MissionRecord::Status::Failed) verdict_failed_ = true;
     if (auto e = trace_.takeError()) {
       out_.flush();
       err_ << "btsynth: error: " << *e << '\n';
@@ -86,13 +92,15 @@ StmtResult SessionState::execute(const lang::Statement& s, const lang::SourceBuf
           world::Obstacle o;
           o.kind = world::Obstacle::Kind::Box;
           o.x = body.x; o.y = body.y; o.width = body.width; o.height = body.height; o.yawDeg = body.yawDeg;
-          return doObstacleShape(s, o);
+          return doObstacleShape(s, body.name, o);
         } else if constexpr (std::is_same_v<T, lang::ObstacleCylinderStmt>) {
           world::Obstacle o;
           o.kind = world::Obstacle::Kind::Cylinder;
           o.x = body.x; o.y = body.y; o.radius = body.radius;
-          return doObstacleShape(s, o);
+          return doObstacleShape(s, body.name, o);
         }
+        else if constexpr (std::is_same_v<T, lang::RemoveStmt>) return doRemove(s, body);
+        else if constexpr (std::is_same_v<T, lang::CancelStmt>) return doCancel(s, body);
         else if constexpr (std::is_same_v<T, lang::RegionStmt>) return doRegion(s, body);
         else if constexpr (std::is_same_v<T, lang::SlipperyStmt>) return doSlippery(s, body);
         else if constexpr (std::is_same_v<T, lang::RobotStmt>) return doRobot(s, body);
@@ -139,6 +147,8 @@ std::vector<std::string> SessionState::completions(std::string_view prefix) cons
 }
 
 // ---- Helpers ---------------------------------------------------------------------
+
+bool SessionState::watchedTerminal() const { return options_.interactive && isatty(2); }
 
 StmtResult SessionState::needWorld(const lang::Statement& s) const {
   if (model_.hasWorld) return std::nullopt;
@@ -208,6 +218,8 @@ bool SessionState::rebuildWorld() {
   const double radius = model_.robot ? model_.robot->radius : 0.3;
   auto w = std::make_unique<world::GridWorld>(model_.grid, radius);
   if (!w->addObstacles(model_.obstacles, &cancel_)) return false;
+  obstacle_ids_.resize(model_.obstacles.size());
+  for (size_t i = 0; i < obstacle_ids_.size(); ++i) obstacle_ids_[i] = world::ObstacleId(i);
   for (CellIndex c : model_.slippery) w->setSlippery(c, true);
   world_ = std::move(w);
   game_ = std::make_unique<Game>(*world_);

@@ -50,6 +50,7 @@ class Session final : public StatementRunner {
   bool inputIncomplete(std::string_view text) const override;
   std::vector<std::string> completions(std::string_view prefix) const override;
   void requestCancel() override;
+  bool verdictFailed() const override;
 
  private:
   std::unique_ptr<SessionState> state_;

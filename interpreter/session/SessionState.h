@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -37,6 +38,9 @@ class SessionState {
   bool inputIncomplete(std::string_view text) const;
   std::vector<std::string> completions(std::string_view prefix) const;
   void requestCancel() { cancel_.store(true); }
+  // A mission was reported unrealizable, failed at run time, or a `check`
+  // found a violation: a script then exits 1 (docs/cli.md).
+  bool verdictFailed() const { return verdict_failed_; }
   std::optional<std::string> startupError;
 
  private:
@@ -49,7 +53,8 @@ class SessionState {
   // Declarations (Declarations.cpp).
   StmtResult doWorld(const lang::Statement& s, const lang::WorldStmt& w);
   StmtResult doObstacleCells(const lang::Statement& s, const lang::ObstacleCellsStmt& o);
-  StmtResult doObstacleShape(const lang::Statement& s, const world::Obstacle& o);
+  StmtResult doObstacleShape(const lang::Statement& s, const std::optional<lang::Name>& name,
+                             const world::Obstacle& o);
   StmtResult doRegion(const lang::Statement& s, const lang::RegionStmt& r);
   StmtResult doSlippery(const lang::Statement& s, const lang::SlipperyStmt& r);
   StmtResult doRobot(const lang::Statement& s, const lang::RobotStmt& r);
@@ -57,6 +62,9 @@ class SessionState {
   StmtResult doFact(const lang::Statement& s, const lang::FactStmt& f);
   StmtResult doInput(const lang::Statement& s, const lang::InputStmt& i);
   StmtResult doAction(const lang::Statement& s, const lang::ActionStmt& a);
+  // Taking things back (Changes.cpp).
+  StmtResult doRemove(const lang::Statement& s, const lang::RemoveStmt& r);
+  StmtResult doCancel(const lang::Statement& s, const lang::CancelStmt& c);
   // Missions (Missions.cpp).
   StmtResult doMission(const lang::Statement& s, const lang::MissionStmt& m);
   // Commands (Commands.cpp).
@@ -90,12 +98,45 @@ class SessionState {
   // false: Ctrl-C stopped it, and world_ is as it was.
   bool rebuildWorld();
   void traceWorldIfStale();
-  // After the obstacles changed: the running mission's winning set must be
-  // untouched and every queued mission still realizable (re-solved).
-  std::optional<std::string> missionsStillWin(const std::vector<std::pair<CellIndex, uint8_t>>& before);
-  std::vector<std::pair<CellIndex, uint8_t>> activeWinningMasks() const;
+  bool watchedTerminal() const;
+
+  // ---- The one path for every change (Changes.cpp) -----------------------
+  // What a statement changed once it has applied it.
+  struct Change {
+    std::string cause;                 // "obstacle (2,3)": in messages and the replan event
+    bool world = false;                // free cells, moves, slippery cells or regions changed
+    std::vector<uint32_t> facts;       // facts set or cleared
+    std::function<void()> undo;        // takes the change back exactly
+  };
+  // After a statement applied `change`: re-plans the running mission from
+  // where the robot is (when the change touches it), then every queued
+  // mission in order from where the one before gives way; commits all of
+  // it, or takes the change back (undo) and says why. Every declaration
+  // and removal ends here, so none can skip a step.
+  StmtResult commitChange(const lang::Statement& s, Change change);
+  bool touches(const MissionRecord& m, const Change& change) const;
+  // The running mission re-planned from the robot's state now; null on Ctrl-C.
+  std::unique_ptr<PendingPlan> replanRunning(MissionRecord& m, const std::string& cause);
+  // The robot's footprint, at rest or along the rest of its move, is clear.
+  bool robotClear() const;
+  MissionRecord* runningMission();
+
+  // ---- Missions (Missions.cpp) -----------------------------------------
+  struct Planned {
+    SynthesizedMission synth;
+    WinningResult winning;
+    CellSet startCells;
+    PlanState startState;
+    bool cancelled = false;
+    double synthMs = 0;
+  };
+  std::variant<MissionSpec, lang::Diagnostic> resolveSpec(const lang::ClassifiedMission& c);
+  // Synthesis and the winning set from `start` (Ctrl-C and progress included).
+  Planned planMission(const std::string& name, const MissionSpec& spec, const PlanState& start,
+                      const CellSet& startCells);
+  // Where `m` gives way: its (re-)plan's predicted end.
+  PlanState predictionAfter(const MissionRecord& m) const;
   PlanState predictedStart() const;
-  CellSet predictedStartCells() const;
   void runAndReport(const RunLimit& limit);
 
   SessionOptions options_;
@@ -111,6 +152,9 @@ class SessionState {
   TraceWriter trace_;
   std::unique_ptr<Executor> exec_;
   std::vector<std::unique_ptr<MissionRecord>> missions_;
+  std::vector<world::ObstacleId> obstacle_ids_;   // the world's id of each model_.obstacles entry
+  bool verdict_failed_ = false;
+  const lang::SourceBuffer* current_source_ = nullptr;   // of the statement being executed
   std::atomic<bool> cancel_{false};
   int load_depth_ = 0;
   std::vector<std::string> load_stack_;

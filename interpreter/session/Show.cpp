@@ -165,6 +165,8 @@ void SessionState::showMissions() {
     const auto& m = missions_[i];
     out_ << "  " << m->name << std::string(nameWidth - m->name.size() + 2, ' ') << statuses[i]
          << std::string(statusWidth - statuses[i].size() + 2, ' ') << m->spotText << '\n';
+    if (m->status == MissionRecord::Status::Failed)
+      out_ << "  " << std::string(nameWidth + 2, ' ') << "why: " << m->failure << '\n';
   }
 }
 

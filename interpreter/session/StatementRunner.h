@@ -36,6 +36,11 @@ class StatementRunner {
   // Async-signal-safe: asks a running computation to stop at its next safe
   // point (a tick boundary, a fixpoint round). Cleared when runSource returns.
   virtual void requestCancel() = 0;
+
+  // A mission was reported unrealizable, failed at run time, or a `check`
+  // found a violation, so far in this session: a script exits 1
+  // (docs/cli.md), as Spot's ltlsynt does for an unrealizable formula.
+  virtual bool verdictFailed() const { return false; }
 };
 
 }  // namespace btsynth::interp

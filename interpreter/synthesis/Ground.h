@@ -49,6 +49,7 @@ struct PlanState {
     bool present = false;            // false: held or gone
     CellSet cells;
     std::string term;
+    friend bool operator==(const ObjectPlace&, const ObjectPlace&) = default;
   };
   std::vector<ObjectPlace> objects;  // by object id
   std::set<uint32_t> facts;          // fact ids that hold

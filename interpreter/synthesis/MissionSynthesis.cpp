@@ -122,8 +122,22 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   std::vector<PlanNode> gfNodes(pass.nodes.begin() + static_cast<long>(fs.size()), pass.nodes.end());
   if (!gfs.empty()) {
     std::vector<size_t> gfOrder(order.begin() + static_cast<long>(fs.size()), order.end());
+    // Plan cycle after cycle until a cycle starts from a state already
+    // planned from and merging changed nothing: from then on every cycle
+    // repeats one already in the tree. Plan states are finite, so this
+    // settles; kMaxCycleRounds only turns a pathological bank into a
+    // refusal (never a tree that was not shown to serve every cycle).
+    constexpr int kMaxCycleRounds = 1000;
     PlanState cyc = st;
-    for (int round = 0; round < 3; ++round) {
+    std::vector<PlanState> cycleStarts;
+    for (int round = 0;; ++round) {
+      if (round == kMaxCycleRounds) {
+        m.error = spec.items[gfOrder.front()].text + ": the G F goals' cycles do not settle within " +
+                  std::to_string(kMaxCycleRounds) + " passes";
+        return m;
+      }
+      const bool seenStart = std::find(cycleStarts.begin(), cycleStarts.end(), cyc) != cycleStarts.end();
+      cycleStarts.push_back(cyc);
       size_t begin = m.plan.steps.size();
       Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty(), control);
       if (again.interrupted) return interrupted();
@@ -144,7 +158,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
         same = same && merged->size() == gfNodes[k].size();
         gfNodes[k] = std::move(*merged);
       }
-      if (same && round > 0) break;
+      if (same && seenStart) break;
     }
   }
 

@@ -24,6 +24,7 @@ struct MissionSpec {
     StateFormula trigger;      // q, for the response forms
     StateFormula body;         // s
     std::string text;          // the conjunct in Spot form
+    size_t conjunct = 0;       // its index among the classified mission's conjuncts
   };
   std::vector<Item> items;
 };

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <optional>
 
 namespace btsynth::interp {
@@ -34,53 +35,97 @@ std::string forbiddenName(const MissionSpec::Item& item) {
   return "a cell that " + item.text + " forbids";
 }
 
+// Is there a valuation of the inputs under which `f` is `want`? `known`
+// gives every other atom's value. Exact: a search over the inputs that
+// stops as soon as the known part and the inputs chosen so far decide `f`
+// (three-valued evaluation), so `i1 | ... | i13` is decided on its first
+// branch, not over 2^13 valuations. A formula that stays undecided over
+// more than kInputSearchBudget partial valuations is reported, never
+// guessed (InputSearchTooLarge, caught by getWinningRegion).
+constexpr uint64_t kInputSearchBudget = uint64_t(1) << 20;
+
+struct InputSearchTooLarge {
+  std::string formula;
+};
+
+template <class Known>
+bool someInputValuation(const StateFormula& f, const std::vector<uint32_t>& inputs, Known&& known, bool want,
+                        uint64_t& budget) {
+  using Tri = StateFormula::Tri;
+  std::vector<Tri> value(inputs.size(), Tri::Unknown);
+  auto eval = [&] {
+    if (budget-- == 0) throw InputSearchTooLarge{f.text};
+    return f.evalPartial([&](const AtomRef& a) -> Tri {
+      if (a.kind != AtomRef::Kind::Input) return known(a) ? Tri::True : Tri::False;
+      size_t k = size_t(std::find(inputs.begin(), inputs.end(), a.id) - inputs.begin());
+      return value[k];
+    });
+  };
+  // Depth-first over the inputs in order; `next` is the first unset one.
+  auto search = [&](auto&& self, size_t next) -> bool {
+    Tri r = eval();
+    if (r != Tri::Unknown) return (r == Tri::True) == want;
+    while (next < inputs.size() && value[next] != Tri::Unknown) ++next;
+    if (next == inputs.size()) return false;   // cannot happen: every input set decides f
+    for (Tri v : {Tri::True, Tri::False}) {
+      value[next] = v;
+      if (self(self, next + 1)) return true;
+    }
+    value[next] = Tri::Unknown;
+    return false;
+  };
+  return search(search, 0);
+}
+
 // cellsWhere with the free cells already at hand.
 CellBits cellsWhereIn(const Game& g, const CellBits& free, const StateFormula& f, const PlanState& st,
                       bool universal, const std::vector<uint32_t>& eventsNow) {
   const size_t n = g.cellCount();
   std::vector<uint32_t> inputs;
+  std::vector<const AtomRef*> places;   // the RobotIn atoms: all that a cell changes
   CellSet interesting;
   for (const auto& a : f.atoms()) {
     if (a.kind == AtomRef::Kind::Input &&
         std::find(inputs.begin(), inputs.end(), a.id) == inputs.end())
       inputs.push_back(a.id);
-    if (a.kind == AtomRef::Kind::RobotIn) interesting = interesting.unite(a.cells);
-  }
-  // Inputs are the environment's: quantify over their values (a mission
-  // reads only a few; the cap keeps this bounded).
-  const size_t valuations = inputs.size() > 12 ? 0 : (size_t{1} << inputs.size());
-  auto valueAt = [&](CellIndex cell, bool anyCell) {
-    bool all = true, any = false;
-    for (size_t v = 0; v < valuations; ++v) {
-      bool r = f.evalWith([&](const AtomRef& a) -> bool {
-        switch (a.kind) {
-          case AtomRef::Kind::True: return true;
-          case AtomRef::Kind::False: return false;
-          case AtomRef::Kind::RobotIn: return !anyCell && a.cells.contains(cell);
-          case AtomRef::Kind::ObjectIn: {
-            const auto& o = st.objects[a.id];
-            return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
-          }
-          case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
-          case AtomRef::Kind::Event:
-            return std::find(eventsNow.begin(), eventsNow.end(), a.id) != eventsNow.end();
-          case AtomRef::Kind::Input: {
-            size_t k = std::find(inputs.begin(), inputs.end(), a.id) - inputs.begin();
-            return (v >> k) & 1;
-          }
-        }
-        return false;
-      });
-      all = all && r;
-      any = any || r;
+    if (a.kind == AtomRef::Kind::RobotIn) {
+      interesting = interesting.unite(a.cells);
+      places.push_back(&a);
     }
-    return universal ? all : any;
+  }
+  uint64_t budget = kInputSearchBudget;
+  auto valueAt = [&](CellIndex cell, bool anyCell) {
+    auto known = [&](const AtomRef& a) -> bool {
+      switch (a.kind) {
+        case AtomRef::Kind::True: return true;
+        case AtomRef::Kind::False: return false;
+        case AtomRef::Kind::RobotIn: return !anyCell && a.cells.contains(cell);
+        case AtomRef::Kind::ObjectIn: {
+          const auto& o = st.objects[a.id];
+          return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+        }
+        case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
+        case AtomRef::Kind::Event:
+          return std::find(eventsNow.begin(), eventsNow.end(), a.id) != eventsNow.end();
+        case AtomRef::Kind::Input: return false;   // searched over, never asked
+      }
+      return false;
+    };
+    // Inputs are the environment's: for every valuation (universal) is
+    // "no valuation makes it false"; for some, "one makes it true".
+    return universal ? !someInputValuation(f, inputs, known, false, budget)
+                     : someInputValuation(f, inputs, known, true, budget);
   };
   // Only cells named by a RobotIn atom can differ from the rest; blocked
-  // cells are never in.
+  // cells are never in. Cells that agree on every RobotIn atom agree on f.
   CellBits out = valueAt(0, true) ? free : CellBits(n);
+  std::map<std::vector<bool>, bool> byPlaces;
   for (CellIndex c : interesting) {
-    if (valueAt(c, false) && free.test(c)) out.set(c);
+    std::vector<bool> key(places.size());
+    for (size_t i = 0; i < places.size(); ++i) key[i] = places[i]->cells.contains(c);
+    auto it = byPlaces.find(key);
+    if (it == byPlaces.end()) it = byPlaces.emplace(std::move(key), valueAt(c, false)).first;
+    if (it->second && free.test(c)) out.set(c);
     else out.reset(c);
   }
   return out;
@@ -367,8 +412,10 @@ WinningResult Solver::run() {
     if (!walk(goal.steps, current, &visited)) return finish();
   if (m_.cycleSteps.end > m_.cycleSteps.begin) {
     // A G F mission gives way at the end of any cycle: where a cycle can end.
+    // `seen` only grows, inside the finitely many cells: this stops (no
+    // cap that could stop it short of the fixpoint).
     CellSet seen = current;
-    for (int round = 0; round < 64; ++round) {
+    for (;;) {
       CellSet next = seen;
       if (!walk(m_.cycleSteps, next, &visited)) return finish();
       CellSet grown = seen.unite(next);
@@ -380,38 +427,50 @@ WinningResult Solver::run() {
   res_.endCells = current;
 
   // Reactions: from anywhere the robot may be, the answer must be
-  // winnable, and from where it ends, every leg must be resumable.
-  for (const auto& r : m_.reactions) {
-    CellSet from = visited.toCellSet();
-    const auto& item = spec_.items[r.item];
-    for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
-      const PlanStep& step = m_.plan.steps[i];
-      const GroundAction& a = m_.plan.actions[step.action];
-      if (!a.isMotion()) continue;
-      const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-      if (!attr.cells.containsAll(from)) {
+  // winnable, and from where it ends, every leg must be resumable. An
+  // answer's end is again somewhere a trigger may come, so `reachable`
+  // grows to a fixpoint (monotone over finitely many cells: it stops).
+  CellSet reachable = visited.toCellSet();
+  while (!m_.reactions.empty()) {
+    CellSet grown = reachable;
+    for (const auto& r : m_.reactions) {
+      CellSet from = reachable;
+      const auto& item = spec_.items[r.item];
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+        const PlanStep& step = m_.plan.steps[i];
+        const GroundAction& a = m_.plan.actions[step.action];
+        if (!a.isMotion()) continue;
+        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+        if (!attr.cells.containsAll(from)) {
+          for (CellIndex c : from)
+            if (!attr.cells.test(c)) {
+              fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
+                   ", where the robot may be when the trigger comes");
+              return finish();
+            }
+        }
+        from = legEnds(g_, attr, from);
+      }
+      for (const auto& [action, idx] : res_.attractorOf) {
+        bool inReaction = false;
+        for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
+        if (inReaction) continue;
+        const Attractor& attr = res_.attractors[idx];
         for (CellIndex c : from)
           if (!attr.cells.test(c)) {
-            fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
-                 ", where the robot may be when the trigger comes");
+            fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
+                 m_.plan.actions[action].label + " cannot resume from there");
             return finish();
           }
       }
-      from = legEnds(g_, attr, from);
+      grown = grown.unite(from);
     }
-    for (const auto& [action, idx] : res_.attractorOf) {
-      bool inReaction = false;
-      for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
-      if (inReaction) continue;
-      const Attractor& attr = res_.attractors[idx];
-      for (CellIndex c : from)
-        if (!attr.cells.test(c)) {
-          fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
-               m_.plan.actions[action].label + " cannot resume from there");
-          return finish();
-        }
-    }
+    if (grown == reachable) break;
+    reachable = std::move(grown);
   }
+  // A mission of reactions only gives way whenever another is queued: the
+  // robot may then be anywhere an answer can leave it.
+  if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
 
   for (const auto& item : spec_.items) {
     if (item.kind != ConjunctKind::NextResponse) continue;
@@ -424,6 +483,17 @@ WinningResult Solver::run() {
 
 }  // namespace
 
-WinningResult getWinningRegion(const WinningRequest& request) { return Solver(request).run(); }
+WinningResult getWinningRegion(const WinningRequest& request) {
+  try {
+    return Solver(request).run();
+  } catch (const InputSearchTooLarge& e) {
+    WinningResult r;
+    r.realizable = false;
+    r.reason = "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
+               std::to_string(kInputSearchBudget) + " partial valuations searched)";
+    r.winning = CellBits(request.game->cellCount());
+    return r;
+  }
+}
 
 }  // namespace btsynth::interp

@@ -14,6 +14,7 @@ namespace {
 
 const std::vector<std::string> kStatements = {
     "world", "obstacle", "region", "slippery", "robot", "object", "fact",  "input", "action", "mission",
+    "remove", "cancel",
     "run",   "step",     "set",    "show",     "export", "snapshot", "check", "load", "help",  "quit"};
 
 TEST(HelpText, EveryStatementHasATopicThatStartsWithItsUsage) {

@@ -42,7 +42,7 @@ const std::string kThroughRZ =
 
 TEST(MissionCheck, SafetyAndReachSatisfied) {
   EXPECT_EQ(reportOf(run("G !RZ & F goal", kToGoal + kDone), "m"),
-            "  ok   grid: 7 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  ok   G !RZ: held over 2 observations\n"
             "  ok   F goal: witnessed at t=1.0\n"
             "m: satisfied (t=0.0..1.0, done)\n");
@@ -54,7 +54,7 @@ TEST(MissionCheck, SafetyViolated) {
   EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.observations, 4u);
   EXPECT_EQ(r.text(),
-            "  ok   grid: 10 events follow the grid rules\n"
+            "  ok   grid: 8 events follow the grid rules\n"
             "  FAIL G !RZ: violated at t=2.0: R in (1,3), RZ true (1 of 4 observations)\n"
             "m: VIOLATED (t=0.0..3.0, still running)\n");
 }
@@ -65,7 +65,7 @@ TEST(MissionCheck, SafetyCountsTheDepartureCellWhileInTransit) {
   std::string body = kThroughRZ;
   body.insert(body.rfind(R"J({"t":3,)J"), R"J({"t":2.5,"ev":"fact","fact":"busy","value":true})J" "\n");
   EXPECT_EQ(reportOf(run("G !RZ", body), "m"),
-            "  ok   grid: 11 events follow the grid rules\n"
+            "  ok   grid: 9 events follow the grid rules\n"
             "  FAIL G !RZ: violated at t=2.0: R in (1,3), RZ true (2 of 5 observations)\n"
             "m: VIOLATED (t=0.0..3.0, still running)\n");
 }
@@ -77,7 +77,7 @@ TEST(MissionCheck, FactsAndEvents) {
       R"J({"t":2,"ev":"emit","event":"beep"})J" "\n"
       R"J({"t":3,"ev":"fact","fact":"busy","value":false})J" "\n";
   EXPECT_EQ(reportOf(run("G !busy & G !beep & F busy & F !busy", body), "m"),
-            "  ok   grid: 7 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  FAIL G !busy: violated at t=1.0: R in (3,3), busy true (2 of 4 observations)\n"
             "  FAIL G !beep: violated at t=2.0: R in (3,3), beep true (1 of 4 observations)\n"
             "  ok   F busy: witnessed at t=1.0\n"
@@ -89,7 +89,7 @@ TEST(MissionCheck, ConjunctsAreShownAsWritten) {
   // Other spellings and a continuation line: the report quotes the text, with
   // its white space collapsed.
   EXPECT_EQ(reportOf(run("[]  !RZ &\\n   <> goal", kToGoal), "m"),
-            "  ok   grid: 6 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  ok   [] !RZ: held over 2 observations\n"
             "  ok   <> goal: witnessed at t=1.0\n"
             "m: satisfied so far (t=0.0..1.0, still running)\n");
@@ -104,11 +104,11 @@ TEST(MissionCheck, ReachOpenWhileRunning) {
   EXPECT_EQ(r.verdict, MissionVerdict::SatisfiedSoFar);
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.text(),
-            "  ok   grid: 6 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  open F goal: not yet witnessed\n"
             "m: satisfied so far (t=0.0..1.0, still running)\n");
   EXPECT_EQ(reportOf(run("F goal", body + kDone), "m"),
-            "  ok   grid: 7 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  FAIL F goal: not witnessed before done at t=1.0\n"
             "m: VIOLATED (t=0.0..1.0, done)\n");
 }
@@ -119,7 +119,7 @@ TEST(MissionCheck, RobotAndObjectLocations) {
       R"J({"t":1,"ev":"fact","fact":"at(O, (1,1))","value":false})J" "\n"
       R"J({"t":2,"ev":"fact","fact":"at(O,(3,4))","value":true})J" "\n";
   EXPECT_EQ(reportOf(run("F at(O, goal) & F at(R, (3,4)) & F at(R, goal) & G !at(O, (3,3)) & F at(O, top)", body), "m"),
-            "  ok   grid: 9 events follow the grid rules\n"
+            "  ok   grid: 7 events follow the grid rules\n"
             "  ok   F at(O, goal): witnessed at t=2.0\n"
             "  ok   F at(R, (3,4)): witnessed at t=1.0\n"
             "  ok   F at(R, goal): witnessed at t=1.0\n"
@@ -137,7 +137,7 @@ TEST(MissionCheck, RecurCountsObservations) {
       R"J({"t":2.5,"ev":"emit","event":"image(p1)"})J" "\n"
       R"J({"t":3,"ev":"done","mission":"m","cycles":2})J" "\n";
   EXPECT_EQ(reportOf(run("GF image(p1)", body), "m"),
-            "  ok   grid: 8 events follow the grid rules\n"
+            "  ok   grid: 3 events follow the grid rules\n"
             "  ok   GF image(p1): witnessed 2 times (last at t=2.5)\n"
             "m: satisfied (t=0.0..3.0, done after 2 cycles)\n");
 }
@@ -145,15 +145,15 @@ TEST(MissionCheck, RecurCountsObservations) {
 TEST(MissionCheck, RecurNeverWitnessed) {
   std::string body = R"J({"t":1,"ev":"emit","event":"image(p2)"})J" "\n";
   EXPECT_EQ(reportOf(run("G F image(p1)", body), "m"),
-            "  ok   grid: 5 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  open G F image(p1): not yet witnessed\n"
             "m: satisfied so far (t=0.0..1.0, still running)\n");
   EXPECT_EQ(reportOf(run("G F image(p1)", body + R"J({"t":1.5,"ev":"done","mission":"m","cycles":1})J" "\n"), "m"),
-            "  ok   grid: 6 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  FAIL G F image(p1): never witnessed, but done reports 1 cycle\n"
             "m: VIOLATED (t=0.0..1.5, done after 1 cycle)\n");
   EXPECT_EQ(reportOf(run("G F image(p2)", body), "m"),
-            "  ok   grid: 5 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  ok   G F image(p2): witnessed once (at t=1.0)\n"
             "m: satisfied so far (t=0.0..1.0, still running)\n");
 }
@@ -175,7 +175,7 @@ TEST(MissionCheck, NextResponseAnswered) {
       R"J({"t":2.2,"ev":"move","robot":"R","from":[2,3],"to":[1,3]})J" "\n"
       R"J({"t":3.2,"ev":"cell","robot":"R","cell":[1,3]})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> X !RZ)", body), "m"),
-            "  ok   grid: 11 events follow the grid rules\n"
+            "  ok   grid: 7 events follow the grid rules\n"
             "  ok   G (alarm -> X !RZ): answered all 3 triggers\n"
             "m: satisfied so far (t=0.0..3.2, still running)\n");
 }
@@ -185,7 +185,7 @@ TEST(MissionCheck, NextResponseViolated) {
       R"J({"t":2.1,"ev":"move","robot":"R","from":[2,3],"to":[1,3]})J" "\n"
       R"J({"t":3.1,"ev":"cell","robot":"R","cell":[1,3]})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> X !RZ)", body), "m"),
-            "  ok   grid: 10 events follow the grid rules\n"
+            "  ok   grid: 7 events follow the grid rules\n"
             "  FAIL G (alarm -> X !RZ): violated at t=3.1 (triggered at t=2.1): R in (1,3), RZ true\n"
             "m: VIOLATED (t=0.0..3.1, still running)\n");
 }
@@ -196,7 +196,7 @@ TEST(MissionCheck, NextResponseStayingIsTheNextTick) {
                    R"J({"t":0.6,"ev":"emit","event":"beep"})J" "\n"
                    R"J({"t":0.6,"ev":"input","name":"alarm","value":false})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> X beep)", ok), "m"),
-            "  ok   grid: 7 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  ok   G (alarm -> X beep): answered 1 trigger\n"
             "m: satisfied so far (t=0.0..0.6, still running)\n");
   // A rise and fall within one instant is no observation of alarm.
@@ -204,7 +204,7 @@ TEST(MissionCheck, NextResponseStayingIsTheNextTick) {
                      R"J({"t":0.5,"ev":"input","name":"alarm","value":false})J" "\n"
                      R"J({"t":0.7,"ev":"emit","event":"beep"})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> X beep)", late), "m"),
-            "  ok   grid: 7 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  ok   G (alarm -> X beep): never triggered\n"
             "m: satisfied so far (t=0.0..0.7, still running)\n");
   // Emitted at 0.7 instead: too late. The state at 0.6 (no line then) is the
@@ -212,14 +212,14 @@ TEST(MissionCheck, NextResponseStayingIsTheNextTick) {
   std::string lateTrue = R"J({"t":0.5,"ev":"input","name":"alarm","value":true})J" "\n"
                          R"J({"t":0.7,"ev":"emit","event":"beep"})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> X beep)", lateTrue), "m"),
-            "  ok   grid: 6 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  FAIL G (alarm -> X beep): violated at t=0.6 (triggered at t=0.5): R in (3,3), beep false\n"
             "m: VIOLATED (t=0.0..0.7, still running)\n");
 }
 
 TEST(MissionCheck, NextResponsePendingAtTheEnd) {
   EXPECT_EQ(reportOf(run("G (alarm -> X !RZ)", kAlarmWalk), "m"),
-            "  ok   grid: 8 events follow the grid rules\n"
+            "  ok   grid: 5 events follow the grid rules\n"
             "  ok   G (alarm -> X !RZ): answered all 2 triggers, 1 pending at the end\n"
             "m: satisfied so far (t=0.0..2.0, still running)\n");
 }
@@ -230,20 +230,20 @@ TEST(MissionCheck, PersistResponse) {
   std::string before = R"J({"t":0.5,"ev":"input","name":"alarm","value":true})J" "\n"
                        R"J({"t":0.6,"ev":"input","name":"alarm","value":false})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> G !RZ)", kThroughRZ), "m"),
-            "  ok   grid: 10 events follow the grid rules\n"
+            "  ok   grid: 8 events follow the grid rules\n"
             "  ok   G (alarm -> G !RZ): never triggered\n"
             "m: satisfied so far (t=0.0..3.0, still running)\n");
   // Once triggered it binds for good, though alarm falls again at 0.6.
   std::string body = kThroughRZ;
   body.insert(body.find(R"J({"t":1,)J"), before);
   EXPECT_EQ(reportOf(run("G (alarm -> G !RZ)", body), "m"),
-            "  ok   grid: 12 events follow the grid rules\n"
+            "  ok   grid: 8 events follow the grid rules\n"
             "  FAIL G (alarm -> G !RZ): violated at t=2.0 (triggered at t=0.5): R in (1,3), RZ true\n"
             "m: VIOLATED (t=0.0..3.0, still running)\n");
   std::string safe = before + R"J({"t":1,"ev":"move","robot":"R","from":[3,3],"to":[3,4]})J" "\n"
                               R"J({"t":2,"ev":"cell","robot":"R","cell":[3,4]})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> G !RZ)", safe), "m"),
-            "  ok   grid: 8 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  ok   G (alarm -> G !RZ): triggered at t=0.5, held over 4 observations\n"
             "m: satisfied so far (t=0.0..2.0, still running)\n");
 }
@@ -263,11 +263,11 @@ TEST(MissionCheck, ReactionAnsweredAndPending) {
   CheckReport r = checkMission(eventsOf(run("G (alarm -> F goal)", kTwoAlarms)), "m");
   EXPECT_EQ(r.verdict, MissionVerdict::SatisfiedSoFar);
   EXPECT_EQ(r.text(),
-            "  ok   grid: 11 events follow the grid rules\n"
+            "  ok   grid: 6 events follow the grid rules\n"
             "  open G (alarm -> F goal): alarm at t=0.5 answered at t=2.0; alarm at t=4.0 pending\n"
             "m: satisfied so far (t=0.0..4.0, still running)\n");
   EXPECT_EQ(reportOf(run("G (alarm -> F goal)", kTwoAlarms + R"J({"t":4.5,"ev":"done","mission":"m","cycles":0})J" "\n"), "m"),
-            "  ok   grid: 12 events follow the grid rules\n"
+            "  ok   grid: 6 events follow the grid rules\n"
             "  FAIL G (alarm -> F goal): alarm at t=0.5 answered at t=2.0; alarm at t=4.0 never answered\n"
             "m: VIOLATED (t=0.0..4.5, done)\n");
 }
@@ -279,11 +279,11 @@ TEST(MissionCheck, ReactionAnsweredAtOnceAndAtTheWindowStart) {
       R"J({"t":0,"ev":"cell","robot":"R","cell":[3,3]})J" "\n"
       R"J({"t":0.2,"ev":"start","mission":"m"})J" "\n";
   EXPECT_EQ(reportOf(text, "m"),
-            "  ok   grid: 5 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  ok   G (alarm -> F !RZ): alarm at t=0.2 answered at t=0.2\n"
             "m: satisfied so far (t=0.2..0.2, still running)\n");
   EXPECT_EQ(reportOf(run("G (alarm -> F goal)", ""), "m"),
-            "  ok   grid: 4 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  ok   G (alarm -> F goal): never triggered\n"
             "m: satisfied so far (t=0.0..0.0, still running)\n");
 }
@@ -297,7 +297,7 @@ TEST(MissionCheck, ReactionListsAtMostFiveTriggers) {
   body += R"J({"t":9,"ev":"emit","event":"beep"})J" "\n";
   body += R"J({"t":10,"ev":"input","name":"alarm","value":true})J" "\n";
   EXPECT_EQ(reportOf(run("G (alarm -> F beep)", body), "m"),
-            "  ok   grid: 22 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  open G (alarm -> F beep): alarm at t=1.0 answered at t=9.0; alarm at t=2.0 answered at t=9.0; "
             "alarm at t=3.0 answered at t=9.0; alarm at t=4.0 answered at t=9.0; alarm at t=5.0 answered at t=9.0; "
             "and 4 more (1 pending)\n"
@@ -322,12 +322,12 @@ TEST(MissionCheck, WindowsSeparateMissions) {
       R"J({"t":2,"ev":"done","mission":"m2","cycles":0})J" "\n";
   std::vector<TraceEvent> events = eventsOf(text);
   EXPECT_EQ(checkMission(events, "m1").text(),
-            "  ok   grid: 8 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  ok   G !top: held over 2 observations\n"
             "  ok   G !beep: held over 2 observations\n"
             "m1: satisfied (t=0.0..1.0, done)\n");
   EXPECT_EQ(checkMission(events, "m2").text(),
-            "  ok   grid: 13 events follow the grid rules\n"
+            "  ok   grid: 6 events follow the grid rules\n"
             "  ok   F top: witnessed at t=2.0\n"
             "m2: satisfied (t=1.0..2.0, done)\n");
 }
@@ -341,11 +341,11 @@ TEST(MissionCheck, AWindowEndsAtTheNextStart) {
       R"J({"t":1.5,"ev":"cell","robot":"R","cell":[3,4]})J" "\n";
   std::vector<TraceEvent> events = eventsOf(text);
   EXPECT_EQ(checkMission(events, "m1").text(),
-            "  ok   grid: 5 events follow the grid rules\n"
+            "  ok   grid: 2 events follow the grid rules\n"
             "  open F goal: not yet witnessed\n"
             "m1: satisfied so far (t=0.0..0.0, ended by the start of m2)\n");
   EXPECT_EQ(checkMission(events, "m2").text(),
-            "  ok   grid: 8 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  FAIL G !goal: violated at t=1.5: R in (3,4), goal true (1 of 2 observations)\n"
             "m2: VIOLATED (t=0.5..1.5, still running)\n");
 }
@@ -356,7 +356,7 @@ TEST(MissionCheck, TheLatestRunIsChecked) {
       R"J({"t":1,"ev":"move","robot":"R","from":[3,4],"to":[3,3]})J" "\n"
       R"J({"t":2,"ev":"cell","robot":"R","cell":[3,3]})J" "\n";
   EXPECT_EQ(reportOf(text, "m"),
-            "  ok   grid: 10 events follow the grid rules\n"
+            "  ok   grid: 6 events follow the grid rules\n"
             "  ok   F goal: witnessed at t=1.0\n"
             "m: satisfied so far (t=1.0..2.0, still running)\n");
 }
@@ -416,7 +416,7 @@ TEST(TraceCheck, AFileWithTwoRuns) {
   EXPECT_TRUE(checkTraceFile(path, report));
   EXPECT_EQ(report,
             path + ": 9 events\n"
-            "  ok   grid: 9 events follow the grid rules\n"
+            "  ok   grid: 4 events follow the grid rules\n"
             "  ok   G !RZ: held over 2 observations\n"
             "  ok   F goal: witnessed at t=1.0\n"
             "m: satisfied (t=0.0..1.0, done)\n"
@@ -460,7 +460,7 @@ TEST(TraceCheck, AStartWithoutAMissionFailsTheTrace) {
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.report,
             "<t>: 2 events\n"
-            "  ok   grid: 2 events follow the grid rules\n"
+            "  ok   grid: 1 event follows the grid rules\n"
             "m: no mission of that name in the trace (started on line 2 with no mission line before)\n"
             "<t>: FAILED\n");
 }

@@ -62,7 +62,7 @@ TEST(Execution, PaperScenario1) {
             (Lines{"ok   GF image(p1): witnessed 2 times (last at t=61.2)",
                    "ok   GF image(p2): witnessed 2 times (last at t=73.2)",
                    "ok   GF image(p3): witnessed 2 times (last at t=81.2)"}));
-  EXPECT_TRUE(r.hasLine("phi2: satisfied so far (t=21.1..81.2, still running)"));
+  EXPECT_TRUE(r.hasLine("phi2: satisfied so far (t=21.1..81.3, still running)"));
   EXPECT_TRUE(r.hasLine("object O at (6,9)"));
   expectChecksPass(r);
 }

@@ -1,0 +1,314 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one path for every change to a session (docs/semantics.md, "Online
+// changes"): a statement validates and applies its change, then
+// commitChange re-plans the running mission from where the robot is and
+// every queued mission from where the one before it gives way, and either
+// commits all of it or takes the change back. Also the statements that take
+// things back: `remove obstacle`, `remove slippery`, `cancel`.
+#include <algorithm>
+
+#include "interpreter/session/SessionState.h"
+#include "interpreter/winning/WinningRegion.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+bool formulaReadsFact(const StateFormula& f, const std::vector<uint32_t>& facts) {
+  for (const auto& a : f.atoms())
+    if (a.kind == AtomRef::Kind::Fact && std::find(facts.begin(), facts.end(), a.id) != facts.end()) return true;
+  return false;
+}
+
+}  // namespace
+
+MissionRecord* SessionState::runningMission() {
+  for (auto& m : missions_)
+    if (m.get() == exec_->active()) return m.get();
+  return nullptr;
+}
+
+bool SessionState::touches(const MissionRecord& m, const Change& change) const {
+  if (change.world) return true;
+  if (change.facts.empty()) return false;
+  for (const auto& item : m.spec.items)
+    if (formulaReadsFact(item.body, change.facts) || formulaReadsFact(item.trigger, change.facts)) return true;
+  for (const auto& c : m.synth.plan.conditions)
+    if (formulaReadsFact(c, change.facts)) return true;
+  for (const auto& a : m.synth.plan.actions)
+    for (const auto& [fact, value] : a.factEffects)
+      if (std::find(change.facts.begin(), change.facts.end(), fact) != change.facts.end()) return true;
+  return false;
+}
+
+bool SessionState::robotClear() const {
+  if (!model_.robot || !world_) return true;
+  if (!exec_->moving()) return world_->isFree(exec_->robotCell()) && !world_->footprintCollision(exec_->robotPose());
+  return world_->sweptFree(exec_->robotPose(), world_->cellCentre(exec_->restCell()));
+}
+
+std::unique_ptr<PendingPlan> SessionState::replanRunning(MissionRecord& m, const std::string& cause) {
+  auto p = std::make_unique<PendingPlan>();
+  p->cause = cause;
+  auto spec = resolveSpec(m.classified);
+  if (auto* d = std::get_if<Diagnostic>(&spec)) {
+    p->reason = d->message;
+    return p;
+  }
+  // What is already achieved stays achieved: an F conjunct witnessed since
+  // the mission started is not planned again. G F cycles restart from here
+  // (the count is kept); reactions keep what they owe (Executor::settle).
+  for (const auto& item : std::get<MissionSpec>(spec).items)
+    if (!(item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() && m.witnessed[item.conjunct]))
+      p->spec.items.push_back(item);
+  const PlanState start = exec_->currentPrediction(symbols_.objects.size());
+  Planned planned = planMission(m.name, p->spec, start, start.robot);
+  if (planned.cancelled) return nullptr;
+  if (!planned.synth.ok()) {
+    p->reason = "cannot synthesize: " + planned.synth.error;
+  } else if (!planned.winning.realizable) {
+    p->reason = planned.winning.reason;
+  } else {
+    p->realizable = true;
+  }
+  p->synth = std::move(planned.synth);
+  p->winning = std::move(planned.winning);
+  p->startCells = std::move(planned.startCells);
+  p->startState = std::move(planned.startState);
+  return p;
+}
+
+StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
+  auto refuse = [&](Diagnostic d) -> StmtResult {
+    change.undo();
+    return d;
+  };
+  auto interrupted = [&](const std::string& name) {
+    return refuse(Diagnostic::error(s.keywordRange, "interrupted while re-planning " + name + "; nothing is changed"));
+  };
+  // A change must leave the robot's body clear: an obstacle cannot appear
+  // on it, at rest or along the move it is making.
+  if (!robotClear())
+    return refuse(Diagnostic::error(s.range, "this would touch the robot " + model_.robot->name +
+                                                 (exec_->moving() ? " on its way to " : "'s footprint at ") +
+                                                 cellText(exec_->restCell())));
+
+  // 1. The running mission, from where the robot is (or is arriving).
+  MissionRecord* running = runningMission();
+  std::unique_ptr<PendingPlan> runPlan;
+  if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
+    runPlan = replanRunning(*running, change.cause);
+    if (!runPlan) return interrupted(running->name);
+  }
+  PlanState next;
+  if (runPlan && runPlan->realizable) {
+    next = runPlan->synth.endState;
+    next.robot = runPlan->winning.endCells;
+  } else if (running && !runPlan && running->status == MissionRecord::Status::Running) {
+    next = predictionAfter(*running);
+    // Facts this change set that the running mission does not touch hold
+    // when it gives way as they hold now.
+    for (uint32_t f : change.facts) {
+      if (exec_->fact(f)) next.facts.insert(f);
+      else next.facts.erase(f);
+    }
+  } else {
+    next = exec_->currentPrediction(symbols_.objects.size());
+  }
+
+  // 2. Every queued mission, in order, from where the one before gives way.
+  struct Solved {
+    MissionRecord* m;
+    MissionSpec spec;
+    Planned planned;
+  };
+  std::vector<Solved> solved;
+  for (MissionRecord* m : exec_->queue()) {
+    auto spec = resolveSpec(m->classified);
+    if (auto* d = std::get_if<Diagnostic>(&spec))
+      return refuse(Diagnostic::error(s.range, "the queued mission " + m->name + " would no longer resolve: " +
+                                                   d->message));
+    Planned p = planMission(m->name, std::get<MissionSpec>(spec), next, next.robot);
+    if (p.cancelled) return interrupted(m->name);
+    if (!p.synth.ok())
+      return refuse(Diagnostic::error(s.range, "this would leave the queued mission " + m->name +
+                                                   " without a behavior tree: " + p.synth.error +
+                                                   "; cancel it first"));
+    if (!p.winning.realizable)
+      return refuse(Diagnostic::error(s.range, "this would make the queued mission " + m->name +
+                                                   " unrealizable: " + p.winning.reason + "; cancel it first"));
+    next = p.synth.endState;
+    next.robot = p.winning.endCells;
+    solved.push_back({m, std::get<MissionSpec>(std::move(spec)), std::move(p)});
+  }
+
+  // 3. Commit: nothing below can fail.
+  if (change.world) world_trace_stale_ = true;
+  traceWorldIfStale();
+  for (auto& [m, spec, p] : solved) {
+    // Traced when the plan or its winning set is not what it was.
+    const bool same = m->synth.tree.size() == p.synth.tree.size() && m->winning.winning == p.winning.winning &&
+                      m->startCells == p.startCells;
+    m->spec = std::move(spec);
+    m->synth = std::move(p.synth);
+    m->winning = std::move(p.winning);
+    m->startCells = std::move(p.startCells);
+    m->startState = std::move(p.startState);
+    if (!same)
+      trace_.write(exec_->now(), "replan", {{"mission", m->name}, {"cause", change.cause}, {"realizable", true},
+                                            {"cells", m->winning.winning.count()}, {"queued", true}});
+  }
+  if (runPlan) {
+    TraceWriter::Json ev = {{"mission", running->name}, {"cause", change.cause},
+                            {"realizable", runPlan->realizable},
+                            {"cells", runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0}};
+    const std::string from = cellText(exec_->restCell());
+    if (runPlan->realizable) {
+      out_ << "  " << running->name << " re-planned from " << from << " after " << change.cause << ": "
+           << runPlan->synth.tree.size() << " nodes, winning set " << runPlan->winning.winning.count()
+           << " cells\n";
+    } else {
+      ev["reason"] = runPlan->reason;
+      // The executor says FAILED and why when the robot stops (at once when
+      // it is at rest).
+      out_ << "  " << running->name << " cannot go on after " << change.cause << "\n";
+    }
+    trace_.write(exec_->now(), "replan", std::move(ev));
+    running->pending = std::move(runPlan);
+    exec_->settle();
+  }
+  return std::nullopt;
+}
+
+// ---- Taking things back --------------------------------------------------------
+
+StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveStmt& r) {
+  if (auto e = needWorld(s)) return e;
+  if (r.what == lang::RemoveStmt::What::Slippery) {
+    auto cells = cellsOf(r.cells, limits_.maxRegionCells, "slippery cells");
+    if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
+    std::vector<CellIndex> taken;
+    for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
+      if (model_.slippery.count(c)) taken.push_back(c);
+    if (taken.empty()) return Diagnostic::error(s.range, "none of these cells is slippery");
+    for (CellIndex c : taken) {
+      model_.slippery.erase(c);
+      world_->setSlippery(c, false);
+    }
+    Change change;
+    change.cause = "removing slippery " + cellText(taken.front()) + (taken.size() > 1 ? " and more" : "");
+    change.world = true;
+    change.undo = [this, taken] {
+      for (CellIndex c : taken) {
+        model_.slippery.insert(c);
+        world_->setSlippery(c, true);
+      }
+    };
+    return commitChange(s, std::move(change));
+  }
+  // Obstacles: by name (every part of it), or the whole-cell obstacles on cells.
+  std::vector<size_t> which;
+  std::string what;
+  if (r.name) {
+    for (size_t i = 0; i < model_.obstacles.size(); ++i)
+      if (model_.obstacleNames.count(r.name->text) && model_.obstacles[i].label == r.name->text) which.push_back(i);
+    if (which.empty()) {
+      auto k = model_.kindOf(r.name->text);
+      return Diagnostic::error(r.name->range, k == Model::NameKind::None
+                                                  ? "no obstacle named '" + r.name->text + "'"
+                                                  : "'" + r.name->text + "' is " + nameKindNoun(k) + ", not an obstacle");
+    }
+    what = "obstacle " + r.name->text;
+  } else {
+    auto cells = cellsOf(r.cells, limits_.maxObstacleCells, "obstacles");
+    if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
+    const auto& list = std::get<std::vector<CellIndex>>(cells);
+    for (size_t i = 0; i < model_.obstacles.size(); ++i) {
+      const auto& o = model_.obstacles[i];
+      if (o.kind != world::Obstacle::Kind::Cell) continue;
+      const CellIndex c = CellIndex((o.row - 1) * model_.grid.cols + (o.col - 1));
+      if (std::binary_search(list.begin(), list.end(), c)) which.push_back(i);
+    }
+    if (which.empty())
+      return Diagnostic::error(s.range, "no obstacle was declared on " + std::string(list.size() == 1 ? "this cell" : "these cells") +
+                                            " ('remove obstacle NAME' takes back a box or cylinder by its name)");
+    what = "removing obstacle " + cellText(CellIndex((model_.obstacles[which.front()].row - 1) * model_.grid.cols +
+                                                     (model_.obstacles[which.front()].col - 1))) +
+           (which.size() > 1 ? " and more" : "");
+  }
+  if (r.name) what = "removing " + what;
+  // Take them out of the world and the model, keeping what the undo needs.
+  struct Taken {
+    size_t index;
+    world::Obstacle obstacle;
+  };
+  std::vector<Taken> taken;
+  for (size_t i : which) {
+    world_->removeObstacle(obstacle_ids_[i]);
+    taken.push_back({i, model_.obstacles[i]});
+  }
+  for (auto it = which.rbegin(); it != which.rend(); ++it) {
+    model_.obstacles.erase(model_.obstacles.begin() + ptrdiff_t(*it));
+    obstacle_ids_.erase(obstacle_ids_.begin() + ptrdiff_t(*it));
+  }
+  const bool wasNamed = r.name.has_value();
+  const std::string name = wasNamed ? r.name->text : std::string();
+  if (wasNamed) model_.obstacleNames.erase(name);
+  Change change;
+  change.cause = what;
+  change.world = true;
+  change.undo = [this, taken, wasNamed, name] {
+    for (const auto& t : taken) {
+      model_.obstacles.insert(model_.obstacles.begin() + ptrdiff_t(t.index), t.obstacle);
+      obstacle_ids_.insert(obstacle_ids_.begin() + ptrdiff_t(t.index), world_->addObstacle(t.obstacle));
+    }
+    if (wasNamed) model_.obstacleNames.insert(name);
+  };
+  return commitChange(s, std::move(change));
+}
+
+StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelStmt& c) {
+  MissionRecord* m = findMission(c.name.text);
+  if (!m) {
+    auto k = model_.kindOf(c.name.text);
+    return Diagnostic::error(c.name.range, k == Model::NameKind::None
+                                               ? "no mission named '" + c.name.text + "'"
+                                               : "'" + c.name.text + "' is " + nameKindNoun(k) + ", not a mission");
+  }
+  if (m->status != MissionRecord::Status::Queued && m->status != MissionRecord::Status::Running)
+    return Diagnostic::error(c.name.range, "the mission " + m->name + " is " + missionStatusName(m->status) +
+                                               "; only a queued or running mission can be cancelled");
+  if (m->status == MissionRecord::Status::Queued) {
+    // The missions after it now start from where the one before it gives
+    // way: re-planned, or the cancel is refused.
+    const auto queue = exec_->queue();
+    exec_->dequeue(m);
+    m->status = MissionRecord::Status::Cancelled;
+    Change change;
+    change.cause = "cancelling " + m->name;
+    change.undo = [this, m, queue] {
+      m->status = MissionRecord::Status::Queued;
+      for (MissionRecord* q : queue) exec_->dequeue(q);
+      for (MissionRecord* q : queue) exec_->enqueue(q);
+    };
+    if (auto e = commitChange(s, std::move(change))) return e;
+    trace_.write(exec_->now(), "cancelled", {{"mission", m->name}, {"reason", "cancelled while queued"},
+                                             {"after_change", true}});
+    out_ << m->name << " is cancelled (it was queued)\n";
+    return std::nullopt;
+  }
+  // Running: the robot halts at its next cell centre; the queue goes on
+  // from there, so it is re-planned first.
+  m->status = MissionRecord::Status::Cancelled;
+  m->pending.reset();
+  Change change;
+  change.cause = "cancelling " + m->name;
+  change.undo = [m] { m->status = MissionRecord::Status::Running; };
+  if (auto e = commitChange(s, std::move(change))) return e;
+  exec_->settle();   // at rest: now; moving: on arrival, where it says so
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp
