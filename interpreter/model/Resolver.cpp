@@ -163,11 +163,13 @@ std::optional<uint32_t> Resolver::buildFormula(const lang::Formula& f, StateForm
       if (f.op == FormulaOp::And) return out.addAnd(*a, *b);
       if (f.op == FormulaOp::Or) return out.addOr(*a, *b);
       if (f.op == FormulaOp::Implies) return out.addOr(out.addNot(*a), *b);
-      // a <-> b as (a & b) | (!a & !b); the kids are rebuilt for the second half.
-      auto a2 = kid(0);
-      auto b2 = kid(1);
-      if (!a2 || !b2) return std::nullopt;
-      return out.addOr(out.addAnd(*a, *b), out.addAnd(out.addNot(*a2), out.addNot(*b2)));
+      // a <-> b as (a & b) | (!a & !b), both halves on the same a and b
+      // nodes: rebuilding them for the second half doubled the formula at
+      // every `<->`, so a chain of 22 took seconds and gigabytes.
+      const uint32_t both = out.addAnd(*a, *b);
+      const uint32_t notA = out.addNot(*a);
+      const uint32_t neither = out.addAnd(notA, out.addNot(*b));
+      return out.addOr(both, neither);
     }
     default:
       error = lang::Diagnostic::error(f.opRange, "a temporal operator cannot appear inside a state formula");

@@ -3,6 +3,12 @@
 // every atom is resolved once to what it reads (the robot's cell, an
 // object's cell, a fact, an event or an input), so that evaluating it during
 // a tick or over a whole grid touches no strings.
+//
+// The nodes form a DAG, not a tree: `a <-> b` is (a & b) | (!a & !b) with a
+// and b built once and referenced twice, so that a chain of n `<->` stays
+// linear in size. Everything that walks the nodes therefore visits a shared
+// node once (evaluation runs bottom-up over the array, copies are memoized),
+// or could take exponential time.
 #pragma once
 
 #include <cstdint>
@@ -45,23 +51,47 @@ class StateFormula {
     uint32_t a = 0, b = 0;    // kids (Not: a), or the atom index for Op::Atom
   };
 
-  // Builders, used by the resolver (session/Resolve.cpp).
+  // Builders, used by the resolver (model/Resolver.cpp). A kid is a node
+  // built before, so every node comes after its kids in the array; a kid
+  // may be passed to more than one builder (shared).
   uint32_t addAtom(AtomRef atom);
   uint32_t addNot(uint32_t a);
   uint32_t addAnd(uint32_t a, uint32_t b);
   uint32_t addOr(uint32_t a, uint32_t b);
   void setRoot(uint32_t r) { root_ = r; }
 
-  bool eval(const WorldView& w) const { return evalNode(root_, w); }
+  bool eval(const WorldView& w) const;
   // Evaluates with `value(atom)` for each atom: for predictions and for
-  // whole-grid evaluation, where a WorldView would be too narrow.
+  // whole-grid evaluation, where a WorldView would be too narrow. One pass
+  // over the array, kids before parents: each shared node is evaluated
+  // once, and no recursion (a long chain of `&` is as deep as it is long).
+  // Without short-circuiting, so every atom is read; value() has no effects.
   template <class F> bool evalWith(F&& value) const {
-    return nodes_.empty() ? true : evalWithNode(root_, value);
+    if (nodes_.empty()) return true;
+    uint8_t small[64];
+    std::vector<uint8_t> large;
+    uint8_t* v = small;
+    if (root_ >= sizeof small) {
+      large.resize(size_t{root_} + 1);
+      v = large.data();
+    }
+    for (uint32_t i = 0; i <= root_; ++i) {
+      const Node& node = nodes_[i];
+      switch (node.op) {
+        case Op::Atom: v[i] = value(atoms_[node.a]); break;
+        case Op::Not: v[i] = !v[node.a]; break;
+        case Op::And: v[i] = v[node.a] && v[node.b]; break;
+        case Op::Or: v[i] = v[node.a] || v[node.b]; break;
+      }
+    }
+    return v[root_];
   }
   const std::vector<AtomRef>& atoms() const { return atoms_; }
   bool mentions(AtomRef::Kind k) const;
   bool empty() const { return nodes_.empty(); }
-  std::string text;           // Spot form, for messages
+  // Nodes in the array, shared ones once: linear in the formula's source.
+  size_t nodeCount() const { return nodes_.size(); }
+  std::string text;           // Spot form, for messages and condition labels
 
   // The single positive atom when the formula is just `atom`; a goal that a
   // planner can back-chain on.
@@ -70,24 +100,26 @@ class StateFormula {
   // nullopt when the formula has another shape.
   struct Lit { bool negated; const AtomRef* atom; };
   std::optional<std::vector<Lit>> asConjunctionOfLiterals() const;
-  // The disjuncts when the formula is a disjunction (each a sub-formula).
+  // The disjuncts when the formula is a disjunction (each a sub-formula,
+  // its text printed from its nodes, e.g. "a & b").
   std::vector<StateFormula> disjuncts() const;
+  // The formula's structure as a string: each reachable node once, in
+  // post-order, with its op and its kids' numbers in that order, and each
+  // atom's identity (kind, id, cells), not its text. Two formulas with the
+  // same key evaluate alike; `a & b` and `c & d` never share one, whatever
+  // their labels say (a planner's conditions are deduplicated by it).
+  std::string key() const;
+  // Spot form printed from the nodes (shared sub-formulas in full), cut
+  // after about `limit` characters with "...": a DAG can print
+  // exponentially long.
+  std::string print(size_t limit = kPrintLimit) const;
+  static constexpr size_t kPrintLimit = 200;
 
  private:
-  bool evalNode(uint32_t n, const WorldView& w) const;
-  template <class F> bool evalWithNode(uint32_t n, F& value) const {
-    const Node& node = nodes_[n];
-    switch (node.op) {
-      case Op::Atom: return value(atoms_[node.a]);
-      case Op::Not: return !evalWithNode(node.a, value);
-      case Op::And: return evalWithNode(node.a, value) && evalWithNode(node.b, value);
-      case Op::Or: return evalWithNode(node.a, value) || evalWithNode(node.b, value);
-    }
-    return false;
-  }
-  bool collectLits(uint32_t n, bool neg, std::vector<Lit>& out) const;
-  void collectOr(uint32_t n, std::vector<uint32_t>& out) const;
-  uint32_t copyInto(StateFormula& dst, uint32_t n) const;
+  bool collectLits(uint32_t n, bool neg, std::vector<Lit>& out, std::vector<bool>& seen) const;
+  void collectOr(uint32_t n, std::vector<uint32_t>& out, std::vector<bool>& seen) const;
+  uint32_t copyInto(StateFormula& dst, uint32_t n, std::vector<uint32_t>& copied) const;
+  void printNode(uint32_t n, size_t limit, std::string& out) const;
   std::vector<Node> nodes_;
   std::vector<AtomRef> atoms_;
   uint32_t root_ = 0;

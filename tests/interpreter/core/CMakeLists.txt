@@ -8,6 +8,7 @@ add_executable(core_tests
   FixpointPropertyTest.cpp
   EngineTest.cpp
   SynthesisTest.cpp
+  StateFormulaTest.cpp
   UnrealizableTest.cpp
   ExecutionTest.cpp
   MissionPropertyTest.cpp
