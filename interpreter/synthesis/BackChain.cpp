@@ -12,11 +12,14 @@ size_t PlanNode::size() const {
   return n;
 }
 
+// By structure, not by text: two formulas with one label would otherwise
+// share the first one's condition. Every alternative of a disjunction was
+// once labelled "alternative", so the BT of F ((a & b) | (c & d)) & F ((e &
+// f) | (g & h)) checked a & b where it named e & f's alternative.
 uint32_t Plan::condition(StateFormula f) {
-  for (size_t i = 0; i < conditions.size(); ++i)
-    if (conditions[i].text == f.text) return static_cast<uint32_t>(i);
-  conditions.push_back(std::move(f));
-  return static_cast<uint32_t>(conditions.size() - 1);
+  auto [it, added] = conditionKeys.try_emplace(f.key(), static_cast<uint32_t>(conditions.size()));
+  if (added) conditions.push_back(std::move(f));
+  return it->second;
 }
 
 uint32_t Plan::condition(const Literal& l) {
@@ -377,7 +380,6 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     std::string reasons;
     for (auto& d : options) {
       Snapshot snap = snapshot(st);
-      d.text = d.singleAtom() ? d.singleAtom()->text : "alternative";
       Result sub = expand(d, st);
       if (sub.node) {
         PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};

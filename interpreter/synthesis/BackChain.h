@@ -43,7 +43,8 @@ struct PlanStep {
 // Everything a mission's synthesis accumulates.
 struct Plan {
   std::vector<GroundAction> actions;       // deduplicated by label
-  std::vector<StateFormula> conditions;    // deduplicated by text
+  std::vector<StateFormula> conditions;    // deduplicated by structure
+  std::map<std::string, uint32_t> conditionKeys;   // StateFormula::key() -> its condition
   std::vector<PlanStep> steps;
   std::map<uint32_t, AtomRef> factAtoms;   // fact id -> its atom, for binding parameters
   // Moves kept in the tree although the prediction says the robot is

@@ -15,7 +15,8 @@ using lang::ConjunctKind;
 // difference means the goals do not return to the same state.
 std::optional<PlanNode> merge(const PlanNode& a, const PlanNode& b) {
   if (a.kind == bt::NodeKind::Condition && b.kind == bt::NodeKind::ReactiveFallback &&
-      !b.kids.empty() && b.kids[0].kind == bt::NodeKind::Condition && b.kids[0].label == a.label)
+      !b.kids.empty() && b.kids[0].kind == bt::NodeKind::Condition && b.kids[0].label == a.label &&
+      b.kids[0].payload == a.payload)
     return b;
   if (b.kind == bt::NodeKind::Condition && a.kind == bt::NodeKind::ReactiveFallback)
     return merge(b, a);

@@ -293,6 +293,75 @@ TEST(Synthesis, ReactionBecomesAGuard) {
   }));
 }
 
+// Issue 11: each alternative of a disjunction is a condition of its own,
+// named by its formula. Every alternative was once labelled "alternative"
+// and the conditions deduplicated by that label, so the second goal's
+// `Condition alternative` checked the first goal's a & b: it held once A
+// and B had run, E and F1 never ran, and `check` found the mission violated.
+TEST(Synthesis, EachAlternativeIsItsOwnCondition) {
+  auto r = runSession(
+      "world 3 by 3\nrobot R at (1,1)\n"
+      "action A() pre - eff a\naction B() pre - eff b\naction C() pre - eff c\naction D() pre - eff d\n"
+      "action E() pre - eff e\naction F1() pre - eff f\naction G1() pre - eff g\naction H() pre - eff h\n"
+      "mission m: F ((a & b) | (c & d)) & F ((e & f) | (g & h))\nshow bt m\nrun\ncheck m\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  EXPECT_EQ(r.linesStarting("plan: "), (Lines{"plan: A(), B(), E(), F1()"}));
+  EXPECT_EQ(treeLines(r, "m"), (Lines{
+      "m: 31 nodes",
+      "SequenceWithMemory",
+      "├── Fallback",
+      "│   ├── OneTime OneTime1",
+      "│   └── Sequence",
+      "│       ├── ReactiveFallback",
+      "│       │   ├── Condition a & b | c & d",
+      "│       │   └── ReactiveFallback",
+      "│       │       ├── Condition a & b",
+      "│       │       └── ReactiveSequence",
+      "│       │           ├── ReactiveFallback",
+      "│       │           │   ├── Condition a",
+      "│       │           │   └── Action A()",
+      "│       │           └── ReactiveFallback",
+      "│       │               ├── Condition b",
+      "│       │               └── Action B()",
+      "│       └── Action DisableOneTime(OneTime1)",
+      "└── Fallback",
+      "    ├── OneTime OneTime2",
+      "    └── Sequence",
+      "        ├── ReactiveFallback",
+      "        │   ├── Condition e & f | g & h",
+      "        │   └── ReactiveFallback",
+      "        │       ├── Condition e & f",
+      "        │       └── ReactiveSequence",
+      "        │           ├── ReactiveFallback",
+      "        │           │   ├── Condition e",
+      "        │           │   └── Action E()",
+      "        │           └── ReactiveFallback",
+      "        │               ├── Condition f",
+      "        │               └── Action F1()",
+      "        └── Action DisableOneTime(OneTime2)",
+  }));
+  EXPECT_TRUE(r.hasLine("[    0.0 s] E() succeeds"));
+  EXPECT_TRUE(r.hasLine("[    0.0 s] F1() succeeds"));
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.0, done)"));
+}
+
+// The first alternative cannot be planned (b needs an input) but registers
+// its condition on the way; the second, c & d, is planned and named, and
+// its condition is its own, not the first one's.
+TEST(Synthesis, SecondAlternativeIsNamedAndChecked) {
+  auto r = runSession(
+      "world 3 by 3\nrobot R at (1,1)\ninput x\n"
+      "action A() pre - eff a\naction B() pre x eff b\naction C() pre - eff c\naction D() pre - eff d\n"
+      "mission m: F ((a & b) | (c & d))\nshow bt m\nrun\ncheck m\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
+  EXPECT_EQ(r.linesStarting("plan: "), (Lines{"plan: C(), D()"}));
+  const Lines tree = treeLines(r, "m");
+  ASSERT_GE(tree.size(), 9u);
+  EXPECT_EQ(tree[6], "        │   ├── Condition a & b | c & d");
+  EXPECT_EQ(tree[8], "        │       ├── Condition c & d");
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.0, done)"));
+}
+
 // A mission of G conjuncts only has nothing to plan: an empty tree.
 TEST(Synthesis, SafetyOnlyMissionHasNoTree) {
   auto r = runSession("world 2 by 2\nregion Z = (2,2)\nrobot R at (1,1)\naction MoveTo(p) pre - eff at(R, p)\n"

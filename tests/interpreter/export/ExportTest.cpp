@@ -382,6 +382,22 @@ TEST_F(ExportTest, ReactionNodesHaveModels) {
   EXPECT_NE(xml.find("<Action ID=\"Acknowledge\">"), std::string::npos);
 }
 
+// Issue 11: each alternative of a disjunction is its own Holds, named by
+// its formula; it was `<Holds atom="alternative"/>` for every one, which a
+// BT.CPP user could not tell apart (nor could our own conditions).
+TEST_F(ExportTest, EachAlternativeHoldsItsOwnFormula) {
+  run("world 3 by 3\nrobot R at (1,1)\n"
+      "action A() pre - eff a\naction B() pre - eff b\naction C() pre - eff c\naction D() pre - eff d\n"
+      "action E() pre - eff e\naction F1() pre - eff f\naction G1() pre - eff g\naction H() pre - eff h\n"
+      "mission m: F ((a & b) | (c & d)) & F ((e & f) | (g & h))\n");
+  checkXml("m", 31);
+  checkDot("m", 31);
+  const std::string xml = readFile(dir_ / "m.xml");
+  for (const char* holds : {"a &amp; b | c &amp; d", "a &amp; b", "e &amp; f | g &amp; h", "e &amp; f"})
+    EXPECT_NE(xml.find("<Holds atom=\"" + std::string(holds) + "\"/>"), std::string::npos) << holds << "\n" << xml;
+  EXPECT_EQ(xml.find("alternative"), std::string::npos) << xml;
+}
+
 TEST_F(ExportTest, WorldHoldsFreeGeometryAndSlipperyCells) {
   run("world 4 by 5 cell 0.5\n"
       "obstacle (1,1)\n"
