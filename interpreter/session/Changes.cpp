@@ -99,6 +99,14 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
   MissionRecord* running = runningMission();
   std::unique_ptr<PendingPlan> runPlan;
   if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
+    // A change that breaks a safety conjunct of the running mission in the
+    // state now (a fact it forbids) is the statement's own violation, not
+    // something a re-plan could avoid: refused.
+    for (const auto& item : running->spec.items)
+      if ((item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse) &&
+          !exec_->holdsNow(item.body))
+        return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
+                                                     running->name + " now"));
     runPlan = replanRunning(*running, change.cause);
     if (!runPlan) return interrupted(running->name);
   }

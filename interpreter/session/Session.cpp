@@ -25,6 +25,7 @@ std::vector<std::string> Session::completions(std::string_view prefix) const {
 }
 void Session::requestCancel() { state_->requestCancel(); }
 bool Session::verdictFailed() const { return state_->verdictFailed(); }
+const std::vector<std::string>& Session::traceLines() const { return state_->traceLines(); }
 
 // ---- SessionState ----------------------------------------------------------------
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "interpreter/session/StatementRunner.h"
 
@@ -51,6 +52,9 @@ class Session final : public StatementRunner {
   std::vector<std::string> completions(std::string_view prefix) const override;
   void requestCancel() override;
   bool verdictFailed() const override;
+  // Every trace line written so far (kept in memory with or without
+  // --trace): the fuzzers and property tests hand it to the checker.
+  const std::vector<std::string>& traceLines() const;
 
  private:
   std::unique_ptr<SessionState> state_;

@@ -41,6 +41,7 @@ class SessionState {
   // A mission was reported unrealizable, failed at run time, or a `check`
   // found a violation: a script then exits 1 (docs/cli.md).
   bool verdictFailed() const { return verdict_failed_; }
+  const std::vector<std::string>& traceLines() const { return trace_.lines(); }
   std::optional<std::string> startupError;
 
  private:

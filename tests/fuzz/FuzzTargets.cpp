@@ -91,7 +91,11 @@ bool fuzzInterpreter(const uint8_t* data, size_t size) {
     if (session.runSource(source) == interp::RunStatus::Quit) break;
   }
   (void)session.completions("");
-  return true;
+  // The oracle: the independent checker accepts the whole trace (no
+  // violated run, no grid rule broken, no failure without a change behind
+  // it), whatever the input declared, changed or removed.
+  check::TraceCheckResult checked = check::checkTrace(check::parseTraceLines(session.traceLines()), "<fuzz>");
+  return checked.ok;
 }
 
 bool fuzzTraceCheck(const uint8_t* data, size_t size) {

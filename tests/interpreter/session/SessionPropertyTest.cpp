@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The online guarantee as a property: random small worlds (slippery cells,
+// inputs, objects), random interleavings of declarations, removals,
+// missions, cancels, runs, steps and inputs, each session fed one statement
+// at a time as the prompt feeds it. Every trace is re-read by the
+// independent checker (interpreter/check), which must accept it: no
+// violated run, no grid rule broken, and no mission that failed unless a
+// change of the session caused it (a `failed` line with after_change).
+//
+// Short mode (the suite): 300 sessions. Long mode:
+//   BTSYNTH_SESSIONS=100000 build/tests/interpreter/session/session_tests \
+//     --gtest_filter='SessionProperty.*'
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "interpreter/check/Trace.h"
+#include "interpreter/check/TraceCheck.h"
+#include "interpreter/session/Session.h"
+#include "lang/Source.h"
+
+namespace btsynth::interp {
+namespace {
+
+class ScriptMaker {
+ public:
+  explicit ScriptMaker(uint64_t seed) : rng_(seed) {}
+
+  // The statements of one session, one entry each.
+  std::vector<std::string> make() {
+    std::vector<std::string> s;
+    rows_ = pick(3, 7);
+    cols_ = pick(3, 7);
+    s.push_back("world " + std::to_string(rows_) + " by " + std::to_string(cols_) +
+                (coin() ? " moves 8" : ""));
+    for (const char* name : {"Z1", "Z2", "T1", "T2", "T3"}) s.push_back(std::string("region ") + name + " = " + cell());
+    s.push_back("input alarm");
+    s.push_back("input i1");
+    s.push_back("robot R at " + cell());
+    s.push_back("action MoveTo(p) pre - eff at(R, p)");
+    s.push_back("action Pick(o, p) pre at(R, p), at(o, p) eff holding(R, o), !at(o, p)");
+    s.push_back("action Place(o, t) pre at(R, t), holding(R, o) eff at(o, t), !holding(R, o)");
+    s.push_back("action Flash() pre at(R, T3) emits flash(R)");
+    // A mission first, then changes between short runs, so that changes
+    // mostly meet a mission that is on its way.
+    s.push_back("mission m" + std::to_string(++missions_) + ": " + formula());
+    const int steps = pick(6, 22);
+    for (int i = 0; i < steps; ++i) {
+      s.push_back(step());
+      if (coin()) s.push_back("step " + std::to_string(pick(1, 12)));
+    }
+    s.push_back("run 30 s");
+    return s;
+  }
+
+ private:
+  int pick(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
+  bool coin() { return pick(0, 1) == 1; }
+  std::string cell() { return "(" + std::to_string(pick(1, rows_)) + "," + std::to_string(pick(1, cols_)) + ")"; }
+
+  std::string formula() {
+    static const char* kForms[] = {
+        "F T1",
+        "G !Z1 & F T2",
+        "G !Z1 & G !Z2 & F T1 & F T2",
+        "G !Z1 & G F T1 & G F T2",
+        "G (alarm -> F T3)",
+        "G (alarm -> F T1) & F T2",
+        "G (alarm -> X !Z1) & F T2",
+        "G ((alarm | i1) -> X !Z2) & G !Z1 & F T3",
+        "F at(O1, T2)",
+        "G !Z1 & F at(O1, T1)",
+        "F flash(R)",
+        "G (i1 -> G !Z2) & F T1",
+    };
+    return kForms[pick(0, int(std::size(kForms)) - 1)];
+  }
+
+  std::string step() {
+    switch (pick(0, 17)) {
+      case 0: case 1: case 16: case 17: return "obstacle " + cell();
+      case 2: return "obstacle wall" + std::to_string(++walls_) + " = " + cell() + " " + cell();
+      case 3: return "remove obstacle " + cell();
+      case 4: return walls_ ? "remove obstacle wall" + std::to_string(pick(1, walls_)) : "step";
+      case 5: return "slippery " + cell();
+      case 6: return "remove slippery " + cell();
+      case 7: return "object O" + std::to_string(++objects_) + " at " + cell();
+      case 8: case 9: case 10: return "mission m" + std::to_string(++missions_) + ": " + formula();
+      case 11: return missions_ ? "cancel m" + std::to_string(pick(1, missions_)) : "step";
+      case 12: return "run " + std::to_string(pick(1, 3)) + " s";
+      case 13: return "step " + std::to_string(pick(1, 7));
+      case 14: return std::string("set ") + (coin() ? "alarm" : "i1") + (coin() ? " true" : " false");
+      default: return "fact ready(R)";
+    }
+  }
+
+  std::mt19937_64 rng_;
+  int rows_ = 3, cols_ = 3;
+  int walls_ = 0, objects_ = 0, missions_ = 0;
+};
+
+uint64_t sessionCount() {
+  if (const char* n = std::getenv("BTSYNTH_SESSIONS")) return std::strtoull(n, nullptr, 10);
+  return 300;
+}
+
+TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
+  namespace fs = std::filesystem;
+  const fs::path trace = fs::temp_directory_path() / ("btsynth_session_property_" + std::to_string(getpid()) + ".jsonl");
+  const uint64_t count = sessionCount();
+  uint64_t failedAfterChange = 0, replans = 0, ran = 0;
+  for (uint64_t seed = 1; seed <= count; ++seed) {
+    ScriptMaker maker(seed);
+    const std::vector<std::string> script = maker.make();
+    SessionOptions options;
+    options.seed = seed;
+    options.tracePath = trace.string();
+    std::ostringstream out, err;
+    {
+      Session session(options, out, err);
+      ASSERT_FALSE(session.startupError()) << *session.startupError();
+      for (const std::string& statement : script)
+        session.runSource(lang::SourceBuffer("<session>", statement));   // errors are allowed: they change nothing
+    }
+    check::TraceParseResult parsed = check::parseTraceFile(trace.string());
+    check::TraceCheckResult checked = check::checkTrace(parsed, "session");
+    std::string text;
+    for (const auto& st : script) text += st + "\n";
+    ASSERT_TRUE(checked.ok) << "seed " << seed << "\n--- script\n" << text << "--- checker\n" << checked.report
+                            << "--- output\n" << out.str() << err.str();
+    for (const auto& run : checked.runs) {
+      ++ran;
+      failedAfterChange += run.verdict == check::MissionVerdict::Failed;
+    }
+    for (const auto& e : parsed.events)
+      if (const auto* o = std::get_if<check::OtherEvent>(&e.body); o && o->ev == "replan") ++replans;
+  }
+  fs::remove(trace);
+  // The generator must exercise what it claims to: runs, re-plans, and
+  // missions stopped by a change.
+  EXPECT_GT(ran, count / 2);
+  EXPECT_GT(replans, count / 10);
+  std::cout << "[ sessions ] " << count << " sessions, " << ran << " mission runs checked, " << replans
+            << " re-plans, " << failedAfterChange << " runs failed after a change\n";
+}
+
+}  // namespace
+}  // namespace btsynth::interp
