@@ -31,6 +31,7 @@ add_library(btsynth_interpreter STATIC
   session/Declarations.cpp
   session/Missions.cpp
   session/Changes.cpp
+  session/Save.cpp
   session/Commands.cpp
   session/Show.cpp
   session/Snapshot.cpp

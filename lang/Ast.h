@@ -141,13 +141,18 @@ struct MissionStmt {          // mission NAME: FORMULA
   std::string text;           // the formula as written (trimmed)
 };
 
-struct RemoveStmt {           // remove obstacle CELLS... | remove obstacle NAME | remove slippery CELLS...
-  enum class What { Obstacle, Slippery } what = What::Obstacle;
+struct RemoveStmt {           // remove obstacle CELLS...|NAME | remove slippery CELLS... | remove object NAME | remove fact ATOM
+  enum class What { Obstacle, Slippery, Object, Fact } what = What::Obstacle;
   std::vector<CellItem> cells;
-  std::optional<Name> name;   // remove obstacle NAME
+  std::optional<Name> name;   // remove obstacle NAME, remove object NAME
+  Atom atom;                  // remove fact ATOM
 };
 struct CancelStmt {           // cancel NAME
   Name name;
+};
+struct SaveStmt {             // save "FILE"
+  std::string path;
+  SourceRange pathRange;
 };
 
 struct RunStmt {              // run [N s|ticks|cycles]
@@ -196,7 +201,7 @@ struct QuitStmt {};
 using StatementBody = std::variant<
     WorldStmt, ObstacleCellsStmt, ObstacleBoxStmt, ObstacleCylinderStmt, RegionStmt,
     SlipperyStmt, RobotStmt, ObjectStmt, FactStmt, InputStmt, ActionStmt, MissionStmt,
-    RemoveStmt, CancelStmt, RunStmt, StepStmt, SetStmt, ShowStmt, ExportStmt, SnapshotStmt,
+    RemoveStmt, CancelStmt, SaveStmt, RunStmt, StepStmt, SetStmt, ShowStmt, ExportStmt, SnapshotStmt,
     CheckStmt, LoadStmt, HelpStmt, QuitStmt>;
 
 struct Statement {

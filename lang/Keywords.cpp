@@ -13,7 +13,7 @@ const std::vector<std::string_view>& statementKeywords() {
         "action", "at",     "cancel", "check",   "exit",   "export",   "fact",
         "help",   "input",  "load",   "mission", "object", "obstacle", "quit",
         "region", "remove", "robot",  "run",     "set",    "show",     "slippery",
-        "snapshot", "step", "world"};
+        "save",   "snapshot", "step", "world"};
     std::sort(w.begin(), w.end());
     return w;
   }();

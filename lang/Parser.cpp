@@ -111,6 +111,7 @@ class StatementParser {
   StatementBody parseMission();
   StatementBody parseRemove();
   StatementBody parseCancel();
+  StatementBody parseSave();
   StatementBody parseRun();
   StatementBody parseStep();
   StatementBody parseSet();
@@ -232,7 +233,7 @@ Statement StatementParser::parseStatement() {
   }
 
   using Rule = StatementBody (StatementParser::*)();
-  static const std::array<std::pair<std::string_view, Rule>, 24> kRules = {{
+  static const std::array<std::pair<std::string_view, Rule>, 25> kRules = {{
       {"world", &StatementParser::parseWorld},       {"obstacle", &StatementParser::parseObstacle},
       {"region", &StatementParser::parseRegion},     {"slippery", &StatementParser::parseSlippery},
       {"robot", &StatementParser::parseRobot},       {"object", &StatementParser::parseObject},
@@ -245,6 +246,7 @@ Statement StatementParser::parseStatement() {
       {"load", &StatementParser::parseLoad},         {"help", &StatementParser::parseHelp},
       {"quit", &StatementParser::parseQuit},         {"exit", &StatementParser::parseQuit},
       {"remove", &StatementParser::parseRemove},     {"cancel", &StatementParser::parseCancel},
+      {"save", &StatementParser::parseSave},
   }};
   for (const auto& [name, rule] : kRules) {
     if (name != keyword) continue;
@@ -644,7 +646,7 @@ StatementBody StatementParser::parseCheck() {
   return c;
 }
 
-// remove ::= 'remove' 'obstacle' (cells | NAME) | 'remove' 'slippery' cells
+// remove ::= 'remove' ( 'obstacle' (cells | NAME) | 'slippery' cells | 'object' NAME | 'fact' atom )
 StatementBody StatementParser::parseRemove() {
   RemoveStmt r;
   if (cx_.acceptWord("obstacle")) {
@@ -661,13 +663,29 @@ StatementBody StatementParser::parseRemove() {
     r.what = RemoveStmt::What::Slippery;
     if (!cx_.check(TokenKind::LParen)) cx_.failHere("expected a cell '(row, col)' after 'remove slippery'");
     r.cells = parseCellList(cx_, "slippery");
+  } else if (cx_.acceptWord("object")) {
+    r.what = RemoveStmt::What::Object;
+    r.name = expectName("expected an object name after 'remove object'");
+  } else if (cx_.acceptWord("fact")) {
+    r.what = RemoveStmt::What::Fact;
+    if (!atAtom(cx_)) cx_.failHere("expected a fact after 'remove fact'");
+    r.atom = parseAtom(cx_);
   } else if (cx_.check(TokenKind::Identifier)) {
-    cx_.failAt(cx_.peek().range, unknownWord("thing to remove", cx_.peek().text, {"obstacle", "slippery"}));
+    cx_.failAt(cx_.peek().range,
+               unknownWord("thing to remove", cx_.peek().text, {"obstacle", "slippery", "object", "fact"}));
   } else {
-    cx_.failHere("expected 'obstacle' or 'slippery' after 'remove'");
+    cx_.failHere("expected 'obstacle', 'slippery', 'object' or 'fact' after 'remove'");
   }
   expectEnd("remove");
   return r;
+}
+
+// save ::= 'save' STRING
+StatementBody StatementParser::parseSave() {
+  SaveStmt sv;
+  sv.path = expectPath("expected a quoted file name after 'save'", sv.pathRange);
+  expectEnd("save");
+  return sv;
 }
 
 // cancel ::= 'cancel' NAME

@@ -67,22 +67,42 @@ obstacle [NAME =] cylinder at X Y radius R
 
   See also: remove, world, show world.
 )~"},
-    Topic{"remove", true, "take back an obstacle or slippery cells",
+    Topic{"remove", true, "take back an obstacle, slippery cells, an object or a fact",
           R"~(remove obstacle CELLS...
 remove obstacle NAME
 remove slippery CELLS...
+remove object NAME
+remove fact ATOM
 
   Takes back whole-cell obstacles on the cells given, an obstacle by the
-  name it was declared with (every part of it), or slippery cells. Like
-  every change, it re-plans the running mission and solves the queued ones
-  again, or is refused and changes nothing.
+  name it was declared with (every part of it), slippery cells, an object
+  lying somewhere, or a fact that holds. Like every change, it re-plans the
+  running mission and solves the queued ones again, or is refused and
+  changes nothing. (To move a region or an object, declare it again.)
 
   Examples:
     remove obstacle (2,2)..(2,4)
     remove obstacle crate
     remove slippery (3,3)
+    remove object O
+    remove fact ready(R)
 
-  See also: obstacle, slippery, cancel.
+  See also: obstacle, slippery, object, fact, cancel.
+)~"},
+    Topic{"save", true, "write a script that rebuilds this session",
+          R"~(save "FILE"
+
+  Writes a script that rebuilds the session as it stands: the world, its
+  obstacles (with their names), regions, slippery cells, inputs and their
+  values (and changes still scheduled), the robot where it stands, objects
+  where they lie, the action bank, the facts that hold, and the missions
+  still to run (the running one first, then the queue), each as written.
+  `btsynth FILE` or `load "FILE"` in a new session plans them from there.
+
+  Examples:
+    save "site.bts"
+
+  See also: load, export.
 )~"},
     Topic{"cancel", true, "drop a queued mission, or stop the running one",
           R"~(cancel MISSION
@@ -103,7 +123,8 @@ remove slippery CELLS...
   as needed. A region name can be used in a mission formula as a bare atom
   (true while the robot is in it; only when there is one robot), in at(x,
   NAME) (true while robot or object x is in one of its cells), and as an
-  action argument (MoveTo(T) goes to the region T).
+  action argument (MoveTo(T) goes to the region T). Declaring a region
+  again redefines it: the missions that name it are planned again.
 
   Examples:
     region RZ1 = (5,2)
@@ -144,6 +165,8 @@ remove slippery CELLS...
 
   Places an object in a cell; at(NAME, p) is true while it is in cell or
   region p. Actions move objects by changing at(..) facts (see `help action`).
+  Declaring an object again moves it there; `remove object NAME` takes it
+  away.
 
   Examples:
     object O at (1,1)

@@ -80,6 +80,11 @@ void Executor::unplaceObject(uint32_t object) {
   objects_[object].reset();
 }
 
+void Executor::moveObject(uint32_t object, CellIndex cell) {
+  unplaceObject(object);
+  placeObject(object, cell);
+}
+
 void Executor::setFact(uint32_t id, bool value) {
   if (facts_.size() <= id) facts_.resize(symbols_.facts.size() > id ? symbols_.facts.size() : id + 1, 0);
   if (bool(facts_[id]) == value) return;

@@ -53,8 +53,12 @@ class Executor final : private bt::Host, private WorldView {
   // The robot was declared: it stands at the centre of its cell.
   void placeRobot(CellIndex cell);
   void placeObject(uint32_t object, CellIndex cell);
-  // Takes a just-placed object back (a refused `object` statement).
+  // Takes a placed object away (a refused `object` statement, `remove object`).
   void unplaceObject(uint32_t object);
+  void moveObject(uint32_t object, CellIndex cell);
+  // Inputs now and the changes scheduled after now, for `save`.
+  const std::vector<std::tuple<uint64_t, uint32_t, bool>>& scheduledInputs() const { return scheduled_; }
+  const std::vector<uint8_t>& facts() const { return facts_; }
   // A state formula in the state now (for checks before a change commits).
   bool holdsNow(const StateFormula& f) const { return f.eval(*this); }
   void setFact(uint32_t fact, bool value);

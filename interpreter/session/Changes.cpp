@@ -32,6 +32,23 @@ MissionRecord* SessionState::runningMission() {
 
 bool SessionState::touches(const MissionRecord& m, const Change& change) const {
   if (change.world) return true;
+  auto objectNamed = [&](uint32_t id) {
+    return std::find(change.objects.begin(), change.objects.end(), id) != change.objects.end();
+  };
+  auto readsObject = [&](const StateFormula& f) {
+    for (const auto& a : f.atoms())
+      if (a.kind == AtomRef::Kind::ObjectIn && objectNamed(a.id)) return true;
+    return false;
+  };
+  if (!change.objects.empty()) {
+    for (const auto& item : m.spec.items)
+      if (readsObject(item.body) || readsObject(item.trigger)) return true;
+    for (const auto& c : m.synth.plan.conditions)
+      if (readsObject(c)) return true;
+    for (const auto& a : m.synth.plan.actions)
+      for (const auto& e : a.objectEffects)
+        if (objectNamed(e.object)) return true;
+  }
   if (change.facts.empty()) return false;
   for (const auto& item : m.spec.items)
     if (formulaReadsFact(item.body, change.facts) || formulaReadsFact(item.trigger, change.facts)) return true;
@@ -102,11 +119,13 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
     // A change that breaks a safety conjunct of the running mission in the
     // state now (a fact it forbids) is the statement's own violation, not
     // something a re-plan could avoid: refused.
-    for (const auto& item : running->spec.items)
-      if ((item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse) &&
-          !exec_->holdsNow(item.body))
-        return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
-                                                     running->name + " now"));
+    auto spec = resolveSpec(running->classified);   // with the change: a region may have moved
+    if (auto* now = std::get_if<MissionSpec>(&spec))
+      for (const auto& item : now->items)
+        if ((item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse) &&
+            !exec_->holdsNow(item.body))
+          return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
+                                                       running->name + " now"));
     runPlan = replanRunning(*running, change.cause);
     if (!runPlan) return interrupted(running->name);
   }
@@ -115,13 +134,7 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
     next = runPlan->synth.endState;
     next.robot = runPlan->winning.endCells;
   } else if (running && !runPlan && running->status == MissionRecord::Status::Running) {
-    next = predictionAfter(*running);
-    // Facts this change set that the running mission does not touch hold
-    // when it gives way as they hold now.
-    for (uint32_t f : change.facts) {
-      if (exec_->fact(f)) next.facts.insert(f);
-      else next.facts.erase(f);
-    }
+    next = predictionAfter(*running);   // with the facts and objects of now
   } else {
     next = exec_->currentPrediction(symbols_.objects.size());
   }
@@ -192,8 +205,59 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
 
 // ---- Taking things back --------------------------------------------------------
 
+StmtResult SessionState::removeObject(const lang::Statement& s, const lang::Name& name) {
+  if (!model_.objects.count(name.text)) {
+    auto k = model_.kindOf(name.text);
+    return Diagnostic::error(name.range, k == Model::NameKind::None
+                                             ? "no object named '" + name.text + "'"
+                                             : "'" + name.text + "' is " + nameKindNoun(k) + ", not an object");
+  }
+  const uint32_t id = symbols_.objects.find(name.text);
+  const auto at = exec_->objectCell(id);
+  if (!at)
+    return Diagnostic::error(name.range, "the object " + name.text + " lies nowhere now (it is held or was used up)");
+  const Object before = model_.objects.at(name.text);
+  traceWorldIfStale();
+  exec_->unplaceObject(id);
+  model_.objects.erase(name.text);
+  Change change;
+  change.cause = "removing object " + name.text;
+  change.objects = {id};
+  change.undo = [this, id, before, cell = *at] {
+    model_.objects.emplace(before.name, before);
+    exec_->placeObject(id, cell);
+  };
+  return commitChange(s, std::move(change));
+}
+
+StmtResult SessionState::removeFact(const lang::Statement& s, const lang::Atom& atom) {
+  if (atom.predicate.text == "at")
+    return Diagnostic::error(atom.range, "places are not facts: 'remove object NAME' takes an object away");
+  Model probe = model_;
+  probe.initialFacts.insert(atom.predicate.text);
+  Resolver res(probe, symbols_);
+  auto r = res.atom(atom);
+  if (auto* d = std::get_if<Diagnostic>(&r)) return *d;
+  const AtomRef& a = std::get<AtomRef>(r);
+  if (a.kind != AtomRef::Kind::Fact || !exec_->fact(a.id))
+    return Diagnostic::error(atom.range, "'" + a.text + "' is not a fact now");
+  const bool wasInitial = model_.initialFacts.erase(a.text) > 0;
+  traceWorldIfStale();
+  exec_->setFact(a.id, false);
+  Change change;
+  change.cause = "removing fact " + a.text;
+  change.facts = {a.id};
+  change.undo = [this, wasInitial, id = a.id, text = a.text] {
+    if (wasInitial) model_.initialFacts.insert(text);
+    exec_->setFact(id, true);
+  };
+  return commitChange(s, std::move(change));
+}
+
 StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveStmt& r) {
   if (auto e = needWorld(s)) return e;
+  if (r.what == lang::RemoveStmt::What::Object) return removeObject(s, *r.name);
+  if (r.what == lang::RemoveStmt::What::Fact) return removeFact(s, r.atom);
   if (r.what == lang::RemoveStmt::What::Slippery) {
     auto cells = cellsOf(r.cells, limits_.maxRegionCells, "slippery cells");
     if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;

@@ -146,15 +146,27 @@ StmtResult SessionState::doObstacleShape(const lang::Statement& s, const std::op
 
 StmtResult SessionState::doRegion(const lang::Statement& s, const lang::RegionStmt& r) {
   if (auto e = needWorld(s)) return e;
-  if (auto e = checkNewName(r.name)) return e;
+  // Declaring a region again redefines it: every mission that names it is
+  // planned again with its new cells (or the change is refused).
+  auto existing = model_.regions.find(r.name.text);
+  if (existing == model_.regions.end())
+    if (auto e = checkNewName(r.name)) return e;
   auto cells = cellsOf(r.cells, limits_.maxRegionCells, "a region");
   if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
   Region reg{r.name.text, CellSet(std::get<std::vector<CellIndex>>(std::move(cells))), r.name.range};
-  model_.regions.emplace(r.name.text, std::move(reg));
-  world_trace_stale_ = true;
   Change change;
-  change.cause = "region " + r.name.text;
-  change.undo = [this, n = r.name.text] { model_.regions.erase(n); };
+  if (existing != model_.regions.end()) {
+    Region before = existing->second;
+    existing->second = std::move(reg);
+    change.cause = "region " + r.name.text + " redefined";
+    change.world = true;
+    change.undo = [this, before] { model_.regions[before.name] = before; };
+  } else {
+    model_.regions.emplace(r.name.text, std::move(reg));
+    change.cause = "region " + r.name.text;
+    change.undo = [this, n = r.name.text] { model_.regions.erase(n); };
+  }
+  world_trace_stale_ = true;
   return commitChange(s, std::move(change));
 }
 
@@ -224,11 +236,28 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
 
 StmtResult SessionState::doObject(const lang::Statement& s, const lang::ObjectStmt& o) {
   if (auto e = needWorld(s)) return e;
-  if (auto e = checkNewName(o.name)) return e;
+  const bool moving = model_.objects.count(o.name.text) > 0;
+  if (!moving)
+    if (auto e = checkNewName(o.name)) return e;
   if (auto e = cellInGrid(o.at)) return e;
   CellIndex c = indexOf(o.at);
   if (!world_->isFree(c))
     return Diagnostic::error(o.at.range, "the object " + o.name.text + " at " + cellText(c) + " would lie in an obstacle");
+  if (moving) {
+    // Declaring an object again moves it (someone carried it there).
+    const uint32_t id = symbols_.objects.find(o.name.text);
+    const auto from = exec_->objectCell(id);
+    if (!from)
+      return Diagnostic::error(o.name.range, "the object " + o.name.text +
+                                                 " lies nowhere now (it is held or was used up): it cannot be moved");
+    traceWorldIfStale();
+    exec_->moveObject(id, c);
+    Change change;
+    change.cause = "object " + o.name.text + " moved to " + cellText(c);
+    change.objects = {id};
+    change.undo = [this, id, back = *from] { exec_->moveObject(id, back); };
+    return commitChange(s, std::move(change));
+  }
   model_.objects.emplace(o.name.text, Object{o.name.text, c, o.name.range});
   uint32_t id = symbols_.objects.intern(o.name.text);
   traceWorldIfStale();

@@ -5,6 +5,7 @@
 // shared with the re-plans after a change (Changes.cpp).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -38,14 +39,31 @@ PlanState SessionState::predictionAfter(const MissionRecord& m) const {
     // It stops at its next cell centre.
     return exec_->currentPrediction(symbols_.objects.size());
   }
-  PlanState s = replanned ? m.pending->synth.endState : m.synth.endState;
+  const SynthesizedMission& synth = replanned ? m.pending->synth : m.synth;
+  PlanState s = synth.endState;
   s.robot = replanned ? m.pending->winning.endCells : m.winning.endCells;
-  // Objects declared after its plan was made lie where they were put: its
-  // plan cannot move what it does not name.
-  for (size_t i = s.objects.size(); i < symbols_.objects.size(); ++i) {
+  s.objects.resize(std::max(s.objects.size(), symbols_.objects.size()));
+  if (&m != exec_->active()) return s;   // a queued plan is made again at every change
+  // The running mission's plan was made from the state when it started (or
+  // was last re-planned); statements have changed facts and objects since.
+  // What its actions never change holds at its end as it holds now.
+  std::vector<uint8_t> factTouched(symbols_.facts.size(), 0), objectTouched(s.objects.size(), 0);
+  for (const auto& a : synth.plan.actions) {
+    for (const auto& [fact, value] : a.factEffects)
+      if (fact < factTouched.size()) factTouched[fact] = 1;
+    for (const auto& e : a.objectEffects)
+      if (e.object < objectTouched.size()) objectTouched[e.object] = 1;
+  }
+  for (uint32_t f = 0; f < factTouched.size(); ++f) {
+    if (factTouched[f]) continue;
+    if (exec_->fact(f)) s.facts.insert(f);
+    else s.facts.erase(f);
+  }
+  for (uint32_t o = 0; o < objectTouched.size(); ++o) {
+    if (objectTouched[o]) continue;
     PlanState::ObjectPlace place;
-    if (auto c = exec_->objectCell(uint32_t(i))) place = {true, CellSet::single(*c), cellText(*c)};
-    s.objects.push_back(std::move(place));
+    if (auto c = exec_->objectCell(o)) place = {true, CellSet::single(*c), cellText(*c)};
+    s.objects[o] = std::move(place);
   }
   return s;
 }

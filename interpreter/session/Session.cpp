@@ -102,6 +102,7 @@ StmtResult SessionState::execute(const lang::Statement& s, const lang::SourceBuf
         }
         else if constexpr (std::is_same_v<T, lang::RemoveStmt>) return doRemove(s, body);
         else if constexpr (std::is_same_v<T, lang::CancelStmt>) return doCancel(s, body);
+        else if constexpr (std::is_same_v<T, lang::SaveStmt>) return doSave(s, body);
         else if constexpr (std::is_same_v<T, lang::RegionStmt>) return doRegion(s, body);
         else if constexpr (std::is_same_v<T, lang::SlipperyStmt>) return doSlippery(s, body);
         else if constexpr (std::is_same_v<T, lang::RobotStmt>) return doRobot(s, body);

@@ -66,6 +66,11 @@ class SessionState {
   // Taking things back (Changes.cpp).
   StmtResult doRemove(const lang::Statement& s, const lang::RemoveStmt& r);
   StmtResult doCancel(const lang::Statement& s, const lang::CancelStmt& c);
+  StmtResult removeObject(const lang::Statement& s, const lang::Name& name);
+  StmtResult removeFact(const lang::Statement& s, const lang::Atom& atom);
+  // `save "FILE"` (Save.cpp): a script that rebuilds this session.
+  StmtResult doSave(const lang::Statement& s, const lang::SaveStmt& sv);
+  std::string sessionScript() const;
   // Missions (Missions.cpp).
   StmtResult doMission(const lang::Statement& s, const lang::MissionStmt& m);
   // Commands (Commands.cpp).
@@ -107,6 +112,7 @@ class SessionState {
     std::string cause;                 // "obstacle (2,3)": in messages and the replan event
     bool world = false;                // free cells, moves, slippery cells or regions changed
     std::vector<uint32_t> facts;       // facts set or cleared
+    std::vector<uint32_t> objects;     // objects moved or removed
     std::function<void()> undo;        // takes the change back exactly
   };
   // After a statement applied `change`: re-plans the running mission from

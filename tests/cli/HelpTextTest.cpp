@@ -14,7 +14,7 @@ namespace {
 
 const std::vector<std::string> kStatements = {
     "world", "obstacle", "region", "slippery", "robot", "object", "fact",  "input", "action", "mission",
-    "remove", "cancel",
+    "remove", "cancel", "save",
     "run",   "step",     "set",    "show",     "export", "snapshot", "check", "load", "help",  "quit"};
 
 TEST(HelpText, EveryStatementHasATopicThatStartsWithItsUsage) {

@@ -33,7 +33,7 @@ bool touchesFiles(const lang::ParseResult& parsed) {
     bool files = std::visit(
         [](const auto& body) {
           using T = std::decay_t<decltype(body)>;
-          return std::is_same_v<T, lang::LoadStmt> || std::is_same_v<T, lang::ExportStmt> ||
+          return std::is_same_v<T, lang::LoadStmt> || std::is_same_v<T, lang::ExportStmt> || std::is_same_v<T, lang::SaveStmt> ||
                  std::is_same_v<T, lang::SnapshotStmt>;
         },
         s.body);

@@ -518,7 +518,7 @@ TEST(Parser, IncompleteInput) {
 TEST(Parser, Keywords) {
   const auto& s = statementKeywords();
   EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
-  EXPECT_EQ(s.size(), 24u);
+  EXPECT_EQ(s.size(), 25u);
   EXPECT_EQ(s.front(), "action");
   EXPECT_EQ(s.back(), "world");
   const auto& all = allKeywords();

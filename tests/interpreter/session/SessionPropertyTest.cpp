@@ -48,6 +48,8 @@ class ScriptMaker {
     s.push_back("action Pick(o, p) pre at(R, p), at(o, p) eff holding(R, o), !at(o, p)");
     s.push_back("action Place(o, t) pre at(R, t), holding(R, o) eff at(o, t), !holding(R, o)");
     s.push_back("action Flash() pre at(R, T3) emits flash(R)");
+    s.push_back("action Charge() pre at(R, T1) eff ready(R)");
+    s.push_back("action Go() pre ready(R) eff went(R)");
     // A mission first, then changes between short runs, so that changes
     // mostly meet a mission that is on its way.
     s.push_back("mission m" + std::to_string(++missions_) + ": " + formula());
@@ -79,12 +81,14 @@ class ScriptMaker {
         "G !Z1 & F at(O1, T1)",
         "F flash(R)",
         "G (i1 -> G !Z2) & F T1",
+        "F T1 & F went(R)",
+        "G !ready(R) & F T2",
     };
     return kForms[pick(0, int(std::size(kForms)) - 1)];
   }
 
   std::string step() {
-    switch (pick(0, 17)) {
+    switch (pick(0, 22)) {
       case 0: case 1: case 16: case 17: return "obstacle " + cell();
       case 2: return "obstacle wall" + std::to_string(++walls_) + " = " + cell() + " " + cell();
       case 3: return "remove obstacle " + cell();
@@ -97,6 +101,10 @@ class ScriptMaker {
       case 12: return "run " + std::to_string(pick(1, 3)) + " s";
       case 13: return "step " + std::to_string(pick(1, 7));
       case 14: return std::string("set ") + (coin() ? "alarm" : "i1") + (coin() ? " true" : " false");
+      case 18: return "region T" + std::to_string(pick(1, 3)) + " = " + cell();   // redefined
+      case 19: return objects_ ? "object O" + std::to_string(pick(1, objects_)) + " at " + cell() : "step";   // moved
+      case 20: return objects_ ? "remove object O" + std::to_string(pick(1, objects_)) : "step";
+      case 21: return "remove fact ready(R)";
       default: return "fact ready(R)";
     }
   }

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `save` writes a script that rebuilds the session: loaded into a new
+// session it shows the same world and facts, and saving that session again
+// writes the same script (but for the time in its first line).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "interpreter/session/Session.h"
+#include "lang/Source.h"
+
+namespace btsynth::interp {
+namespace {
+
+struct Prompt {
+  std::ostringstream out, err;
+  Session session{SessionOptions{}, out, err};
+  std::string enter(const std::string& text) {
+    out.str("");
+    err.str("");
+    EXPECT_EQ(session.runSource(lang::SourceBuffer("<stdin>", text)), RunStatus::Ok) << text << "\n" << err.str();
+    return out.str();
+  }
+};
+
+// What a new session cannot share with the saved one: the clock (the
+// first line) and the path walked so far.
+std::string withoutHistory(std::string view) {
+  view = view.substr(view.find('\n') + 1);
+  for (char& c : view)
+    if (c == '+') c = '.';
+  const size_t walked = view.find(", walked ");
+  if (walked != std::string::npos) view.erase(walked, view.find('\n', walked) - walked);
+  return view;
+}
+
+std::string readAfterFirstLine(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::string first, rest((std::istreambuf_iterator<char>(f)), {});
+  return rest.substr(rest.find('\n') + 1);
+}
+
+TEST(Save, ALoadedSessionShowsTheSameWorldAndSavesTheSameScript) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("btsynth_save_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  Prompt a;
+  a.enter(
+      "world 5 by 6 moves 8\nobstacle (2,2) (2,3) (4,4)\nobstacle crate = box at 4.5 1.5 size 0.6 0.4 yaw 30\n"
+      "obstacle pillar = cylinder at 1.5 4.5 radius 0.3\nobstacle wall = (5,3)..(5,4)\nregion RZ = (3,1)..(3,2)\n"
+      "region T = (5,6)\nslippery (1,5)\ninput alarm\ninput door\nrobot R at (1,1) speed 2\nobject O at (5,1)\n"
+      "action MoveTo(p) pre - eff at(R, p)\n"
+      "action Pick(o, p) pre at(R, p), at(o, p) eff holding(R, o), !at(o, p)\n"
+      "action Snap(p) pre at(R, p) emits image(p) takes 1.5\nfact ready(R)\nset door true\n"
+      "mission a: G !RZ & F T\nmission b: G (alarm -> F T)\nrun 1.5 s\nat 20 s set alarm true\n");
+  a.enter("save \"" + (dir / "a.bts").string() + "\"");
+  const std::string worldA = a.enter("show world"), factsA = a.enter("show facts");
+
+  Prompt b;
+  b.enter("load \"" + (dir / "a.bts").string() + "\"");
+  EXPECT_EQ(withoutHistory(b.enter("show world")), withoutHistory(worldA));
+  EXPECT_EQ(withoutHistory(b.enter("show facts")), withoutHistory(factsA));
+  b.enter("save \"" + (dir / "b.bts").string() + "\"");
+  EXPECT_EQ(readAfterFirstLine(dir / "b.bts"), readAfterFirstLine(dir / "a.bts"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace btsynth::interp
