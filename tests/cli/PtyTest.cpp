@@ -413,6 +413,41 @@ TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
   p.send(kCtrlD);
   EXPECT_EQ(p.wait(), 0);
 }
+
+// During a patrol that never ends by itself: Ctrl-C stops the run, an
+// obstacle put down and taken back re-plans it, and `cancel` stops it at
+// the next cell centre; the session goes on.
+TEST_F(RealPrompt, RemoveAndCancelDuringARun) {
+  const fs::path script = home_ / "patrol.bts";
+  std::ofstream(script) << "world 10 by 10\n"
+                           "region p1 = (2,9)\n"
+                           "region p2 = (9,2)\n"
+                           "robot R at (1,1)\n"
+                           "action MoveTo(p)     pre -          eff at(R, p)\n"
+                           "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n"
+                           "mission patrol: GF image(p1) & GF image(p2)\n";
+  PtyProcess p(binary(), {"-i", script.string()}, env());
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("run 100000000 ticks\r");
+  EXPECT_SEES(p, "TakeImage(p2)");
+  p.send(kCtrlC);
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("obstacle crate = (5,5)\r");
+  EXPECT_SEES(p, "patrol re-planned");
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("remove obstacle crate\r");
+  EXPECT_SEES(p, "after removing obstacle crate");
+  EXPECT_SEES(p, "btsynth> ");
+  // At a cell centre it stops at once, else on arrival during the run.
+  p.send("cancel patrol\r");
+  p.send("run 2 s\r");
+  EXPECT_SEES(p, "patrol is cancelled");
+  EXPECT_SEES(p, "btsynth> ");
+  p.send("show missions\r");
+  EXPECT_SEES(p, "cancelled");
+  p.send(kCtrlD);
+  EXPECT_EQ(p.wait(), 0);
+}
 #endif
 
 }  // namespace
