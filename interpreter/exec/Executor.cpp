@@ -321,7 +321,13 @@ void Executor::tickOnce() {
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
   ++now_;
-  if (moving_) advanceMotion();
+  if (moving_) {
+    advanceMotion();
+    // Arrived at a cell centre: a decision point, where a stop or a new
+    // plan asked for by a change takes effect (before any statement that
+    // may follow at this time).
+    if (!moving_) settle();
+  }
 }
 
 RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel, uint64_t tickCap) {

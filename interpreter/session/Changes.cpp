@@ -115,10 +115,12 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();
   std::unique_ptr<PendingPlan> runPlan;
-  if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
-    // A change that breaks a safety conjunct of the running mission in the
-    // state now (a fact it forbids) is the statement's own violation, not
-    // something a re-plan could avoid: refused.
+  // A change that breaks a safety conjunct of the running mission in the
+  // state now (a fact it forbids) is the statement's own violation, not
+  // something a re-plan could avoid: refused. This holds until the robot
+  // has stopped for a cancel or a failure too (the mission's run lasts
+  // until then).
+  if (running && touches(*running, change)) {
     auto spec = resolveSpec(running->classified);   // with the change: a region may have moved
     if (auto* now = std::get_if<MissionSpec>(&spec))
       for (const auto& item : now->items)
@@ -126,6 +128,8 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
             !exec_->holdsNow(item.body))
           return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
                                                        running->name + " now"));
+  }
+  if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
     runPlan = replanRunning(*running, change.cause);
     if (!runPlan) return interrupted(running->name);
   }

@@ -440,11 +440,13 @@ TEST_F(RealPrompt, RemoveAndCancelDuringARun) {
   EXPECT_SEES(p, "btsynth> ");
   // At a cell centre it stops at once, else on arrival during the run.
   p.send("cancel patrol\r");
+  EXPECT_SEES(p, "btsynth> ");
   p.send("run 2 s\r");
-  EXPECT_SEES(p, "patrol is cancelled");
+  EXPECT_SEES(p, "ran 20 ticks");
   EXPECT_SEES(p, "btsynth> ");
   p.send("show missions\r");
-  EXPECT_SEES(p, "cancelled");
+  EXPECT_SEES(p, "patrol  cancelled");
+  EXPECT_SEES(p, "btsynth> ");
   p.send(kCtrlD);
   EXPECT_EQ(p.wait(), 0);
 }
