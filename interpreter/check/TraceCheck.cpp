@@ -137,6 +137,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
       rep.endedBy = s->mission;
       break;
     }
+    if (auto* e = std::get_if<EndEvent>(&events[j].body)) rep.lastRunEnd = e->reason;
   }
 
   std::vector<std::unique_ptr<Monitor>> monitors;
@@ -252,6 +253,8 @@ std::string CheckReport::text() const {
   if (done) how = recurs ? "done after " + std::to_string(cycles) + (cycles == 1 ? " cycle" : " cycles") : "done";
   else if (stopped) how = verdict == MissionVerdict::Cancelled || stopReason == "cancelled" ? "cancelled" : "failed: " + stopReason;
   else if (!endedBy.empty()) how = "ended by the start of " + endedBy;
+  else if (lastRunEnd == "cap") how = "still running when the run stopped at the tick cap";
+  else if (lastRunEnd == "interrupted") how = "still running when the run was interrupted";
   else how = "still running";
   out += mission + ": " + missionVerdictText(verdict) + " (t=" + timeText(begin, tick) + ".." + timeText(end, tick) +
          ", " + how + ")\n";

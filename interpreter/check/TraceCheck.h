@@ -51,6 +51,7 @@ struct CheckReport {
   bool done = false;
   int64_t cycles = 0;
   std::string endedBy;          // the mission that started and closed it, if any
+  std::string lastRunEnd;       // the reason of the last `end` line in the window (a run stopped)
   bool stopped = false;         // closed by its `failed` or `cancelled` line
   std::string stopReason;
   bool stopAfterChange = false; // ... which a change of the session caused

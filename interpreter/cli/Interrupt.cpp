@@ -26,7 +26,10 @@ InterruptGuard::InterruptGuard() {
   struct sigaction sa {};
   sa.sa_handler = onSigint;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;
+  // SA_RESTART: a write to the terminal that the signal interrupts goes on,
+  // instead of failing with EINTR and leaving std::cout bad (every later
+  // line of the session lost: seen under load at the prompt).
+  sa.sa_flags = SA_RESTART;
   sigaction(SIGINT, &sa, &previous_);
   g_pending.store(false);
 }

@@ -478,6 +478,25 @@ WinningResult Solver::run() {
     answer &= *everySafe;
     res_.responseAnswers.push_back(std::move(answer));
   }
+  // A next-step response that is due where the mission gives way still
+  // moves the robot on its last tick (Executor::enforceResponses): the next
+  // mission may start from any cell that move can reach (found by the
+  // session property test: a mission planned from the target cell found
+  // the robot pushed off it).
+  size_t k = 0;
+  CellSet pushed;
+  for (const auto& item : spec_.items) {
+    if (item.kind != ConjunctKind::NextResponse) continue;
+    const CellBits& answer = res_.responseAnswers[k++];
+    const CellBits due = cellsWhere(g_, item.trigger, m_.endState, false);
+    for (CellIndex c : res_.endCells) {
+      if (!due.test(c) || answer.test(c)) continue;
+      g_.forEachSuccessor(c, [&](CellIndex d) {
+        if (answer.test(d)) pushed = pushed.unite(CellSet::single(d));
+      });
+    }
+  }
+  if (!pushed.empty()) res_.endCells = res_.endCells.unite(pushed);
   return finish();
 }
 

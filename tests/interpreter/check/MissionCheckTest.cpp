@@ -361,6 +361,60 @@ TEST(MissionCheck, TheLatestRunIsChecked) {
             "m: satisfied so far (t=1.0..2.0, still running)\n");
 }
 
+// ---- Runs that stop without success ------------------------------------------
+
+const std::string kHalfWay =
+    R"J({"t":0,"ev":"move","robot":"R","from":[3,3],"to":[3,2]})J" "\n"
+    R"J({"t":1,"ev":"cell","robot":"R","cell":[3,2]})J" "\n";
+
+TEST(MissionCheck, AFailedRunIsNeverSatisfiedSoFar) {
+  const std::string stop =
+      R"J({"t":1,"ev":"failed","mission":"m","reason":"unrealizable after obstacle (3,4)","after_change":true})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("G !RZ & F goal", kHalfWay + stop)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Failed);
+  EXPECT_TRUE(r.passed());   // a change caused it
+  EXPECT_EQ(r.text(),
+            "  ok   grid: 4 events follow the grid rules\n"
+            "  ok   G !RZ: held over 2 observations\n"
+            "  open F goal: not yet witnessed\n"
+            "m: FAILED (t=0.0..1.0, failed: unrealizable after obstacle (3,4))\n");
+}
+
+TEST(MissionCheck, AFailureWithNoChangeBehindItDoesNotPass) {
+  const std::string stop = R"J({"t":1,"ev":"failed","mission":"m","reason":"its tree returned failure"})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("F goal", kHalfWay + stop)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Failed);
+  EXPECT_FALSE(r.passed());
+  EXPECT_FALSE(checkTrace(parseTraceText(run("F goal", kHalfWay + stop)), "t").ok);
+}
+
+TEST(MissionCheck, AStoppedRunThatBrokeAConjunctIsViolated) {
+  const std::string stop = R"J({"t":2,"ev":"cancelled","mission":"m","after_change":true})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("G !RZ & F goal", kThroughRZ + stop)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Violated);
+}
+
+TEST(MissionCheck, ACancelledRunClosesItsWindow) {
+  const std::string stop = R"J({"t":1,"ev":"cancelled","mission":"m","reason":"cancelled","after_change":true})J" "\n"
+                           R"J({"t":1,"ev":"fact","fact":"late","value":true})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("G !late & F goal", kHalfWay + stop)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Cancelled);
+  EXPECT_TRUE(r.passed());
+  EXPECT_EQ(r.text(),
+            "  ok   grid: 4 events follow the grid rules\n"   // the lines of its window
+            "  ok   G !late: held over 2 observations\n"
+            "  open F goal: not yet witnessed\n"
+            "m: cancelled (t=0.0..1.0, cancelled)\n");
+}
+
+TEST(MissionCheck, ARunStoppedAtTheTickCapSaysSo) {
+  const std::string end = R"J({"t":1,"ev":"end","reason":"cap","ticks":10})J" "\n";
+  EXPECT_EQ(reportOf(run("F goal", kHalfWay + end), "m"),
+            "  ok   grid: 4 events follow the grid rules\n"
+            "  open F goal: not yet witnessed\n"
+            "m: satisfied so far (t=0.0..1.0, still running when the run stopped at the tick cap)\n");
+}
+
 TEST(MissionCheck, GridViolationsFailTheMission) {
   std::string body = R"J({"t":0,"ev":"move","robot":"R","from":[3,3],"to":[3,4]})J" "\n"
                      R"J({"t":1,"ev":"cell","robot":"R","cell":[2,4]})J" "\n"
