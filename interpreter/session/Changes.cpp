@@ -151,6 +151,13 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
   };
   std::vector<Solved> solved;
   for (MissionRecord* m : exec_->queue()) {
+    // Planned from this very state, and the change is nothing it reads (a
+    // new name, an action it does not need): its plan and proof stand.
+    if (!touches(*m, change) && next == m->startState && next.robot == m->startCells) {
+      next = m->synth.endState;
+      next.robot = m->winning.endCells;
+      continue;
+    }
     auto spec = resolveSpec(m->classified);
     if (auto* d = std::get_if<Diagnostic>(&spec))
       return refuse(Diagnostic::error(s.range, "the queued mission " + m->name + " would no longer resolve: " +
