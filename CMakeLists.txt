@@ -24,6 +24,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.7 REQUIRED)          # its config wants octomap installed
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)           # the winning set runs two attractors at once
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(READLINE REQUIRED IMPORTED_TARGET readline)
 # OSMesa and EGL are loaded with dlopen at run time (render/README.md); only

@@ -39,7 +39,7 @@ add_library(btsynth_interpreter STATIC
 target_include_directories(btsynth_interpreter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(btsynth_interpreter
   PUBLIC btsynth_lang btsynth_world Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE btsynth_check btsynth_render btsynth_help)
+  PRIVATE btsynth_check btsynth_render btsynth_help Threads::Threads)
 
 # `export bt NAME "F.svg"|"F.png"` draws with Graphviz's library when its
 # headers are installed (Debian: libgraphviz-dev); without them those two say

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <exception>
 #include <optional>
+#include <thread>
 
 namespace btsynth::interp {
 
@@ -375,21 +377,57 @@ WinningResult Solver::run() {
   for (uint32_t action : m_.plan.standby) use(action, *everySafe);
 
   auto t0 = Clock::now();
-  for (const auto& [action, w] : within) {
-    const GroundAction& a = m_.plan.actions[action];
+  // The attractors are independent: on a large grid two run at once (the
+  // machine has two cores), each on its own output, reading the same const
+  // game; the results are the same as one after the other. The progress
+  // callback writes to the terminal and is not thread-safe: with it, they
+  // run one after the other.
+  std::vector<std::pair<uint32_t, const CellBits*>> jobs;
+  for (const auto& [action, w] : within) jobs.emplace_back(action, w.set);
+  std::vector<Attractor> solved(jobs.size());
+  auto solve = [&](size_t i) {
+    const GroundAction& a = m_.plan.actions[jobs[i].first];
     SearchControl control;
     control.cancel = req_.cancel;
-    if (req_.progress) {
-      const size_t index = res_.attractors.size(), count = within.size();
-      control.progress = [&, index, count](size_t reached, size_t of) {
-        req_.progress(a.label, index, count, of ? double(reached) / double(of) : 1.0);
+    if (req_.progress)
+      control.progress = [&, i](size_t reached, size_t of) {
+        req_.progress(a.label, i, jobs.size(), of ? double(reached) / double(of) : 1.0);
       };
+    if (control.cancelled()) {
+      solved[i].cancelled = true;
+      return;
     }
-    if (control.cancelled()) return cancelled();
-    res_.attractorOf[action] = res_.attractors.size();
-    res_.attractors.push_back(reachFixpoint(g_, *w.set, *a.motionTarget, &control));
-    res_.attractorLabels.push_back(a.label);
-    if (res_.attractors.back().cancelled) return cancelled();
+    solved[i] = reachFixpoint(g_, *jobs[i].second, *a.motionTarget, &control);
+  };
+  constexpr size_t kParallelCells = size_t(1) << 16;
+  if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
+    std::exception_ptr failure;
+    std::thread other([&] {
+      try {
+        for (size_t i = 1; i < jobs.size(); i += 2) solve(i);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    try {
+      for (size_t i = 0; i < jobs.size(); i += 2) solve(i);
+    } catch (...) {
+      other.join();
+      throw;
+    }
+    other.join();
+    if (failure) std::rethrow_exception(failure);
+  } else {
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      solve(i);
+      if (solved[i].cancelled) return cancelled();
+    }
+  }
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (solved[i].cancelled) return cancelled();
+    res_.attractorOf[jobs[i].first] = res_.attractors.size();
+    res_.attractors.push_back(std::move(solved[i]));
+    res_.attractorLabels.push_back(m_.plan.actions[jobs[i].first].label);
   }
   within.clear();
   // W: the union of the attractors, made once they are all there (the
