@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "interpreter/session/Allocator.h"
 #include "interpreter/session/Session.h"
 #include "lang/Source.h"
 
@@ -106,4 +107,10 @@ BENCHMARK(BM_SolveFromScratch)->Arg(1000)->Arg(4000)->Unit(benchmark::kMilliseco
 }  // namespace
 }  // namespace btsynth::interp
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  btsynth::interp::configureAllocator();   // as btsynth does
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -353,13 +353,9 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
 }
 
 StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelStmt& c) {
-  MissionRecord* m = findMission(c.name.text);
-  if (!m) {
-    auto k = model_.kindOf(c.name.text);
-    return Diagnostic::error(c.name.range, k == Model::NameKind::None
-                                               ? "no mission named '" + c.name.text + "'"
-                                               : "'" + c.name.text + "' is " + nameKindNoun(k) + ", not a mission");
-  }
+  auto named = missionNamed(c.name);
+  if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+  MissionRecord* m = std::get<MissionRecord*>(named);
   if (m->status != MissionRecord::Status::Queued && m->status != MissionRecord::Status::Running)
     return Diagnostic::error(c.name.range, "the mission " + m->name + " is " + missionStatusName(m->status) +
                                                "; only a queued or running mission can be cancelled");

@@ -143,13 +143,9 @@ StmtResult SessionState::doSet(const lang::Statement& s, const lang::SetStmt& st
 }
 
 StmtResult SessionState::doCheck(const lang::Statement& s, const lang::CheckStmt& c) {
-  MissionRecord* m = findMission(c.name.text);
-  if (!m) {
-    auto k = model_.kindOf(c.name.text);
-    return Diagnostic::error(c.name.range, k == Model::NameKind::None
-                                               ? "no mission named '" + c.name.text + "'"
-                                               : "'" + c.name.text + "' is " + nameKindNoun(k) + ", not a mission");
-  }
+  auto named = missionNamed(c.name);
+  if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+  MissionRecord* m = std::get<MissionRecord*>(named);
   auto parsed = check::parseTraceLines(trace_.lines());
   check::CheckReport rep = check::checkMission(parsed.events, c.name.text);
   out_ << rep.text();
@@ -214,8 +210,10 @@ StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportSt
   const std::string ext = fs::path(e.path).extension().string();
   std::string text;
   if (e.what == lang::ExportStmt::What::Bt) {
-    MissionRecord* m = e.name ? findMission(e.name->text) : nullptr;
-    if (!m) return Diagnostic::error(e.name ? e.name->range : s.range, "no mission named '" + (e.name ? e.name->text : "") + "'");
+    if (!e.name) return Diagnostic::error(s.range, "which mission? e.g. 'export bt phi1 \"phi1.xml\"'");
+    auto named = missionNamed(*e.name);
+    if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+    MissionRecord* m = std::get<MissionRecord*>(named);
     if (ext == ".xml") {
       std::vector<bt::ActionInfo> infos;
       for (const auto& a : m->synth.plan.actions) {

@@ -216,6 +216,14 @@ MissionRecord* SessionState::findMission(const std::string& name) {
   return nullptr;
 }
 
+std::variant<MissionRecord*, lang::Diagnostic> SessionState::missionNamed(const lang::Name& n) {
+  if (MissionRecord* m = findMission(n.text)) return m;
+  const auto k = model_.kindOf(n.text);
+  return lang::Diagnostic::error(n.range, k == Model::NameKind::None
+                                              ? "no mission named '" + n.text + "'"
+                                              : "'" + n.text + "' is " + nameKindNoun(k) + ", not a mission");
+}
+
 bool SessionState::rebuildWorld() {
   const double radius = model_.robot ? model_.robot->radius : 0.3;
   auto w = std::make_unique<world::GridWorld>(model_.grid, radius);

@@ -100,6 +100,8 @@ class SessionState {
   CellIndex indexOf(const lang::CellRef& c) const;
   std::string cellText(CellIndex c) const { return cellName(model_.grid, c); }
   MissionRecord* findMission(const std::string& name);
+  // The mission a statement names, or the error saying what the name is.
+  std::variant<MissionRecord*, lang::Diagnostic> missionNamed(const lang::Name& n);
   // Builds (or rebuilds, for a new robot radius) the abstraction.
   // false: Ctrl-C stopped it, and world_ is as it was.
   bool rebuildWorld();

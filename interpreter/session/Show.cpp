@@ -31,8 +31,9 @@ StmtResult SessionState::doShow(const lang::Statement& s, const lang::ShowStmt& 
   using W = lang::ShowStmt::What;
   if (sh.what == W::Bt || sh.what == W::Winning) {
     if (!sh.name) return Diagnostic::error(s.range, "which mission? e.g. 'show bt phi1'");
-    MissionRecord* m = findMission(sh.name->text);
-    if (!m) return Diagnostic::error(sh.name->range, "no mission named '" + sh.name->text + "'");
+    auto named = missionNamed(*sh.name);
+    if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+    MissionRecord* m = std::get<MissionRecord*>(named);
     if (sh.what == W::Bt) showBt(*m);
     else showWinning(*m);
     return std::nullopt;

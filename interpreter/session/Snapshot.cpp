@@ -87,8 +87,9 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
     return Diagnostic::error(s.range, "a snapshot is between 16 and 8192 pixels wide and high");
   const MissionRecord* winning = nullptr;
   if (sn.withWinning) {
-    winning = findMission(sn.withWinning->text);
-    if (!winning) return Diagnostic::error(sn.withWinning->range, "no mission named '" + sn.withWinning->text + "'");
+    auto named = missionNamed(*sn.withWinning);
+    if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+    winning = std::get<MissionRecord*>(named);
   }
   auto backend = render::parseBackendChoice(options_.renderBackend).value_or(render::BackendChoice::Auto);
 
