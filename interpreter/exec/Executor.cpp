@@ -6,16 +6,16 @@
 #include <cmath>
 #include <map>
 
+#include "interpreter/model/SimTime.h"
 #include "interpreter/winning/Fixpoints.h"
 
 namespace btsynth::interp {
 
 namespace {
 
-constexpr double kTickSeconds = 0.1;
-
+// "[   12.3 s] ", the console's time column.
 std::string timeText(uint64_t ticks) {
-  std::string s = std::to_string(ticks / 10) + "." + std::to_string(ticks % 10);
+  const std::string s = SimTime::ofTicks(ticks).number();
   return "[" + std::string(s.size() < 7 ? 7 - s.size() : 0, ' ') + s + " s] ";
 }
 
@@ -560,7 +560,7 @@ void Executor::enforceResponses(bool movedThisTick) {
 
 void Executor::advanceMotion() {
   const double speed = model_.robot ? model_.robot->speed : 1.0;
-  move_done_ += speed * kTickSeconds;
+  move_done_ += speed * SimTime::kTickSeconds;
   const bool arrived = move_done_ >= move_length_ - 1e-9;
   pose_ = arrived ? move_target_ : move_from_ + (move_target_ - move_from_) * (move_done_ / move_length_);
   if (auto hit = world_->footprintCollision(pose_)) {

@@ -14,6 +14,7 @@
 #include "interpreter/check/Trace.h"
 #include "interpreter/check/TraceCheck.h"
 #include "interpreter/cli/HelpText.h"
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "lang/Parser.h"
@@ -24,7 +25,7 @@ using lang::Diagnostic;
 
 namespace {
 
-std::string seconds(uint64_t ticks) { return std::to_string(ticks / 10) + "." + std::to_string(ticks % 10) + " s"; }
+std::string seconds(uint64_t ticks) { return SimTime::ofTicks(ticks).text(); }
 
 // A diagnostic that was already printed (by a nested `load`): it fails the
 // statement without printing anything more.
@@ -84,7 +85,7 @@ StmtResult SessionState::doRun(const lang::Statement& s, const lang::RunStmt& r)
       }
       break;
     case lang::RunStmt::Bound::Seconds:
-      limit = {RunLimit::Kind::Ticks, uint64_t(std::llround(r.amount * 10))};
+      limit = {RunLimit::Kind::Ticks, SimTime::ofSeconds(r.amount)->ticks()};
       if (limit.amount == 0) limit.amount = 1;
       break;
     case lang::RunStmt::Bound::Ticks:
@@ -135,7 +136,7 @@ StmtResult SessionState::doSet(const lang::Statement& s, const lang::SetStmt& st
   }
   if (!(*st.atSeconds >= 0) || !std::isfinite(*st.atSeconds) || *st.atSeconds > 1e9)
     return Diagnostic::error(s.range, "the time must be between 0 and 1000000000 seconds");
-  uint64_t tick = uint64_t(std::llround(*st.atSeconds * 10));
+  uint64_t tick = SimTime::ofSeconds(*st.atSeconds)->ticks();
   if (tick < exec_->now())
     return Diagnostic::error(s.range, "t=" + seconds(tick) + " is in the past (now t=" + seconds(exec_->now()) + ")");
   exec_->scheduleInput(tick, id, st.value);

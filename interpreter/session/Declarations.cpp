@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/WinningRegion.h"
@@ -423,7 +424,7 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
   if (!(a.takes >= 0) || !std::isfinite(a.takes) || a.takes > 1e6)
     return Diagnostic::error(a.takesRange.begin.valid() ? a.takesRange : s.range,
                              "'takes' must be between 0 and 1000000 seconds");
-  schema.durationTicks = static_cast<uint32_t>(std::llround(a.takes * 10));
+  schema.durationTicks = static_cast<uint32_t>(SimTime::ofSeconds(a.takes)->ticks());
   if (schema.motionEffect && schema.durationTicks)
     return Diagnostic::error(a.takesRange, "a motion action takes as long as its path: drop 'takes'");
   model_.actions.push_back(std::move(schema));

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/SessionState.h"
 
 namespace btsynth::interp {
@@ -59,8 +60,8 @@ std::string cellList(const world::GridSpec& g, const std::vector<CellIndex>& sor
 
 std::string SessionState::sessionScript() const {
   const auto& g = model_.grid;
-  std::string out = "# A btsynth session saved at t=" + std::to_string(exec_->now() / 10) + "." +
-                    std::to_string(exec_->now() % 10) + " s; loading it rebuilds the session as it stood.\n";
+  std::string out = "# A btsynth session saved at t=" + SimTime::ofTicks(exec_->now()).text() +
+                    "; loading it rebuilds the session as it stood.\n";
   out += "world " + std::to_string(g.rows) + " by " + std::to_string(g.cols);
   if (g.cellSize != 1.0) out += " cell " + number(g.cellSize);
   if (g.moves != 4) out += " moves " + std::to_string(g.moves);
@@ -125,7 +126,7 @@ std::string SessionState::sessionScript() const {
       out += " emits ";
       for (size_t i = 0; i < a.emits.size(); ++i) out += (i ? ", " : "") + atomText(a.emits[i], a);
     }
-    if (a.durationTicks) out += " takes " + number(a.durationTicks / 10.0);
+    if (a.durationTicks) out += " takes " + number(SimTime::ofTicks(a.durationTicks).seconds());
     out += "\n";
   }
   const auto& facts = exec_->facts();
@@ -135,7 +136,7 @@ std::string SessionState::sessionScript() const {
     if (exec_->input(symbols_.inputs.find(name))) out += "set " + name + " true\n";
   for (const auto& [tick, input, value] : exec_->scheduledInputs()) {
     const uint64_t in = tick > exec_->now() ? tick - exec_->now() : 0;
-    out += "at " + std::to_string(in / 10) + "." + std::to_string(in % 10) + " s set " + symbols_.inputs.name(input) +
+    out += "at " + SimTime::ofTicks(in).text() + " set " + symbols_.inputs.name(input) +
            (value ? " true\n" : " false\n");
   }
   auto mission = [&](const MissionRecord& m) { out += "mission " + m.name + ": " + m.formulaText + "\n"; };

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/SessionState.h"
 #include "lang/Parser.h"
 
@@ -262,7 +263,7 @@ void SessionState::traceWorldIfStale() {
   trace_.write(exec_->now(), "world",
                {{"rows", g.rows}, {"cols", g.cols}, {"cell", g.cellSize}, {"moves", g.moves},
                 {"blocked", std::move(blocked)}, {"regions", std::move(regions)},
-                {"slippery", std::move(slippery)}, {"tick", 0.1}, {"inputs", std::move(inputs)},
+                {"slippery", std::move(slippery)}, {"tick", SimTime::kTickSeconds}, {"inputs", std::move(inputs)},
                 {"robots", std::move(robots)}});
 }
 

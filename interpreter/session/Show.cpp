@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "interpreter/bt/TreePrinter.h"
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/SessionState.h"
 
 namespace btsynth::interp {
@@ -16,7 +17,7 @@ namespace {
 
 constexpr int32_t kMaxMapSide = 80;   // larger grids are summarised, not drawn
 
-std::string seconds(uint64_t ticks) { return std::to_string(ticks / 10) + "." + std::to_string(ticks % 10) + " s"; }
+std::string seconds(uint64_t ticks) { return SimTime::ofTicks(ticks).text(); }
 
 std::string columnHeader(int32_t cols, int width) {
   std::ostringstream s;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "interpreter/model/SimTime.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/Fixpoints.h"
 #include "render/Renderer.h"
@@ -182,10 +183,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
         if (a.layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layerOf(c), INT32_MAX));
       sc.winningName = winning->name + " " + winning->winning.attractorLabels[*shownLeg];
     }
-    char title[96];
-    std::snprintf(title, sizeof title, "t = %llu.%llu s", (unsigned long long)(exec_->now() / 10),
-                  (unsigned long long)(exec_->now() % 10));
-    sc.title = title;
+    sc.title = "t = " + SimTime::ofTicks(exec_->now()).text();
     return sc;
   };
 
@@ -194,7 +192,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       return Diagnostic::error(s.range, "frames come every more than 0 and at most 1000000 seconds");
     if (!validFramePattern(sn.path))
       return Diagnostic::error(sn.pathRange, "a frame path needs one number pattern such as %04d");
-    const uint64_t every = std::max<uint64_t>(1, uint64_t(std::llround(*sn.everySeconds * 10)));
+    const uint64_t every = std::max<uint64_t>(1, SimTime::ofSeconds(*sn.everySeconds)->ticks());
     auto frame = std::make_shared<uint64_t>(0);
     std::string pattern = sn.path;
     exec_->afterTick = [this, every, frame, pattern, scene, backend]() {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/trace/TraceWriter.h"
 
+#include "interpreter/model/SimTime.h"
+
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -25,7 +27,7 @@ void TraceWriter::write(uint64_t ticks, const char* ev, Json fields) {
   Json line = Json::object();
   // ticks / 10.0 is the double nearest to the decimal, so the shortest
   // round-trip form prints "12.3", never "12.300000000000001".
-  line["t"] = static_cast<double>(ticks) / 10.0;
+  line["t"] = SimTime::ofTicks(ticks).seconds();
   line["ev"] = ev;
   for (auto& [k, v] : fields.items()) line[k] = std::move(v);
   std::string text = line.dump(-1, ' ', false, Json::error_handler_t::replace);

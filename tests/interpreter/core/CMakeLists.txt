@@ -9,6 +9,7 @@ add_executable(core_tests
   EngineTest.cpp
   SynthesisTest.cpp
   StateFormulaTest.cpp
+  SimTimeTest.cpp
   UnrealizableTest.cpp
   ExecutionTest.cpp
   MissionPropertyTest.cpp
