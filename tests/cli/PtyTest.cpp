@@ -392,8 +392,9 @@ TEST_F(RealPrompt, PromptErrorsHistoryContinuationCtrlCAndCtrlD) {
   EXPECT_EQ(slurp(state_ / "btsynth/history"), "frobnicate\nworld 3 by 3\nfrobnicate\n");
 }
 
-TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
-  const fs::path script = home_ / "patrol.bts";
+// A patrol that never ends by itself, in the test's home folder.
+fs::path writePatrolIn(const fs::path& home) {
+  const fs::path script = home / "patrol.bts";
   std::ofstream(script) << "world 10 by 10\n"
                            "region p1 = (2,9)\n"
                            "region p2 = (9,2)\n"
@@ -401,6 +402,11 @@ TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
                            "action MoveTo(p)     pre -          eff at(R, p)\n"
                            "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n"
                            "mission patrol: GF image(p1) & GF image(p2)\n";
+  return script;
+}
+
+TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
+  const fs::path script = writePatrolIn(home_);
   PtyProcess p(binary(), {"-i", script.string()}, env());
   EXPECT_SEES(p, "btsynth> ");
   // Ten million simulated seconds: many minutes of work unless cancelled.
@@ -418,14 +424,7 @@ TEST_F(RealPrompt, CtrlCStopsALongRunAndTheSessionGoesOn) {
 // obstacle put down and taken back re-plans it, and `cancel` stops it at
 // the next cell centre; the session goes on.
 TEST_F(RealPrompt, RemoveAndCancelDuringARun) {
-  const fs::path script = home_ / "patrol.bts";
-  std::ofstream(script) << "world 10 by 10\n"
-                           "region p1 = (2,9)\n"
-                           "region p2 = (9,2)\n"
-                           "robot R at (1,1)\n"
-                           "action MoveTo(p)     pre -          eff at(R, p)\n"
-                           "action TakeImage(p)  pre at(R, p)   emits image(p)   takes 1\n"
-                           "mission patrol: GF image(p1) & GF image(p2)\n";
+  const fs::path script = writePatrolIn(home_);
   PtyProcess p(binary(), {"-i", script.string()}, env());
   EXPECT_SEES(p, "btsynth> ");
   p.send("run 100000000 ticks\r");
