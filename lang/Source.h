@@ -44,6 +44,5 @@ class SourceBuffer {
   std::vector<size_t> line_starts_;
 };
 
-using SourceBufferPtr = std::shared_ptr<const SourceBuffer>;
 
 }  // namespace btsynth::lang

@@ -33,8 +33,6 @@
 
 namespace btsynth::world {
 
-class TransitionSystem;
-
 class GridWorld {
  public:
   // Every cell starts free with every in-grid move; asserts 1 <= rows, cols,
@@ -120,7 +118,6 @@ class GridWorld {
   uint64_t narrowPhaseQueries() const { return scene_.narrowPhaseQueries(); }
 
  private:
-  friend class TransitionSystem;
 
   // An inclusive rectangle of cells; empty when r0 > r1 or c0 > c1.
   struct Window {

@@ -26,7 +26,9 @@ class Engine {
   Engine(const Tree& tree, Host& host, size_t oneTimeFlags, size_t reactions);
 
   Status tick();
-  // Forgets all progress (memory, flags kept): used when a mission restarts a cycle.
+  // Forgets all progress (memory; OneTime flags kept). The executor never
+  // needs it (a mission's cycle restarts through SequenceWithMemory's own
+  // rewind); bench_tick uses it to tick a tree pass after pass.
   void resetCursors();
 
   bool oneTime(uint32_t i) const { return one_time_[i]; }

@@ -45,8 +45,6 @@ class SessionState {
   std::optional<std::string> startupError;
 
  private:
-  friend class StatementVisitor;
-
   RunStatus runStatements(const std::vector<lang::Statement>& stmts, const lang::SourceBuffer& source);
   StmtResult execute(const lang::Statement& s, const lang::SourceBuffer& source, bool& quit);
   void report(const lang::Diagnostic& d, const lang::SourceBuffer& source);

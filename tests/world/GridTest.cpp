@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "WorldTestUtil.h"
-#include "world/TransitionSystem.h"
 
 namespace btsynth::world {
 namespace {
@@ -111,35 +110,6 @@ TEST(GridTest, StorageIsABitACellPerBitsetAndPerMoveDirection) {
   // Ragged edges pad the last tile row and column.
   GridWorld ragged({9, 17, 1.0, 4}, 0.3);
   EXPECT_EQ(ragged.abstractionBytes(), 2u * 3u * 8u + 2u * 3u * 4u * 8u);
-}
-
-TEST(TransitionSystemTest, MirrorsTheWorld) {
-  GridWorld w({4, 6, 1.0, 8}, 0.3);
-  w.addObstacle(test::cellObstacle(2, 3));
-  w.setSlippery(w.indexOf(4, 4), true);
-  const TransitionSystem ts(w);
-  EXPECT_EQ(ts.cellCount(), 24u);
-  EXPECT_EQ(ts.rows(), 4);
-  EXPECT_EQ(ts.cols(), 6);
-  EXPECT_EQ(ts.moves(), 8);
-  EXPECT_EQ(ts.offset(Dir::N), -6);
-  EXPECT_EQ(ts.offset(Dir::E), 1);
-  EXPECT_EQ(ts.offset(Dir::SE), 7);
-  EXPECT_EQ(ts.offset(Dir::NW), -7);
-  for (CellIndex c = 0; c < w.cellCount(); ++c) {
-    EXPECT_EQ(ts.isFree(c), w.isFree(c));
-    EXPECT_EQ(ts.moveMask(c), w.moveMask(c));
-    EXPECT_EQ(ts.isSlippery(c), w.isSlippery(c));
-    for (int d = 0; d < kDirCount; ++d) {
-      if (ts.moveMask(c) & dirBit(Dir(d))) {
-        EXPECT_EQ(ts.successor(c, Dir(d)), w.neighbour(c, Dir(d)));
-      }
-    }
-  }
-  // The view reads the live arrays.
-  w.addObstacle(test::cellObstacle(4, 1));
-  EXPECT_FALSE(ts.isFree(w.indexOf(4, 1)));
-  EXPECT_EQ(ts.moveMask(w.indexOf(4, 2)), mask({Dir::N, Dir::E, Dir::NE}));
 }
 
 }  // namespace

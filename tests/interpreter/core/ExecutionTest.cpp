@@ -232,7 +232,6 @@ TEST(Execution, ReactionPlannedFromWhereverTheRobotMayBe) {
   EXPECT_EQ(r.out.find("FAILED"), std::string::npos) << r.out;
 }
 
-// DISABLED: a bug reported, not fixed (it needs a synthesis design choice).
 // The robot starts at p1, so the prediction says at(R, p1) holds. The alarm
 // halts TakeImage(p1) and moves the robot to base; back in the main tree
 // at(R, p1) must be restorable, so with a reaction in the mission a place
