@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one path for every change to a session (docs/semantics.md, "Online
 // changes"): a statement validates and applies its change, then
-// commitChange re-plans the running mission from where the robot is and
-// every queued mission from where the one before it gives way, and either
-// commits all of it or takes the change back. Also the statements that take
+// commitChange hands it to the core, applyChange, which re-plans the
+// running mission from where the robot is and every queued mission from
+// where the one before it gives way, and either commits all of it or takes
+// the change back; reportChange formats what it returns, and the executor
+// acts at the robot's cell centre. Also the statements that take
 // things back: `remove obstacle`, `remove slippery`, `cancel`.
 #include <algorithm>
 
@@ -98,7 +100,28 @@ std::unique_ptr<PendingPlan> SessionState::replanRunning(MissionRecord& m, const
 }
 
 StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
-  auto refuse = [&](Diagnostic d) -> StmtResult {
+  auto applied = applyChange(s, std::move(change));
+  if (auto* d = std::get_if<Diagnostic>(&applied)) return *d;
+  reportChange(std::get<ChangeOutcome>(applied));
+  // The executor acts on a re-plan or a stop at the robot's cell centre: at
+  // once when it is at rest (and says so after the report above).
+  exec_->settle();
+  return std::nullopt;
+}
+
+void SessionState::reportChange(const ChangeOutcome& o) {
+  if (!o.running) return;
+  const auto& r = *o.running;
+  if (r.realizable)
+    out_ << "  " << r.mission << " re-planned from " << cellText(r.from) << " after " << o.cause << ": " << r.nodes
+         << " nodes, winning set " << r.cells << " cells\n";
+  else   // the executor says FAILED and why when the robot stops
+    out_ << "  " << r.mission << " cannot go on after " << o.cause << "\n";
+}
+
+std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(const lang::Statement& s,
+                                                                                Change change) {
+  auto refuse = [&](Diagnostic d) -> std::variant<ChangeOutcome, Diagnostic> {
     change.undo();
     return d;
   };
@@ -192,26 +215,24 @@ StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
       trace_.write(exec_->now(), "replan", {{"mission", m->name}, {"cause", change.cause}, {"realizable", true},
                                             {"cells", m->winning.winning.count()}, {"queued", true}});
   }
+  ChangeOutcome outcome;
+  outcome.cause = change.cause;
   if (runPlan) {
-    TraceWriter::Json ev = {{"mission", running->name}, {"cause", change.cause},
-                            {"realizable", runPlan->realizable},
-                            {"cells", runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0}};
-    const std::string from = cellText(exec_->restCell());
-    if (runPlan->realizable) {
-      out_ << "  " << running->name << " re-planned from " << from << " after " << change.cause << ": "
-           << runPlan->synth.tree.size() << " nodes, winning set " << runPlan->winning.winning.count()
-           << " cells\n";
-    } else {
-      ev["reason"] = runPlan->reason;
-      // The executor says FAILED and why when the robot stops (at once when
-      // it is at rest).
-      out_ << "  " << running->name << " cannot go on after " << change.cause << "\n";
-    }
+    ChangeOutcome::Replan r;
+    r.mission = running->name;
+    r.realizable = runPlan->realizable;
+    r.from = exec_->restCell();
+    r.nodes = runPlan->synth.tree.size();
+    r.cells = runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0;
+    r.reason = runPlan->reason;
+    TraceWriter::Json ev = {{"mission", r.mission}, {"cause", change.cause}, {"realizable", r.realizable},
+                            {"cells", r.cells}};
+    if (!r.realizable) ev["reason"] = r.reason;
     trace_.write(exec_->now(), "replan", std::move(ev));
     running->pending = std::move(runPlan);
-    exec_->settle();
+    outcome.running = std::move(r);
   }
-  return std::nullopt;
+  return outcome;
 }
 
 // ---- Taking things back --------------------------------------------------------
@@ -385,9 +406,8 @@ StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelSt
   Change change;
   change.cause = "cancelling " + m->name;
   change.undo = [m] { m->status = MissionRecord::Status::Running; };
-  if (auto e = commitChange(s, std::move(change))) return e;
-  exec_->settle();   // at rest: now; moving: on arrival, where it says so
-  return std::nullopt;
+  // commitChange's settle stops the robot now at rest, else on arrival.
+  return commitChange(s, std::move(change));
 }
 
 }  // namespace btsynth::interp

@@ -121,6 +121,21 @@ class SessionState {
   // it, or takes the change back (undo) and says why. Every declaration
   // and removal ends here, so none can skip a step.
   StmtResult commitChange(const lang::Statement& s, Change change);
+  // What the change did, as plain data: the core (applyChange) decides and
+  // commits, reportChange only formats it.
+  struct ChangeOutcome {
+    struct Replan {
+      std::string mission;
+      bool realizable = false;
+      CellIndex from = 0;          // where the new plan starts
+      size_t nodes = 0, cells = 0; // its tree and winning set
+      std::string reason;          // !realizable: why
+    };
+    std::string cause;
+    std::optional<Replan> running;   // when the change touched the running mission
+  };
+  std::variant<ChangeOutcome, lang::Diagnostic> applyChange(const lang::Statement& s, Change change);
+  void reportChange(const ChangeOutcome& outcome);
   bool touches(const MissionRecord& m, const Change& change) const;
   // The running mission re-planned from the robot's state now; null on Ctrl-C.
   std::unique_ptr<PendingPlan> replanRunning(MissionRecord& m, const std::string& cause);
