@@ -357,18 +357,25 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
     model_.obstacles.erase(model_.obstacles.begin() + ptrdiff_t(*it));
     obstacle_ids_.erase(obstacle_ids_.begin() + ptrdiff_t(*it));
   }
-  const bool wasNamed = r.name.has_value();
-  const std::string name = wasNamed ? r.name->text : std::string();
-  if (wasNamed) model_.obstacleNames.erase(name);
+  // A name goes when its last part does (by name, or cell by cell).
+  std::vector<std::string> namesGone;
+  for (const auto& t : taken) {
+    const std::string& label = t.obstacle.label;
+    if (!model_.obstacleNames.count(label)) continue;
+    bool left = false;
+    for (const auto& o : model_.obstacles) left = left || o.label == label;
+    if (!left && std::find(namesGone.begin(), namesGone.end(), label) == namesGone.end()) namesGone.push_back(label);
+  }
+  for (const auto& n : namesGone) model_.obstacleNames.erase(n);
   Change change;
   change.cause = what;
   change.world = true;
-  change.undo = [this, taken, wasNamed, name] {
+  change.undo = [this, taken, namesGone] {
     for (const auto& t : taken) {
       model_.obstacles.insert(model_.obstacles.begin() + ptrdiff_t(t.index), t.obstacle);
       obstacle_ids_.insert(obstacle_ids_.begin() + ptrdiff_t(t.index), world_->addObstacle(t.obstacle));
     }
-    if (wasNamed) model_.obstacleNames.insert(name);
+    for (const auto& n : namesGone) model_.obstacleNames.insert(n);
   };
   return commitChange(s, std::move(change));
 }
