@@ -73,6 +73,20 @@ void Executor::placeObject(uint32_t object, CellIndex cell) {
                               {"value", true}});
 }
 
+bool Executor::holdsAt(const StateFormula& f, CellIndex cell) const {
+  struct At final : WorldView {
+    const WorldView& now;
+    CellIndex cell;
+    At(const WorldView& n, CellIndex c) : now(n), cell(c) {}
+    CellIndex robotCell() const override { return cell; }
+    std::optional<CellIndex> objectCell(uint32_t o) const override { return now.objectCell(o); }
+    bool fact(uint32_t id) const override { return now.fact(id); }
+    bool event(uint32_t id) const override { return now.event(id); }
+    bool input(uint32_t id) const override { return now.input(id); }
+  };
+  return f.eval(At(static_cast<const WorldView&>(*this), cell));
+}
+
 void Executor::unplaceObject(uint32_t object) {
   if (object >= objects_.size() || !objects_[object]) return;
   trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(*objects_[object]) + ")"},
@@ -136,6 +150,16 @@ void Executor::dequeue(MissionRecord* m) {
 // ---- Missions ---------------------------------------------------------------
 
 void Executor::startNextMission() {
+  MissionRecord* next = queue_.front();
+  if (beforeStart) {
+    const StartCheck c = beforeStart(*next);
+    if (c == StartCheck::NotNow) return;   // Ctrl-C: it stays first in the queue
+    if (c == StartCheck::Failed) {
+      queue_.pop_front();
+      say(next->name + " FAILED before it started: " + next->failure);
+      return;
+    }
+  }
   active_ = queue_.front();
   queue_.pop_front();
   active_->status = MissionRecord::Status::Running;

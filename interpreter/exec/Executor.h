@@ -61,6 +61,8 @@ class Executor final : private bt::Host, private WorldView {
   const std::vector<uint8_t>& facts() const { return facts_; }
   // A state formula in the state now (for checks before a change commits).
   bool holdsNow(const StateFormula& f) const { return f.eval(*this); }
+  // The same with the robot in `cell` (the cell it is arriving at, mid-move).
+  bool holdsAt(const StateFormula& f, CellIndex cell) const;
   void setFact(uint32_t fact, bool value);
   void setInput(uint32_t input, bool value);
   void scheduleInput(uint64_t tick, uint32_t input, bool value);
@@ -76,6 +78,10 @@ class Executor final : private bt::Host, private WorldView {
                  uint64_t tickCap = kDefaultTickCap);
   // Called after every tick of a run (animation frames).
   std::function<void()> afterTick;
+  // Called when a queued mission is about to start, with the robot at rest:
+  // the session checks it against the state it really starts from.
+  enum class StartCheck { Start, Failed, NotNow };
+  std::function<StartCheck(MissionRecord&)> beforeStart;
   // Called every few thousand ticks of a long run with the ticks done so far.
   std::function<void(uint64_t)> onProgress;
   // The motion action that chose the robot's last move, or -1.

@@ -32,6 +32,46 @@ MissionRecord* SessionState::runningMission() {
   return nullptr;
 }
 
+Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
+  const PlanState now = exec_->currentPrediction(symbols_.objects.size());
+  bool same = m.startCells.contains(exec_->restCell()) && now.facts == m.startState.facts;
+  for (size_t i = 0; same && i < now.objects.size(); ++i) {
+    const bool predicted = i < m.startState.objects.size() && m.startState.objects[i].present;
+    same = now.objects[i].present == predicted &&
+           (!predicted || now.objects[i].cells.subsetOf(m.startState.objects[i].cells));
+  }
+  if (same) return Executor::StartCheck::Start;
+  const std::string cause = "the state it starts in (not the one predicted)";
+  auto spec = resolveSpec(m.classified);
+  std::string reason;
+  if (auto* d = std::get_if<Diagnostic>(&spec)) {
+    reason = d->message;
+  } else {
+    Planned p = planMission(m.name, std::get<MissionSpec>(spec), now, now.robot);
+    if (p.cancelled) return Executor::StartCheck::NotNow;
+    if (!p.synth.ok()) {
+      reason = "cannot synthesize: " + p.synth.error;
+    } else if (!p.winning.realizable) {
+      reason = p.winning.reason;
+    } else {
+      m.spec = std::get<MissionSpec>(std::move(spec));
+      m.synth = std::move(p.synth);
+      m.winning = std::move(p.winning);
+      m.startCells = std::move(p.startCells);
+      m.startState = std::move(p.startState);
+      trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", true},
+                                            {"cells", m.winning.winning.count()}});
+      return Executor::StartCheck::Start;
+    }
+  }
+  m.status = MissionRecord::Status::Failed;
+  m.failure = "unrealizable from " + cause + ": " + reason;
+  trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", false}, {"cells", 0},
+                                        {"reason", reason}});
+  trace_.write(exec_->now(), "failed", {{"mission", m.name}, {"reason", m.failure}, {"after_change", true}});
+  return Executor::StartCheck::Failed;
+}
+
 bool SessionState::touches(const MissionRecord& m, const Change& change) const {
   if (change.world) return true;
   auto objectNamed = [&](uint32_t id) {
@@ -144,13 +184,24 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // has stopped for a cancel or a failure too (the mission's run lasts
   // until then).
   if (running && touches(*running, change)) {
+    // Mid-move the robot is committed to the cell it is arriving at: the
+    // conjunct must hold there too, and a next-step response due now is
+    // answered there.
     auto spec = resolveSpec(running->classified);   // with the change: a region may have moved
+    const CellIndex here = exec_->robotCell(), arriving = exec_->restCell();
     if (auto* now = std::get_if<MissionSpec>(&spec))
-      for (const auto& item : now->items)
-        if ((item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse) &&
-            !exec_->holdsNow(item.body))
+      for (const auto& item : now->items) {
+        const bool safety =
+            item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse;
+        bool broken = safety && (!exec_->holdsAt(item.body, here) || !exec_->holdsAt(item.body, arriving));
+        if (item.kind == lang::ConjunctKind::NextResponse && exec_->moving())
+          broken = exec_->holdsAt(item.trigger, here) && !exec_->holdsAt(item.body, arriving);
+        if (broken)
           return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
-                                                       running->name + " now"));
+                                                       running->name + (exec_->moving() ? " when " +
+                                                       model_.robot->name + " arrives in " + cellText(arriving)
+                                                                                    : std::string(" now"))));
+      }
   }
   if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
     runPlan = replanRunning(*running, change.cause);
@@ -248,6 +299,21 @@ StmtResult SessionState::removeObject(const lang::Statement& s, const lang::Name
   const auto at = exec_->objectCell(id);
   if (!at)
     return Diagnostic::error(name.range, "the object " + name.text + " lies nowhere now (it is held or was used up)");
+  // An action that names it as a constant would name nothing (found by review).
+  for (const auto& a : model_.actions) {
+    auto names = [&](const SchemaAtom& at) {
+      for (const auto& t : at.args)
+        if (!t.isParam && t.constant == name.text) return true;
+      return false;
+    };
+    bool uses = false;
+    for (const auto& l : a.pre) uses = uses || names(l.atom);
+    for (const auto& l : a.eff) uses = uses || names(l.atom);
+    for (const auto& e : a.emits) uses = uses || names(e);
+    if (uses)
+      return Diagnostic::error(name.range, "the action " + a.name + " names the object " + name.text +
+                                               ": it cannot be removed");
+  }
   const Object before = model_.objects.at(name.text);
   traceWorldIfStale();
   exec_->unplaceObject(id);
@@ -408,11 +474,16 @@ StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelSt
   }
   // Running: the robot halts at its next cell centre; the queue goes on
   // from there, so it is re-planned first.
+  // A refused cancel gives back the re-plan a change made before it (found
+  // by review: the robot went on with the old strategy in the new world).
+  auto pending = std::make_shared<std::unique_ptr<PendingPlan>>(std::move(m->pending));
   m->status = MissionRecord::Status::Cancelled;
-  m->pending.reset();
   Change change;
   change.cause = "cancelling " + m->name;
-  change.undo = [m] { m->status = MissionRecord::Status::Running; };
+  change.undo = [m, pending] {
+    m->status = MissionRecord::Status::Running;
+    m->pending = std::move(*pending);
+  };
   // commitChange's settle stops the robot now at rest, else on arrival.
   return commitChange(s, std::move(change));
 }

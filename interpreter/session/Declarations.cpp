@@ -130,6 +130,13 @@ StmtResult SessionState::doObstacleShape(const lang::Statement& s, const std::op
                                           number(H) + " metres, origin at the corner of cell (" +
                                           std::to_string(model_.grid.rows) + ",1))");
   const auto id = world_->addObstacle(o);
+  // Like a cell obstacle, a shape may not cover an object's cell (a saved
+  // session declares obstacles before objects: found by review).
+  for (const auto& [objectName, obj] : model_.objects)
+    if (auto c = exec_->objectCell(symbols_.objects.find(objectName)); c && !world_->isFree(*c)) {
+      world_->removeObstacle(id);
+      return Diagnostic::error(s.range, "this obstacle would cover the object " + objectName + " at " + cellText(*c));
+    }
   model_.obstacles.push_back(o);
   obstacle_ids_.push_back(id);
   if (name) model_.obstacleNames.insert(name->text);
@@ -220,6 +227,21 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
     exec_->setWorld(world_.get(), game_.get());
     return Diagnostic::error(s.keywordRange, "interrupted while building the world for the footprint of " +
                                                  robot.name + "; the robot is not added");
+  }
+  // Objects lie in cells the robot can stand in: a wider footprint may
+  // make one of them unusable.
+  std::string blockedObject;
+  for (const auto& [objectName, obj] : model_.objects)
+    if (auto c = exec_->objectCell(symbols_.objects.find(objectName)); c && !world_->isFree(*c) && blockedObject.empty())
+      blockedObject = objectName + " at " + cellText(*c);
+  if (!blockedObject.empty()) {
+    model_.robot.reset();
+    world_ = std::move(previous);
+    game_ = std::move(previousGame);
+    obstacle_ids_ = previousIds;
+    exec_->setWorld(world_.get(), game_.get());
+    return Diagnostic::error(s.range, "with radius " + number(robot.radius) + " m the robot could not reach the object " +
+                                          blockedObject + ": it would lie in an obstacle");
   }
   if (!world_->isFree(robot.start)) {
     model_.robot.reset();

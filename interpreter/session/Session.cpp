@@ -36,6 +36,7 @@ SessionState::SessionState(SessionOptions options, std::ostream& out, std::ostre
     : options_(std::move(options)), out_(out), err_(err), limits_(options_.limits) {
   if (!options_.tracePath.empty()) startupError = trace_.open(options_.tracePath);
   exec_ = std::make_unique<Executor>(model_, symbols_, trace_, out_, options_.seed);
+  exec_->beforeStart = [this](MissionRecord& m) { return checkStart(m); };
 }
 
 void SessionState::report(const lang::Diagnostic& d, const lang::SourceBuffer& source) {
@@ -168,7 +169,42 @@ StmtResult SessionState::checkNewName(const lang::Name& n) const {
   auto k = model_.kindOf(n.text);
   for (const auto& m : missions_)
     if (m->name == n.text) k = Model::NameKind::Mission;
+  // A fact or event already spoken of (an action's pre, eff or emits, a
+  // fact statement, a mission's atom) keeps its meaning: a region or input
+  // of that name would change what those atoms read (found by review).
+  auto predicateUse = [&]() -> const char* {
+    for (const auto& a : model_.actions) {
+      for (const auto& l : a.eff)
+        if (l.atom.predicate == n.text) return "a fact (an effect of the action ";
+      for (const auto& e : a.emits)
+        if (e.predicate == n.text) return "an event (emitted by the action ";
+      for (const auto& l : a.pre)
+        if (l.atom.predicate == n.text) return "a fact (a precondition of the action ";
+    }
+    return nullptr;
+  };
   if (k == Model::NameKind::None) {
+    if (const char* what = predicateUse()) {
+      std::string action;
+      for (const auto& a : model_.actions) {
+        bool uses = false;
+        for (const auto& l : a.eff) uses = uses || l.atom.predicate == n.text;
+        for (const auto& e : a.emits) uses = uses || e.predicate == n.text;
+        for (const auto& l : a.pre) uses = uses || l.atom.predicate == n.text;
+        if (uses) { action = a.name; break; }
+      }
+      return lang::Diagnostic::error(n.range, "'" + n.text + "' is already " + what + action + ")");
+    }
+    for (const auto& f : model_.initialFacts)
+      if (f == n.text || f.rfind(n.text + "(", 0) == 0)
+        return lang::Diagnostic::error(n.range, "'" + n.text + "' is already a fact ('fact " + f + "')");
+    for (const auto& m : missions_)
+      for (const auto& item : m->spec.items)
+        for (const StateFormula* f : {&item.body, &item.trigger})
+          for (const auto& a : f->atoms())
+            if ((a.kind == AtomRef::Kind::Fact || a.kind == AtomRef::Kind::Event) && a.predicate == n.text)
+              return lang::Diagnostic::error(n.range, "'" + n.text + "' is already a fact or event of the mission " +
+                                                          m->name);
     for (auto kw : lang::allKeywords())
       if (kw == n.text)
         return lang::Diagnostic::error(n.range, "'" + n.text + "' is a keyword and cannot name anything");

@@ -142,6 +142,10 @@ class SessionState {
   // The robot's footprint, at rest or along the rest of its move, is clear.
   bool robotClear() const;
   MissionRecord* runningMission();
+  // Executor::beforeStart: a queued mission whose predicted start differs
+  // from the state it really starts in (a reaction of the mission before it
+  // set a fact, say) is planned again from there, or fails before it runs.
+  Executor::StartCheck checkStart(MissionRecord& m);
 
   // ---- Missions (Missions.cpp) -----------------------------------------
   struct Planned {

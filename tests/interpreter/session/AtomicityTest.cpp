@@ -60,5 +60,22 @@ TEST(Atomicity, TheSessionGoesOnAfterEveryError) {
   EXPECT_NE(p.out.str().find("m done"), std::string::npos) << p.out.str();
 }
 
+// A refused cancel changes nothing, not even the re-plan a change made just
+// before it while the robot was on its way (found by review: the robot went
+// on with the old strategy, through the zone's new cell).
+TEST(Atomicity, ARefusedCancelKeepsTheRunningMissionsReplan) {
+  Prompt p;
+  ASSERT_EQ(p.enter("world 3 by 5\nregion RZ = (3,1)\nregion T = (1,5)\nregion S = (1,2)\nregion T2 = (3,5)\n"
+                    "robot R at (1,1)\naction MoveTo(p) pre - eff at(R, p)\nmission m: G !RZ & F T\nrun 0.5 s\n"
+                    "mission q: G !S & F T2\nregion RZ = (1,4)\n"),
+            RunStatus::Ok)
+      << p.err.str();
+  EXPECT_EQ(p.enter("cancel m"), RunStatus::Error);
+  EXPECT_NE(p.err.str().find("would make the queued mission q unrealizable"), std::string::npos) << p.err.str();
+  ASSERT_EQ(p.enter("run"), RunStatus::Ok) << p.err.str();
+  ASSERT_EQ(p.enter("check m"), RunStatus::Ok) << p.err.str();
+  EXPECT_NE(p.out.str().find("m: satisfied"), std::string::npos) << p.out.str();
+}
+
 }  // namespace
 }  // namespace btsynth::interp
