@@ -233,11 +233,7 @@ void Executor::settle() {
   for (size_t r = 0; r < m.synth.reactions.size() && r < latches_.size(); ++r)
     carried[m.spec.items[m.synth.reactions[r].item].conjunct] =
         Carried{latches_[r], engine_ && engine_->pending(uint32_t(r))};
-  m.spec = std::move(p->spec);
-  m.synth = std::move(p->synth);
-  m.winning = std::move(p->winning);
-  m.startCells = std::move(p->startCells);
-  m.startState = std::move(p->startState);
+  m.adopt(std::move(*p));
   ++m.replans;
   latches_.assign(m.synth.reactions.size(), {});
   buildEngine();

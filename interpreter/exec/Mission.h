@@ -57,6 +57,14 @@ struct MissionRecord {
     return false;
   }
   bool hasGoals() const { return !synth.goals.empty(); }
+  // Takes a new plan's spec, tree, strategy and start as its own.
+  void adopt(PendingPlan&& p) {
+    spec = std::move(p.spec);
+    synth = std::move(p.synth);
+    winning = std::move(p.winning);
+    startCells = std::move(p.startCells);
+    startState = std::move(p.startState);
+  }
 };
 
 const char* missionStatusName(MissionRecord::Status s);

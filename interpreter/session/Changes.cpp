@@ -42,32 +42,18 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   }
   if (same) return Executor::StartCheck::Start;
   const std::string cause = "the state it starts in (not the one predicted)";
-  auto spec = resolveSpec(m.classified);
-  std::string reason;
-  if (auto* d = std::get_if<Diagnostic>(&spec)) {
-    reason = d->message;
-  } else {
-    Planned p = planMission(m.name, std::get<MissionSpec>(spec), now, now.robot);
-    if (p.cancelled) return Executor::StartCheck::NotNow;
-    if (!p.synth.ok()) {
-      reason = "cannot synthesize: " + p.synth.error;
-    } else if (!p.winning.realizable) {
-      reason = p.winning.reason;
-    } else {
-      m.spec = std::get<MissionSpec>(std::move(spec));
-      m.synth = std::move(p.synth);
-      m.winning = std::move(p.winning);
-      m.startCells = std::move(p.startCells);
-      m.startState = std::move(p.startState);
-      trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", true},
-                                            {"cells", m.winning.winning.count()}});
-      return Executor::StartCheck::Start;
-    }
+  std::unique_ptr<PendingPlan> p = planFromNow(m, cause);
+  if (!p) return Executor::StartCheck::NotNow;
+  if (p->realizable) {
+    m.adopt(std::move(*p));
+    trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", true},
+                                          {"cells", m.winning.winning.count()}});
+    return Executor::StartCheck::Start;
   }
   m.status = MissionRecord::Status::Failed;
-  m.failure = "unrealizable from " + cause + ": " + reason;
+  m.failure = "unrealizable from " + cause + ": " + p->reason;
   trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", false}, {"cells", 0},
-                                        {"reason", reason}});
+                                        {"reason", p->reason}});
   trace_.write(exec_->now(), "failed", {{"mission", m.name}, {"reason", m.failure}, {"after_change", true}});
   return Executor::StartCheck::Failed;
 }
@@ -108,7 +94,7 @@ bool SessionState::robotClear() const {
   return world_->sweptFree(exec_->robotPose(), world_->cellCentre(exec_->restCell()));
 }
 
-std::unique_ptr<PendingPlan> SessionState::replanRunning(MissionRecord& m, const std::string& cause) {
+std::unique_ptr<PendingPlan> SessionState::planFromNow(MissionRecord& m, const std::string& cause) {
   auto p = std::make_unique<PendingPlan>();
   p->cause = cause;
   auto spec = resolveSpec(m.classified);
@@ -117,7 +103,8 @@ std::unique_ptr<PendingPlan> SessionState::replanRunning(MissionRecord& m, const
     return p;
   }
   // What is already achieved stays achieved: an F conjunct witnessed since
-  // the mission started is not planned again. G F cycles restart from here
+  // the mission started is not planned again (a mission not yet started
+  // has witnessed nothing). G F cycles restart from here
   // (the count is kept); reactions keep what they owe (Executor::settle).
   for (const auto& item : std::get<MissionSpec>(spec).items)
     if (!(item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() && m.witnessed[item.conjunct]))
@@ -183,7 +170,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // something a re-plan could avoid: refused. This holds until the robot
   // has stopped for a cancel or a failure too (the mission's run lasts
   // until then).
-  if (running && touches(*running, change)) {
+  const bool touched = running && touches(*running, change);
+  if (touched) {
     // Mid-move the robot is committed to the cell it is arriving at: the
     // conjunct must hold there too, and a next-step response due now is
     // answered there.
@@ -203,8 +191,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                                                     : std::string(" now"))));
       }
   }
-  if (running && running->status == MissionRecord::Status::Running && touches(*running, change)) {
-    runPlan = replanRunning(*running, change.cause);
+  if (touched && running->status == MissionRecord::Status::Running) {
+    runPlan = planFromNow(*running, change.cause);
     if (!runPlan) return interrupted(running->name);
   }
   PlanState next;

@@ -137,8 +137,9 @@ class SessionState {
   std::variant<ChangeOutcome, lang::Diagnostic> applyChange(const lang::Statement& s, Change change);
   void reportChange(const ChangeOutcome& outcome);
   bool touches(const MissionRecord& m, const Change& change) const;
-  // The running mission re-planned from the robot's state now; null on Ctrl-C.
-  std::unique_ptr<PendingPlan> replanRunning(MissionRecord& m, const std::string& cause);
+  // `m` planned again from the robot's state now (the running mission after
+  // a change, or a queued one at its start); null on Ctrl-C.
+  std::unique_ptr<PendingPlan> planFromNow(MissionRecord& m, const std::string& cause);
   // The robot's footprint, at rest or along the rest of its move, is clear.
   bool robotClear() const;
   MissionRecord* runningMission();
