@@ -520,13 +520,7 @@ void Executor::startMove(int dir) {
     if (best < 0) {
       // Staying must answer every due response: the response fixpoint
       // keeps only cells where moving or staying does (Algorithm 6).
-      bool stayAnswers = true;
-      size_t k = 0;
-      for (const auto& item : active_->spec.items) {
-        if (item.kind != lang::ConjunctKind::NextResponse) continue;
-        const CellBits& answer = active_->winning.responseAnswers[k++];
-        if (item.trigger.eval(*this) && !answer.test(robot_cell_)) stayAnswers = false;
-      }
+      const bool stayAnswers = stayingAnswersResponses();
       assert(stayAnswers && "the response fixpoint left a cell that can neither move nor stay");
       if (!stayAnswers)
         trace_.write(now_, "error", {{"message", "no move of " + robotName() + " at " + cellText(robot_cell_) +
@@ -555,18 +549,21 @@ void Executor::startMove(int dir) {
   move_done_ = 0;
 }
 
+bool Executor::stayingAnswersResponses() const {
+  size_t k = 0;
+  for (const auto& item : active_->spec.items) {
+    if (item.kind != lang::ConjunctKind::NextResponse) continue;
+    const CellBits& answer = active_->winning.responseAnswers[k++];
+    if (item.trigger.eval(*this) && !answer.test(robot_cell_)) return false;
+  }
+  return true;
+}
+
 void Executor::enforceResponses(bool movedThisTick) {
   if (movedThisTick) return;
   // The robot stays this step: that answers a due response only if its
   // cell already satisfies it; otherwise it must move now.
-  size_t k = 0;
-  bool violated = false;
-  for (const auto& item : active_->spec.items) {
-    if (item.kind != lang::ConjunctKind::NextResponse) continue;
-    const CellBits& answer = active_->winning.responseAnswers[k++];
-    if (item.trigger.eval(*this) && !answer.test(robot_cell_)) violated = true;
-  }
-  if (!violated) return;
+  if (stayingAnswersResponses()) return;
   for (size_t id = 0; id < runs_.size(); ++id)
     if (runs_[id].started && !active_->synth.plan.actions[id].isMotion()) halt(static_cast<uint32_t>(id));
   const uint8_t mask = game_->moveMask(robot_cell_);

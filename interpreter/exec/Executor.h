@@ -118,6 +118,8 @@ class Executor final : private bt::Host, private WorldView {
   void startMove(int dir);
   bool shieldAllows(CellIndex from, int dir) const;
   void enforceResponses(bool movedThisTick);
+  // Every next-step response due now is answered if the robot stays put.
+  bool stayingAnswersResponses() const;
   void applyEffects(const GroundAction& a);
   void emitDone(MissionRecord& m, const char* why);
   // Ends the running mission without success: halts what it was doing,

@@ -277,12 +277,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
 // ---- Taking things back --------------------------------------------------------
 
 StmtResult SessionState::removeObject(const lang::Statement& s, const lang::Name& name) {
-  if (!model_.objects.count(name.text)) {
-    auto k = model_.kindOf(name.text);
-    return Diagnostic::error(name.range, k == Model::NameKind::None
-                                             ? "no object named '" + name.text + "'"
-                                             : "'" + name.text + "' is " + nameKindNoun(k) + ", not an object");
-  }
+  if (!model_.objects.count(name.text)) return notA(name, "object", "an object");
   const uint32_t id = symbols_.objects.find(name.text);
   const auto at = exec_->objectCell(id);
   if (!at)
@@ -351,19 +346,11 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
     for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
       if (model_.slippery.count(c)) taken.push_back(c);
     if (taken.empty()) return Diagnostic::error(s.range, "none of these cells is slippery");
-    for (CellIndex c : taken) {
-      model_.slippery.erase(c);
-      world_->setSlippery(c, false);
-    }
+    markSlippery(taken, false);
     Change change;
     change.cause = "removing slippery " + cellText(taken.front()) + (taken.size() > 1 ? " and more" : "");
     change.world = true;
-    change.undo = [this, taken] {
-      for (CellIndex c : taken) {
-        model_.slippery.insert(c);
-        world_->setSlippery(c, true);
-      }
-    };
+    change.undo = [this, taken] { markSlippery(taken, true); };
     return commitChange(s, std::move(change));
   }
   // Obstacles: by name (every part of it), or the whole-cell obstacles on cells.
@@ -372,12 +359,7 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
   if (r.name) {
     for (size_t i = 0; i < model_.obstacles.size(); ++i)
       if (model_.obstacleNames.count(r.name->text) && model_.obstacles[i].label == r.name->text) which.push_back(i);
-    if (which.empty()) {
-      auto k = model_.kindOf(r.name->text);
-      return Diagnostic::error(r.name->range, k == Model::NameKind::None
-                                                  ? "no obstacle named '" + r.name->text + "'"
-                                                  : "'" + r.name->text + "' is " + nameKindNoun(k) + ", not an obstacle");
-    }
+    if (which.empty()) return notA(*r.name, "obstacle", "an obstacle");
     what = "obstacle " + r.name->text;
   } else {
     auto cells = cellsOf(r.cells, limits_.maxObstacleCells, "obstacles");

@@ -184,18 +184,13 @@ StmtResult SessionState::doSlippery(const lang::Statement& s, const lang::Slippe
   if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
   std::vector<CellIndex> added;
   for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
-    if (model_.slippery.insert(c).second) added.push_back(c);
-  for (CellIndex c : added) world_->setSlippery(c, true);
+    if (!model_.slippery.count(c)) added.push_back(c);
   if (added.empty()) return std::nullopt;   // nothing new
+  markSlippery(added, true);
   Change change;
   change.cause = "slippery " + cellText(added.front()) + (added.size() > 1 ? " and more" : "");
   change.world = true;
-  change.undo = [this, added] {
-    for (CellIndex c : added) {
-      model_.slippery.erase(c);
-      world_->setSlippery(c, false);
-    }
-  };
+  change.undo = [this, added] { markSlippery(added, false); };
   return commitChange(s, std::move(change));
 }
 

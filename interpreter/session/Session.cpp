@@ -255,10 +255,22 @@ MissionRecord* SessionState::findMission(const std::string& name) {
 
 std::variant<MissionRecord*, lang::Diagnostic> SessionState::missionNamed(const lang::Name& n) {
   if (MissionRecord* m = findMission(n.text)) return m;
+  return notA(n, "mission", "a mission");
+}
+
+lang::Diagnostic SessionState::notA(const lang::Name& n, const std::string& noun, const std::string& article) const {
   const auto k = model_.kindOf(n.text);
   return lang::Diagnostic::error(n.range, k == Model::NameKind::None
-                                              ? "no mission named '" + n.text + "'"
-                                              : "'" + n.text + "' is " + nameKindNoun(k) + ", not a mission");
+                                              ? "no " + noun + " named '" + n.text + "'"
+                                              : "'" + n.text + "' is " + nameKindNoun(k) + ", not " + article);
+}
+
+void SessionState::markSlippery(const std::vector<CellIndex>& cells, bool on) {
+  for (CellIndex c : cells) {
+    if (on) model_.slippery.insert(c);
+    else model_.slippery.erase(c);
+    world_->setSlippery(c, on);
+  }
 }
 
 bool SessionState::rebuildWorld() {

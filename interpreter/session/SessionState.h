@@ -100,6 +100,10 @@ class SessionState {
   MissionRecord* findMission(const std::string& name);
   // The mission a statement names, or the error saying what the name is.
   std::variant<MissionRecord*, lang::Diagnostic> missionNamed(const lang::Name& n);
+  // "no NOUN named 'x'", or "'x' is a region, not ARTICLE-NOUN".
+  lang::Diagnostic notA(const lang::Name& n, const std::string& noun, const std::string& article) const;
+  // Sets or clears the slippery flag of `cells` in the model and the world.
+  void markSlippery(const std::vector<CellIndex>& cells, bool on);
   // Builds (or rebuilds, for a new robot radius) the abstraction.
   // false: Ctrl-C stopped it, and world_ is as it was.
   bool rebuildWorld();
