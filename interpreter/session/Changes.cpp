@@ -161,6 +161,13 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     return refuse(Diagnostic::error(s.range, "this would touch the robot " + model_.robot->name +
                                                  (exec_->moving() ? " on its way to " : "'s footprint at ") +
                                                  cellText(exec_->restCell())));
+  // Objects lie in cells the robot can stand in, whatever the obstacle's
+  // shape (a saved session declares obstacles before objects: found by
+  // review, for a box on an object).
+  for (const auto& [name, obj] : model_.objects)
+    if (auto c = exec_->objectCell(symbols_.objects.find(name)); c && !world_->isFree(*c))
+      return refuse(Diagnostic::error(s.range, "this would leave the object " + name + " at " + cellText(*c) +
+                                                   " in an obstacle"));
 
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();

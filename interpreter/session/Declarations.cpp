@@ -130,13 +130,6 @@ StmtResult SessionState::doObstacleShape(const lang::Statement& s, const std::op
                                           number(H) + " metres, origin at the corner of cell (" +
                                           std::to_string(model_.grid.rows) + ",1))");
   const auto id = world_->addObstacle(o);
-  // Like a cell obstacle, a shape may not cover an object's cell (a saved
-  // session declares obstacles before objects: found by review).
-  for (const auto& [objectName, obj] : model_.objects)
-    if (auto c = exec_->objectCell(symbols_.objects.find(objectName)); c && !world_->isFree(*c)) {
-      world_->removeObstacle(id);
-      return Diagnostic::error(s.range, "this obstacle would cover the object " + objectName + " at " + cellText(*c));
-    }
   model_.obstacles.push_back(o);
   obstacle_ids_.push_back(id);
   if (name) model_.obstacleNames.insert(name->text);
