@@ -14,7 +14,8 @@ option(BTSYNTH_TESTS "Build the test suite" ON)
 option(BTSYNTH_BENCH "Build the Google Benchmark suite" ON)
 option(BTSYNTH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Designated initializers may leave members at their defaults (C++20 style).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 if(BTSYNTH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -5,6 +5,7 @@ add_library(btsynth_lang STATIC
   Diagnostic.cpp
   Formula.cpp
   FormulaParser.cpp
+  HelpText.cpp
   Keywords.cpp
   Lexer.cpp
   ParseContext.cpp

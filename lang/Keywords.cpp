@@ -4,16 +4,13 @@
 #include <algorithm>
 
 #include "lang/Parser.h"
+#include "lang/Statements.h"
 
 namespace btsynth::lang {
 
 const std::vector<std::string_view>& statementKeywords() {
   static const std::vector<std::string_view> words = [] {
-    std::vector<std::string_view> w = {
-        "action", "at",     "cancel", "check",   "exit",   "export",   "fact",
-        "help",   "input",  "load",   "mission", "object", "obstacle", "quit",
-        "region", "remove", "robot",  "run",     "set",    "show",     "slippery",
-        "save",   "snapshot", "step", "world"};
+    std::vector<std::string_view> w(kStatementKeywords.begin(), kStatementKeywords.end());
     std::sort(w.begin(), w.end());
     return w;
   }();

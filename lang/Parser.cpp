@@ -10,6 +10,7 @@
 #include "lang/Keywords.h"
 #include "lang/Lexer.h"
 #include "lang/ParseContext.h"
+#include "lang/Statements.h"
 #include "lang/Terms.h"
 
 namespace btsynth::lang {
@@ -233,28 +234,19 @@ Statement StatementParser::parseStatement() {
   }
 
   using Rule = StatementBody (StatementParser::*)();
-  static const std::array<std::pair<std::string_view, Rule>, 25> kRules = {{
-      {"world", &StatementParser::parseWorld},       {"obstacle", &StatementParser::parseObstacle},
-      {"region", &StatementParser::parseRegion},     {"slippery", &StatementParser::parseSlippery},
-      {"robot", &StatementParser::parseRobot},       {"object", &StatementParser::parseObject},
-      {"fact", &StatementParser::parseFact},         {"input", &StatementParser::parseInput},
-      {"action", &StatementParser::parseAction},     {"mission", &StatementParser::parseMission},
-      {"run", &StatementParser::parseRun},           {"step", &StatementParser::parseStep},
-      {"set", &StatementParser::parseSet},           {"at", &StatementParser::parseAt},
-      {"show", &StatementParser::parseShow},         {"export", &StatementParser::parseExport},
-      {"snapshot", &StatementParser::parseSnapshot}, {"check", &StatementParser::parseCheck},
-      {"load", &StatementParser::parseLoad},         {"help", &StatementParser::parseHelp},
-      {"quit", &StatementParser::parseQuit},         {"exit", &StatementParser::parseQuit},
-      {"remove", &StatementParser::parseRemove},     {"cancel", &StatementParser::parseCancel},
-      {"save", &StatementParser::parseSave},
-  }};
-  for (const auto& [name, rule] : kRules) {
-    if (name != keyword) continue;
-    stmt.body = (this->*rule)();
+  // One rule per keyword of lang/Statements.def: a keyword whose parse
+  // function is missing does not compile.
+  static constexpr std::array<Rule, kStatementCount> kRules = {
+#define STATEMENT(KEYWORD, RULE) &StatementParser::parse##RULE,
+#include "lang/Statements.def"
+  };
+  for (size_t i = 0; i < kStatementCount; ++i) {
+    if (kStatementKeywords[i] != keyword) continue;
+    stmt.body = (this->*kRules[i])();
     stmt.range = spanOf(first.range, cx_.previous().range);
     return stmt;
   }
-  assert(false && "a statement keyword without a rule");
+  assert(false && "statementKeywords() and lang/Statements.def disagree");
   cx_.failAt(first.range, "unknown statement " + quoted(keyword));
 }
 

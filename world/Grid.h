@@ -4,6 +4,7 @@
 // S_ij); a CellIndex is the row-major 0-based (row-1)*cols + (col-1).
 #pragma once
 
+#include <compare>
 #include <cstdint>
 
 namespace btsynth::world {
@@ -16,11 +17,24 @@ enum class Dir : uint8_t { N, E, S, W, NE, SE, SW, NW };
 
 inline constexpr int kDirCount = 8;
 
+// A cell (row, col), 1-based: the way the language, the trace and the
+// messages name it. The one place that turns it into an index is GridSpec.
+struct Cell {
+  int32_t row = 1;
+  int32_t col = 1;
+  friend auto operator<=>(const Cell&, const Cell&) = default;
+};
+
 struct GridSpec {
   int32_t rows = 0;
   int32_t cols = 0;
   double cellSize = 1.0;   // metres, the side s of a square cell
   int moves = 4;           // 4 or 8
+
+  constexpr bool contains(Cell c) const { return c.row >= 1 && c.col >= 1 && c.row <= rows && c.col <= cols; }
+  // Row-major, 0-based; `c` must be inside.
+  constexpr CellIndex index(Cell c) const { return CellIndex(c.row - 1) * CellIndex(cols) + CellIndex(c.col - 1); }
+  constexpr Cell cell(CellIndex i) const { return {int32_t(i / CellIndex(cols)) + 1, int32_t(i % CellIndex(cols)) + 1}; }
 };
 
 constexpr uint8_t dirBit(Dir d) { return uint8_t(1u << unsigned(d)); }

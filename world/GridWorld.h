@@ -49,10 +49,10 @@ class GridWorld {
   // that only touches an obstacle counts as a collision.
   double footprintRadius() const { return footprintRadius_; }
   size_t cellCount() const { return cellCount_; }
-  int32_t rowOf(CellIndex c) const { return int32_t(c / uint32_t(spec_.cols)) + 1; }
-  int32_t colOf(CellIndex c) const { return int32_t(c % uint32_t(spec_.cols)) + 1; }
+  int32_t rowOf(CellIndex c) const { return spec_.cell(c).row; }
+  int32_t colOf(CellIndex c) const { return spec_.cell(c).col; }
   CellIndex indexOf(int32_t row, int32_t col) const {
-    return CellIndex(row - 1) * CellIndex(spec_.cols) + CellIndex(col - 1);
+    return spec_.index(Cell{row, col});
   }
   Eigen::Vector2d cellCentre(CellIndex c) const { return centreOf(rowOf(c), colOf(c)); }
   // The cell holding `p`; cells are half-open [lo, hi) in x and y.

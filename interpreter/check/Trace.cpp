@@ -258,6 +258,16 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.str("reason", w.reason, false);
     return w;
   }
+  if (ev == "replan") {
+    ReplanEvent r;
+    f.str("mission", r.mission, true);
+    f.str("cause", r.cause, false);
+    f.boolean("realizable", r.realizable, false);
+    f.integer("cells", r.cells, false, 0, kMaxCount);
+    f.str("reason", r.reason, false);
+    f.boolean("queued", r.queued, false);
+    return r;
+  }
   if (ev == "start") {
     StartEvent s;
     f.str("mission", s.mission, true);
@@ -280,6 +290,7 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
   if (ev == "end") {
     EndEvent e;
     f.str("reason", e.reason, false);
+    f.integer("ticks", e.ticks, false, 0, kMaxCount);
     return e;
   }
   if (ev == "action") {
@@ -287,6 +298,7 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.str("robot", a.robot, false);
     f.str("action", a.action, false);
     f.str("status", a.status, false);
+    f.boolean("halted", a.halted, false);
     return a;
   }
   if (ev == "cell") {

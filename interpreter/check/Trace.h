@@ -34,6 +34,7 @@ struct TraceRobot {
   std::string name;
   double radius = 0;
   double speed = 0;
+  friend bool operator==(const TraceRobot&, const TraceRobot&) = default;
 };
 
 // The grid rules a `world` line sets up; it replaces the previous one.
@@ -54,32 +55,62 @@ struct TraceWorld {
   const std::vector<GridCell>* region(const std::string& name) const;
   bool hasRobot(const std::string& name) const;
   bool hasInput(const std::string& name) const;
+  friend bool operator==(const TraceWorld&, const TraceWorld&) = default;
 };
 
 // ---- One struct per event kind ---------------------------------------------
+// The contract of each kind is docs/trace-format.md. The writer
+// (interpreter/trace/TraceWriter.h) takes these same structs, one function a
+// kind, and TraceRoundTripTest reads back what it writes.
 
-struct WorldEvent     { std::shared_ptr<const TraceWorld> world; };
-struct MissionEvent   { std::string name, formula, status, robot; int64_t btNodes = 0; };
-struct WinningEvent   { std::string mission; int64_t cells = 0; bool realizable = true; std::string reason; };
-struct StartEvent     { std::string mission; };
-struct DoneEvent      { std::string mission; int64_t cycles = 0; };
+struct WorldEvent {
+  std::shared_ptr<const TraceWorld> world;
+  friend bool operator==(const WorldEvent& a, const WorldEvent& b) {
+    return a.world && b.world ? *a.world == *b.world : a.world == b.world;
+  }
+};
+struct MissionEvent   { std::string name, formula, status, robot; int64_t btNodes = 0;
+                        friend bool operator==(const MissionEvent&, const MissionEvent&) = default; };
+struct WinningEvent   { std::string mission; int64_t cells = 0; bool realizable = true; std::string reason;
+                        friend bool operator==(const WinningEvent&, const WinningEvent&) = default; };
+// `replan`: a change re-solved a mission (a project addition).
+struct ReplanEvent    { std::string mission, cause; bool realizable = true; int64_t cells = 0; std::string reason;
+                        bool queued = false;
+                        friend bool operator==(const ReplanEvent&, const ReplanEvent&) = default; };
+struct StartEvent     { std::string mission;
+                        friend bool operator==(const StartEvent&, const StartEvent&) = default; };
+struct DoneEvent      { std::string mission; int64_t cycles = 0;
+                        friend bool operator==(const DoneEvent&, const DoneEvent&) = default; };
 // `failed` / `cancelled`: the mission stopped without success (a project addition).
-struct StopEvent      { std::string mission, reason; bool cancelled = false; bool afterChange = false; };
-// `end`: a run or step stopped (a project addition): done, amount, cap, interrupted.
-struct EndEvent       { std::string reason; };
-struct ActionEvent    { std::string robot, action, status; };
-struct CellEvent      { std::string robot; GridCell cell; };
+struct StopEvent      { std::string mission, reason; bool cancelled = false; bool afterChange = false;
+                        friend bool operator==(const StopEvent&, const StopEvent&) = default; };
+// `end`: a run or step stopped (a project addition): done, amount, cap,
+// interrupted, after `ticks` ticks.
+struct EndEvent       { std::string reason; int64_t ticks = 0;
+                        friend bool operator==(const EndEvent&, const EndEvent&) = default; };
+// `halted`: a failure because a higher-priority branch took over.
+struct ActionEvent    { std::string robot, action, status; bool halted = false;
+                        friend bool operator==(const ActionEvent&, const ActionEvent&) = default; };
+struct CellEvent      { std::string robot; GridCell cell;
+                        friend bool operator==(const CellEvent&, const CellEvent&) = default; };
 // `to` is where the robot will arrive; `intended` differs only on a slippery
 // `from` (the environment chose). Absent `intended` reads as `to`.
-struct MoveEvent      { std::string robot; GridCell from, to, intended; };
-struct FactEvent      { std::string fact; bool value = false; };
-struct EmitEvent      { std::string event; };
-struct InputEvent     { std::string name; bool value = false; };
-struct CollisionEvent { std::string robot, with; };
-struct ErrorEvent     { std::string message; };
-struct OtherEvent     { std::string ev; };   // a kind this checker does not know
+struct MoveEvent      { std::string robot; GridCell from, to, intended;
+                        friend bool operator==(const MoveEvent&, const MoveEvent&) = default; };
+struct FactEvent      { std::string fact; bool value = false;
+                        friend bool operator==(const FactEvent&, const FactEvent&) = default; };
+struct EmitEvent      { std::string event;
+                        friend bool operator==(const EmitEvent&, const EmitEvent&) = default; };
+struct InputEvent     { std::string name; bool value = false;
+                        friend bool operator==(const InputEvent&, const InputEvent&) = default; };
+struct CollisionEvent { std::string robot, with;
+                        friend bool operator==(const CollisionEvent&, const CollisionEvent&) = default; };
+struct ErrorEvent     { std::string message;
+                        friend bool operator==(const ErrorEvent&, const ErrorEvent&) = default; };
+struct OtherEvent     { std::string ev;    // a kind this checker does not know
+                        friend bool operator==(const OtherEvent&, const OtherEvent&) = default; };
 
-using EventBody = std::variant<WorldEvent, MissionEvent, WinningEvent, StartEvent, DoneEvent,
+using EventBody = std::variant<WorldEvent, MissionEvent, WinningEvent, ReplanEvent, StartEvent, DoneEvent,
                                StopEvent, EndEvent, ActionEvent, CellEvent, MoveEvent, FactEvent,
                                EmitEvent, InputEvent, CollisionEvent, ErrorEvent, OtherEvent>;
 

@@ -1,10 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The command line, the prompt and the help text (README.md).
-
-# The help text is data with no dependencies, so the interpreter core can
-# print it without pulling in readline.
-add_library(btsynth_help STATIC HelpText.cpp)
-target_include_directories(btsynth_help PUBLIC ${PROJECT_SOURCE_DIR})
+# The command line and the prompt (README.md).
 
 # Everything but main(): it needs only StatementRunner.h, lang/Source.h and
 # readline, never the interpreter core, so tests drive it with a fake runner.

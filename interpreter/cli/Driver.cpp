@@ -11,12 +11,12 @@
 namespace btsynth::cli {
 namespace {
 
-using interp::RunStatus;
+using lang::RunStatus;
 
 // Reads and runs one script item. A read error is reported like the
 // runner's diagnostics and counts as an Error run.
 RunStatus runItem(const ScriptItem& item, const DriverRequest& req,
-                  interp::StatementRunner& runner, std::ostream& err) {
+                  lang::StatementRunner& runner, std::ostream& err) {
   std::string name;
   ScriptText script;
   switch (item.kind) {
@@ -46,7 +46,7 @@ bool willPrompt(const CommandLine& commandLine, bool stdinIsTerminal) {
   return stdinIsTerminal && (commandLine.scripts.empty() || commandLine.stayInteractive);
 }
 
-int runCommandLine(const DriverRequest& req, interp::StatementRunner& runner,
+int runCommandLine(const DriverRequest& req, lang::StatementRunner& runner,
                    std::ostream& out, std::ostream& err) {
   const CommandLine& cl = req.commandLine;
   const bool prompt = willPrompt(cl, req.stdinIsTerminal);

@@ -14,7 +14,7 @@
 #include "interpreter/cli/CommandLine.h"
 #include "interpreter/cli/LineReader.h"
 #include "interpreter/cli/ScriptFile.h"
-#include "interpreter/session/StatementRunner.h"
+#include "lang/StatementRunner.h"
 
 namespace btsynth::cli {
 
@@ -38,13 +38,13 @@ bool willPrompt(const CommandLine& commandLine, bool stdinIsTerminal);
 // that cannot be read or whose run returned Error (its diagnostics are the
 // runner's; a read error is printed on `err`). With -i an error stops the
 // scripts but not the prompt that follows.
-int runCommandLine(const DriverRequest& request, interp::StatementRunner& runner,
+int runCommandLine(const DriverRequest& request, lang::StatementRunner& runner,
                    std::ostream& out, std::ostream& err);
 
 // A runner for a command line, or why it could not start (e.g. the trace
 // file cannot be opened). `interactive` is willPrompt().
 struct RunnerStart {
-  std::unique_ptr<interp::StatementRunner> runner;
+  std::unique_ptr<lang::StatementRunner> runner;
   std::string error;
 };
 using RunnerFactory = std::function<RunnerStart(const CommandLine&, bool interactive)>;

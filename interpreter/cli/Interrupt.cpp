@@ -4,20 +4,20 @@
 #include <atomic>
 #include <cassert>
 
-#include "interpreter/session/StatementRunner.h"
+#include "lang/StatementRunner.h"
 
 namespace btsynth::cli {
 namespace {
 
 // Only lock-free atomics may be touched from a signal handler.
 std::atomic<bool> g_pending{false};
-std::atomic<interp::StatementRunner*> g_target{nullptr};
+std::atomic<lang::StatementRunner*> g_target{nullptr};
 static_assert(std::atomic<bool>::is_always_lock_free);
-static_assert(std::atomic<interp::StatementRunner*>::is_always_lock_free);
+static_assert(std::atomic<lang::StatementRunner*>::is_always_lock_free);
 
 extern "C" void onSigint(int) {
   g_pending.store(true);
-  if (interp::StatementRunner* r = g_target.load()) r->requestCancel();
+  if (lang::StatementRunner* r = g_target.load()) r->requestCancel();
 }
 
 }  // namespace
@@ -38,8 +38,8 @@ InterruptGuard::~InterruptGuard() { sigaction(SIGINT, &previous_, nullptr); }
 
 bool takeInterrupt() { return g_pending.exchange(false); }
 
-CancelScope::CancelScope(interp::StatementRunner& runner) {
-  [[maybe_unused]] interp::StatementRunner* old = g_target.exchange(&runner);
+CancelScope::CancelScope(lang::StatementRunner& runner) {
+  [[maybe_unused]] lang::StatementRunner* old = g_target.exchange(&runner);
   assert(old == nullptr && "CancelScopes do not nest");
 }
 

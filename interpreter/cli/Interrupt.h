@@ -7,7 +7,7 @@
 
 #include <csignal>
 
-namespace btsynth::interp { class StatementRunner; }
+namespace btsynth::lang { class StatementRunner; }
 
 namespace btsynth::cli {
 
@@ -28,7 +28,7 @@ bool takeInterrupt();
 // Makes `runner` the target of Ctrl-C for the duration of one runSource.
 class CancelScope {
  public:
-  explicit CancelScope(interp::StatementRunner& runner);
+  explicit CancelScope(lang::StatementRunner& runner);
   ~CancelScope();
   CancelScope(const CancelScope&) = delete;
   CancelScope& operator=(const CancelScope&) = delete;

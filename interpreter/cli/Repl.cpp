@@ -15,7 +15,7 @@ bool isBlank(const std::string& s) {
 
 }  // namespace
 
-Repl::Repl(LineReader& reader, interp::StatementRunner& runner, std::ostream& out)
+Repl::Repl(LineReader& reader, lang::StatementRunner& runner, std::ostream& out)
     : reader_(reader), runner_(runner), out_(out) {
   reader_.setCompleter(
       [&runner = runner_](std::string_view prefix) { return runner.completions(prefix); });
@@ -53,13 +53,13 @@ bool Repl::feedLine(const std::string& line) {
   entry_ += line;
   if (runner_.inputIncomplete(entry_)) return true;
   reader_.addHistory(entry_);
-  const interp::RunStatus status = runEntry();
+  const lang::RunStatus status = runEntry();
   entry_.clear();
-  return status != interp::RunStatus::Quit;
+  return status != lang::RunStatus::Quit;
 }
 
-interp::RunStatus Repl::runEntry() {
-  interp::RunStatus status;
+lang::RunStatus Repl::runEntry() {
+  lang::RunStatus status;
   {
     CancelScope cancel(runner_);
     status = runner_.runSource(lang::SourceBuffer("<stdin>", entry_));

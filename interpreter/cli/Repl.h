@@ -9,7 +9,7 @@
 #include <string>
 
 #include "interpreter/cli/LineReader.h"
-#include "interpreter/session/StatementRunner.h"
+#include "lang/StatementRunner.h"
 
 namespace btsynth::cli {
 
@@ -20,7 +20,7 @@ class Repl {
  public:
   // `out` is flushed before each prompt, so output written by the runner
   // appears before the prompt that follows it.
-  Repl(LineReader& reader, interp::StatementRunner& runner, std::ostream& out);
+  Repl(LineReader& reader, lang::StatementRunner& runner, std::ostream& out);
 
   // Runs until `quit` or end of input; returns the exit status (always 0).
   // Ctrl-C is handled when an InterruptGuard is installed by the caller.
@@ -29,10 +29,10 @@ class Repl {
  private:
   // Feeds one physical line; returns false once `quit` has run.
   bool feedLine(const std::string& line);
-  interp::RunStatus runEntry();
+  lang::RunStatus runEntry();
 
   LineReader& reader_;
-  interp::StatementRunner& runner_;
+  lang::StatementRunner& runner_;
   std::ostream& out_;
   std::string entry_;   // the lines of the unfinished entry, joined by '\n'
 };

@@ -55,22 +55,29 @@ std::string Executor::cellText(CellIndex c) const { return cellName(model_.grid,
 
 void Executor::say(const std::string& line) { out_ << timeText(now_) << line << '\n'; }
 
+void Executor::traceObjectAt(uint32_t object, CellIndex cell, bool value) {
+  trace_.fact(time(), {"at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")", value});
+}
+
+void Executor::traceAction(const GroundAction& a, const char* status) {
+  trace_.action(time(), {robotName(), a.label, status});
+}
+
+check::GridCell Executor::gridCell(CellIndex c) const { return TraceWriter::gridCell(model_.grid.cell(c)); }
+
 void Executor::placeRobot(CellIndex cell) {
   robot_cell_ = cell;
   robot_placed_ = true;
   moving_ = false;
   if (world_) pose_ = world_->cellCentre(cell);
   trajectory_.assign(1, cell);
-  trace_.write(now_, "cell", {{"robot", robotName()},
-                              {"cell", TraceWriter::cell(int32_t(cell / model_.grid.cols + 1),
-                                                         int32_t(cell % model_.grid.cols + 1))}});
+  trace_.cell(time(), {robotName(), gridCell(cell)});
 }
 
 void Executor::placeObject(uint32_t object, CellIndex cell) {
   if (objects_.size() <= object) objects_.resize(object + 1);
   objects_[object] = cell;
-  trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")"},
-                              {"value", true}});
+  traceObjectAt(object, cell, true);
 }
 
 bool Executor::holdsAt(const StateFormula& f, CellIndex cell) const {
@@ -89,8 +96,7 @@ bool Executor::holdsAt(const StateFormula& f, CellIndex cell) const {
 
 void Executor::unplaceObject(uint32_t object) {
   if (object >= objects_.size() || !objects_[object]) return;
-  trace_.write(now_, "fact", {{"fact", "at(" + symbols_.objects.name(object) + ", " + cellText(*objects_[object]) + ")"},
-                              {"value", false}});
+  traceObjectAt(object, *objects_[object], false);
   objects_[object].reset();
 }
 
@@ -103,14 +109,14 @@ void Executor::setFact(uint32_t id, bool value) {
   if (facts_.size() <= id) facts_.resize(symbols_.facts.size() > id ? symbols_.facts.size() : id + 1, 0);
   if (bool(facts_[id]) == value) return;
   facts_[id] = value;
-  trace_.write(now_, "fact", {{"fact", symbols_.facts.name(id)}, {"value", value}});
+  trace_.fact(time(), {symbols_.facts.name(id), value});
 }
 
 void Executor::setInput(uint32_t id, bool value) {
   if (inputs_.size() <= id) inputs_.resize(id + 1, 0);
   if (bool(inputs_[id]) == value) return;
   inputs_[id] = value;
-  trace_.write(now_, "input", {{"name", symbols_.inputs.name(id)}, {"value", value}});
+  trace_.input(time(), {symbols_.inputs.name(id), value});
 }
 
 void Executor::scheduleInput(uint64_t tick, uint32_t input, bool value) {
@@ -164,7 +170,7 @@ void Executor::startNextMission() {
   queue_.pop_front();
   active_->status = MissionRecord::Status::Running;
   active_->startTick = now_;
-  trace_.write(now_, "start", {{"mission", active_->name}});
+  trace_.start(time(), {active_->name});
   say(active_->name + " starts");
   active_->witnessed.assign(active_->classified.conjuncts.size(), 0);
   latches_.assign(active_->synth.reactions.size(), {});
@@ -201,8 +207,7 @@ void Executor::stopActive(MissionRecord::Status status, const std::string& reaso
   m.endTick = now_;
   m.pending.reset();
   const bool cancelled = status == MissionRecord::Status::Cancelled;
-  trace_.write(now_, cancelled ? "cancelled" : "failed",
-               {{"mission", m.name}, {"reason", reason}, {"after_change", afterChange}});
+  trace_.stop(time(), {m.name, reason, cancelled, afterChange});
   say(m.name + (cancelled ? std::string(" is cancelled") : " FAILED: " + reason) + "; " + robotName() +
       " stops at " + cellText(robot_cell_));
   active_ = nullptr;
@@ -261,7 +266,7 @@ void Executor::noteWitnessed() {
 void Executor::emitDone(MissionRecord& m, const char* why) {
   m.status = MissionRecord::Status::Done;
   m.endTick = now_;
-  trace_.write(now_, "done", {{"mission", m.name}, {"cycles", m.cycles}});
+  trace_.done(time(), {m.name, int64_t(m.cycles)});
   say(m.name + " " + why + (m.recurring() ? " after " + std::to_string(m.cycles) +
                                                  (m.cycles == 1 ? " cycle" : " cycles")
                                            : std::string()));
@@ -276,7 +281,7 @@ void Executor::finishPass(bt::Status s) {
   if (s == bt::Status::Failure) {
     // Never for a mission that the winning set called realizable: the
     // session property test looks for `failed` lines with no change behind.
-    trace_.write(now_, "error", {{"message", m.name + " failed: its tree returned failure"}});
+    trace_.error(time(), {m.name + " failed: its tree returned failure"});
     stopActive(MissionRecord::Status::Failed, "its tree returned failure", false);
     return;
   }
@@ -383,7 +388,7 @@ RunOutcome Executor::run(const RunLimit& limit, const std::atomic<bool>& cancel,
   }
   // A cancelled or bounded run may stop mid-move; the robot finishes the
   // move at the next run, never teleports.
-  trace_.write(now_, "end", {{"reason", runEndReason(r, limit)}, {"ticks", r.ticks}});
+  trace_.end(time(), {runEndReason(r, limit), int64_t(r.ticks)});
   return r;
 }
 
@@ -397,7 +402,7 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   if (collided_) {
     collided_ = false;
     run.started = false;
-    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"}});
+    traceAction(a, "failure");
     say(a.label + " fails: the robot touched an obstacle");
     return bt::Status::Failure;
   }
@@ -409,13 +414,13 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
       if (other != id && runs_[other].started) halt(static_cast<uint32_t>(other));
     run.started = true;
     run.since = now_;
-    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "start"}});
+    traceAction(a, "start");
     say(a.label + " starts");
   }
   if (a.isMotion()) {
     if (a.motionTarget->contains(robot_cell_)) {
       run.started = false;
-      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+      traceAction(a, "success");
       say(a.label + " succeeds at " + cellText(robot_cell_));
       return bt::Status::Success;
     }
@@ -424,8 +429,8 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     int dir = it == w.attractorOf.end() ? -1 : strategyMove(*game_, w.attractors[it->second], robot_cell_);
     if (dir < 0) {
       run.started = false;
-      trace_.write(now_, "error", {{"message", robotName() + " is outside the winning set of " + a.label}});
-      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"}});
+      trace_.error(time(), {robotName() + " is outside the winning set of " + a.label});
+      traceAction(a, "failure");
       say(a.label + " fails: the robot is outside its winning set");
       return bt::Status::Failure;
     }
@@ -436,7 +441,7 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   if (now_ - run.since < a.durationTicks) return bt::Status::Running;
   run.started = false;
   applyEffects(a);
-  trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+  traceAction(a, "success");
   say(a.label + " succeeds");
   return bt::Status::Success;
 }
@@ -449,12 +454,11 @@ void Executor::halt(uint32_t id) {
   // A move whose goal now holds (the robot arrived) ends in success even
   // though the fallback's condition, not the action, noticed it first.
   if (a.isMotion() && !moving_ && a.motionTarget->contains(robot_cell_)) {
-    trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+    traceAction(a, "success");
     say(a.label + " succeeds at " + cellText(robot_cell_));
     return;
   }
-  trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "failure"},
-                                {"halted", true}});
+  trace_.action(time(), {robotName(), a.label, "failure", true});
   say(a.label + " is halted");
 }
 
@@ -462,20 +466,19 @@ void Executor::applyEffects(const GroundAction& a) {
   for (const auto& e : a.objectEffects) {
     if (objects_.size() <= e.object) objects_.resize(e.object + 1);
     auto& where = objects_[e.object];
-    const std::string name = symbols_.objects.name(e.object);
     if (e.place) {
-      if (where) trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(*where) + ")"}, {"value", false}});
+      if (where) traceObjectAt(e.object, *where, false);
       where = robot_cell_;
-      trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(robot_cell_) + ")"}, {"value", true}});
+      traceObjectAt(e.object, robot_cell_, true);
     } else if (where && e.where.contains(*where)) {
-      trace_.write(now_, "fact", {{"fact", "at(" + name + ", " + cellText(*where) + ")"}, {"value", false}});
+      traceObjectAt(e.object, *where, false);
       where.reset();
     }
   }
   for (auto [fact, value] : a.factEffects) setFact(fact, value);
   for (uint32_t e : a.emits) {
     events_now_.push_back(e);
-    trace_.write(now_, "emit", {{"event", symbols_.events.name(e)}});
+    trace_.emit(time(), {symbols_.events.name(e)});
   }
 }
 
@@ -523,8 +526,8 @@ void Executor::startMove(int dir) {
       const bool stayAnswers = stayingAnswersResponses();
       assert(stayAnswers && "the response fixpoint left a cell that can neither move nor stay");
       if (!stayAnswers)
-        trace_.write(now_, "error", {{"message", "no move of " + robotName() + " at " + cellText(robot_cell_) +
-                                                     " answers a due next-step response (a bug)"}});
+        trace_.error(time(), {"no move of " + robotName() + " at " + cellText(robot_cell_) +
+                              " answers a due next-step response (a bug)"});
       return;
     }
     dir = best;
@@ -537,10 +540,7 @@ void Executor::startMove(int dir) {
     game_->forEachSuccessor(from, [&](CellIndex n) { outcomes.push_back(n); });
     to = outcomes[rng_() % outcomes.size()];
   }
-  const auto& g = model_.grid;
-  auto cellJson = [&](CellIndex c) { return TraceWriter::cell(int32_t(c / g.cols + 1), int32_t(c % g.cols + 1)); };
-  trace_.write(now_, "move", {{"robot", robotName()}, {"from", cellJson(from)}, {"to", cellJson(to)},
-                              {"intended", cellJson(intended)}});
+  trace_.move(time(), {robotName(), gridCell(from), gridCell(to), gridCell(intended)});
   moving_ = true;
   move_to_ = to;
   move_from_ = world_->cellCentre(from);
@@ -581,17 +581,14 @@ void Executor::advanceMotion() {
   const bool arrived = move_done_ >= move_length_ - 1e-9;
   pose_ = arrived ? move_target_ : move_from_ + (move_target_ - move_from_) * (move_done_ / move_length_);
   if (auto hit = world_->footprintCollision(pose_)) {
-    trace_.write(now_, "collision", {{"robot", robotName()}, {"with", world_->obstacle(*hit).label}});
+    trace_.collision(time(), {robotName(), world_->obstacle(*hit).label});
     collided_ = true;
   }
   if (!arrived) return;
   moving_ = false;
   robot_cell_ = move_to_;
   trajectory_.push_back(robot_cell_);
-  const auto& g = model_.grid;
-  trace_.write(now_, "cell", {{"robot", robotName()},
-                              {"cell", TraceWriter::cell(int32_t(robot_cell_ / g.cols + 1),
-                                                         int32_t(robot_cell_ % g.cols + 1))}});
+  trace_.cell(time(), {robotName(), gridCell(robot_cell_)});
   // A move that reaches its target succeeds on arrival, before the next
   // tick's conditions move on to the next action.
   if (active_ && current_motion_ >= 0) {
@@ -599,7 +596,7 @@ void Executor::advanceMotion() {
     const GroundAction& a = active_->synth.plan.actions[size_t(current_motion_)];
     if (run.started && a.motionTarget->contains(robot_cell_)) {
       run.started = false;
-      trace_.write(now_, "action", {{"robot", robotName()}, {"action", a.label}, {"status", "success"}});
+      traceAction(a, "success");
       say(a.label + " succeeds at " + cellText(robot_cell_));
     }
   }

@@ -94,6 +94,7 @@ class Executor final : private bt::Host, private WorldView {
   const std::deque<MissionRecord*>& queue() const { return queue_; }
 
   uint64_t now() const { return now_; }
+  SimTime time() const { return SimTime::ofTicks(now_); }
   CellIndex robotCell() const override { return robot_cell_; }
   bool moving() const { return moving_; }
   // Where the robot will next be at rest: the end of a move in progress.
@@ -132,6 +133,9 @@ class Executor final : private bt::Host, private WorldView {
   void say(const std::string& line);
   std::string robotName() const;
   std::string cellText(CellIndex c) const;
+  check::GridCell gridCell(CellIndex c) const;
+  void traceObjectAt(uint32_t object, CellIndex cell, bool value);
+  void traceAction(const GroundAction& a, const char* status);
 
   // bt::Host
   bool condition(uint32_t id) override;

@@ -34,7 +34,8 @@ const char* nameKindNoun(Model::NameKind k) {
 }
 
 std::string cellName(const world::GridSpec& g, CellIndex c) {
-  return "(" + std::to_string(c / g.cols + 1) + "," + std::to_string(c % g.cols + 1) + ")";
+  const world::Cell cell = g.cell(c);
+  return "(" + std::to_string(cell.row) + "," + std::to_string(cell.col) + ")";
 }
 
 }  // namespace btsynth::interp

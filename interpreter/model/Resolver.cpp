@@ -26,7 +26,7 @@ std::optional<CellSet> Resolver::location(const std::string& term) const {
     auto b = std::from_chars(a.ptr + 1, end, c);
     if (b.ec != std::errc() || b.ptr != end) return std::nullopt;
     if (r < 1 || c < 1 || r > model_.grid.rows || c > model_.grid.cols) return std::nullopt;
-    return CellSet::single(static_cast<CellIndex>((r - 1) * model_.grid.cols + (c - 1)));
+    return CellSet::single(model_.grid.index(world::Cell{int32_t(r), int32_t(c)}));
   }
   return std::nullopt;
 }

@@ -46,15 +46,13 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   if (!p) return Executor::StartCheck::NotNow;
   if (p->realizable) {
     m.adopt(std::move(*p));
-    trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", true},
-                                          {"cells", m.winning.winning.count()}});
+    trace_.replan(exec_->time(), {m.name, cause, true, int64_t(m.winning.winning.count())});
     return Executor::StartCheck::Start;
   }
   m.status = MissionRecord::Status::Failed;
   m.failure = "unrealizable from " + cause + ": " + p->reason;
-  trace_.write(exec_->now(), "replan", {{"mission", m.name}, {"cause", cause}, {"realizable", false}, {"cells", 0},
-                                        {"reason", p->reason}});
-  trace_.write(exec_->now(), "failed", {{"mission", m.name}, {"reason", m.failure}, {"after_change", true}});
+  trace_.replan(exec_->time(), {m.name, cause, false, 0, p->reason});
+  trace_.stop(exec_->time(), {m.name, m.failure, false, true});
   return Executor::StartCheck::Failed;
 }
 
@@ -258,8 +256,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     m->startCells = std::move(p.startCells);
     m->startState = std::move(p.startState);
     if (!same)
-      trace_.write(exec_->now(), "replan", {{"mission", m->name}, {"cause", change.cause}, {"realizable", true},
-                                            {"cells", m->winning.winning.count()}, {"queued", true}});
+      trace_.replan(exec_->time(), {.mission = m->name, .cause = change.cause, .realizable = true,
+                                    .cells = int64_t(m->winning.winning.count()), .queued = true});
   }
   ChangeOutcome outcome;
   outcome.cause = change.cause;
@@ -271,10 +269,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     r.nodes = runPlan->synth.tree.size();
     r.cells = runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0;
     r.reason = runPlan->reason;
-    TraceWriter::Json ev = {{"mission", r.mission}, {"cause", change.cause}, {"realizable", r.realizable},
-                            {"cells", r.cells}};
-    if (!r.realizable) ev["reason"] = r.reason;
-    trace_.write(exec_->now(), "replan", std::move(ev));
+    trace_.replan(exec_->time(), {r.mission, change.cause, r.realizable, int64_t(r.cells),
+                                  r.realizable ? std::string() : r.reason});
     running->pending = std::move(runPlan);
     outcome.running = std::move(r);
   }
@@ -375,14 +371,14 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
     for (size_t i = 0; i < model_.obstacles.size(); ++i) {
       const auto& o = model_.obstacles[i];
       if (o.kind != world::Obstacle::Kind::Cell) continue;
-      const CellIndex c = CellIndex((o.row - 1) * model_.grid.cols + (o.col - 1));
+      const CellIndex c = model_.grid.index(world::Cell{o.row, o.col});
       if (std::binary_search(list.begin(), list.end(), c)) which.push_back(i);
     }
     if (which.empty())
       return Diagnostic::error(s.range, "no obstacle was declared on " + std::string(list.size() == 1 ? "this cell" : "these cells") +
                                             " ('remove obstacle NAME' takes back a box or cylinder by its name)");
-    what = "removing obstacle " + cellText(CellIndex((model_.obstacles[which.front()].row - 1) * model_.grid.cols +
-                                                     (model_.obstacles[which.front()].col - 1))) +
+    what = "removing obstacle " + cellText(model_.grid.index(world::Cell{model_.obstacles[which.front()].row,
+                                                                         model_.obstacles[which.front()].col})) +
            (which.size() > 1 ? " and more" : "");
   }
   if (r.name) what = "removing " + what;
@@ -444,8 +440,7 @@ StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelSt
       for (MissionRecord* q : queue) exec_->enqueue(q);
     };
     if (auto e = commitChange(s, std::move(change))) return e;
-    trace_.write(exec_->now(), "cancelled", {{"mission", m->name}, {"reason", "cancelled while queued"},
-                                             {"after_change", true}});
+    trace_.stop(exec_->time(), {m->name, "cancelled while queued", true, true});
     out_ << m->name << " is cancelled (it was queued)\n";
     return std::nullopt;
   }

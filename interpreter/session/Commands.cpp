@@ -9,11 +9,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "interpreter/bt/DotRender.h"
-#include "interpreter/bt/TreeExport.h"
+#include "interpreter/export/DotRender.h"
+#include "interpreter/export/TreeExport.h"
 #include "interpreter/check/Trace.h"
 #include "interpreter/check/TraceCheck.h"
-#include "interpreter/cli/HelpText.h"
+#include "lang/HelpText.h"
 #include "interpreter/model/SimTime.h"
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
@@ -146,7 +146,6 @@ StmtResult SessionState::doSet(const lang::Statement& s, const lang::SetStmt& st
 StmtResult SessionState::doCheck(const lang::Statement& s, const lang::CheckStmt& c) {
   auto named = missionNamed(c.name);
   if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
-  MissionRecord* m = std::get<MissionRecord*>(named);
   auto parsed = check::parseTraceLines(trace_.lines());
   check::CheckReport rep = check::checkMission(parsed.events, c.name.text);
   out_ << rep.text();
@@ -197,10 +196,10 @@ StmtResult SessionState::doLoad(const lang::Statement& s, const lang::LoadStmt& 
 
 StmtResult SessionState::doHelp(const lang::Statement& s, const lang::HelpStmt& h) {
   if (!h.topic) {
-    out_ << cli::helpIndex();
+    out_ << lang::helpIndex();
     return std::nullopt;
   }
-  auto text = cli::helpText(h.topic->text);
+  auto text = lang::helpText(h.topic->text);
   if (!text) return Diagnostic::error(h.topic->range, "no help on '" + h.topic->text + "'; 'help' lists the topics");
   out_ << *text;
   return std::nullopt;
@@ -237,16 +236,9 @@ StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportSt
   } else {
     if (auto d = needWorld(s)) return d;
     if (ext != ".json") return Diagnostic::error(e.pathRange, "export world writes .json");
-    traceWorldIfStale();
-    TraceWriter::Json j = TraceWriter::Json::object();
     // The world trace line is the interchange format, plus the obstacles' geometry.
-    for (auto it = trace_.lines().rbegin(); it != trace_.lines().rend(); ++it) {
-      auto line = TraceWriter::Json::parse(*it);
-      if (line["ev"] == "world") { j = line; break; }
-    }
-    j.erase("t");
-    j.erase("ev");
-    TraceWriter::Json obs = TraceWriter::Json::array();
+    nlohmann::ordered_json j = TraceWriter::worldFields(traceWorld());
+    nlohmann::ordered_json obs = nlohmann::ordered_json::array();
     for (const auto& o : model_.obstacles) {
       if (o.kind == world::Obstacle::Kind::Cell) obs.push_back({{"kind", "cell"}, {"cell", {o.row, o.col}}});
       else if (o.kind == world::Obstacle::Kind::Box)

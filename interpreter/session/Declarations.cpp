@@ -69,8 +69,8 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
   for (CellIndex c : list) {
     world::Obstacle ob;
     ob.kind = world::Obstacle::Kind::Cell;
-    ob.row = int32_t(c / model_.grid.cols + 1);
-    ob.col = int32_t(c % model_.grid.cols + 1);
+    ob.row = model_.grid.cell(c).row;
+    ob.col = model_.grid.cell(c).col;
     ob.label = o.name ? o.name->text : "obstacle " + cellText(c);
     added.push_back(ob);
   }

@@ -182,12 +182,10 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   // Report, then trace, then queue.
   traceWorldIfStale();
   const size_t nodes = record->synth.tree.size();
-  trace_.write(exec_->now(), "mission", {{"name", record->name}, {"formula", record->formulaText},
-                                         {"status", "synthesized"}, {"bt_nodes", nodes}});
-  TraceWriter::Json w = {{"mission", record->name}, {"cells", record->winning.winning.count()},
-                         {"realizable", record->winning.realizable}};
-  if (!record->winning.realizable) w["reason"] = record->winning.reason;
-  trace_.write(exec_->now(), "winning", std::move(w));
+  trace_.mission(exec_->time(), {.name = record->name, .formula = record->formulaText, .status = "synthesized",
+                                 .btNodes = int64_t(nodes)});
+  trace_.winning(exec_->time(), {record->name, int64_t(record->winning.winning.count()), record->winning.realizable,
+                                 record->winning.realizable ? std::string() : record->winning.reason});
 
   out_ << "mission " << record->name << ": " << record->spotText << '\n';
   out_ << "  behavior tree: " << nodes << " nodes";

@@ -48,7 +48,7 @@ std::string cellList(const world::GridSpec& g, const std::vector<CellIndex>& sor
   std::string out;
   for (size_t i = 0; i < sorted.size();) {
     size_t j = i;
-    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1 && sorted[j + 1] / g.cols == sorted[i] / g.cols) ++j;
+    while (j + 1 < sorted.size() && sorted[j + 1] == sorted[j] + 1 && g.cell(sorted[j + 1]).row == g.cell(sorted[i]).row) ++j;
     out += (out.empty() ? "" : " ") + cellName(g, sorted[i]);
     if (j > i) out += ".." + cellName(g, sorted[j]);
     i = j + 1;
@@ -75,7 +75,7 @@ std::string SessionState::sessionScript() const {
     const bool named = model_.obstacleNames.count(o.label) > 0;
     const std::string prefix = named ? "obstacle " + o.label + " = " : "obstacle ";
     if (o.kind == world::Obstacle::Kind::Cell) {
-      const CellIndex c = CellIndex((o.row - 1) * g.cols + (o.col - 1));
+      const CellIndex c = g.index(world::Cell{o.row, o.col});
       if (!named) {
         plainCells.push_back(c);
         continue;

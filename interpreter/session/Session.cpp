@@ -222,7 +222,7 @@ std::optional<lang::Diagnostic> SessionState::cellInGrid(const lang::CellRef& c)
 }
 
 CellIndex SessionState::indexOf(const lang::CellRef& c) const {
-  return static_cast<CellIndex>((c.row - 1) * model_.grid.cols + (c.col - 1));
+  return model_.grid.index(world::Cell{int32_t(c.row), int32_t(c.col)});
 }
 
 std::variant<std::vector<CellIndex>, lang::Diagnostic> SessionState::cellsOf(
@@ -240,7 +240,7 @@ std::variant<std::vector<CellIndex>, lang::Diagnostic> SessionState::cellsOf(
                                                    std::to_string(cap) + " (the limit)");
     for (int64_t r = r0; r <= r1; ++r)
       for (int64_t c = c0; c <= c1; ++c)
-        out.push_back(static_cast<CellIndex>((r - 1) * model_.grid.cols + (c - 1)));
+        out.push_back(model_.grid.index(world::Cell{int32_t(r), int32_t(c)}));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -290,29 +290,25 @@ bool SessionState::rebuildWorld() {
 void SessionState::traceWorldIfStale() {
   if (!world_trace_stale_ || !world_) return;
   world_trace_stale_ = false;
-  using Json = TraceWriter::Json;
+  trace_.world(exec_->time(), traceWorld());
+}
+
+check::TraceWorld SessionState::traceWorld() const {
   const auto& g = model_.grid;
-  auto cellJson = [&](CellIndex c) { return TraceWriter::cell(int32_t(c / g.cols + 1), int32_t(c % g.cols + 1)); };
-  Json blocked = Json::array();
-  for (CellIndex c : world_->blockedCells()) blocked.push_back(cellJson(c));
-  Json regions = Json::object();
-  for (const auto& [name, r] : model_.regions) {
-    Json cells = Json::array();
-    for (CellIndex c : r.cells) cells.push_back(cellJson(c));
-    regions[name] = std::move(cells);
-  }
-  Json slippery = Json::array();
-  for (CellIndex c : model_.slippery) slippery.push_back(cellJson(c));
-  Json inputs = Json::array();
-  for (const auto& [n, r] : model_.inputs) inputs.push_back(n);
-  Json robots = Json::array();
-  if (model_.robot)
-    robots.push_back(Json{{"name", model_.robot->name}, {"radius", model_.robot->radius}, {"speed", model_.robot->speed}});
-  trace_.write(exec_->now(), "world",
-               {{"rows", g.rows}, {"cols", g.cols}, {"cell", g.cellSize}, {"moves", g.moves},
-                {"blocked", std::move(blocked)}, {"regions", std::move(regions)},
-                {"slippery", std::move(slippery)}, {"tick", SimTime::kTickSeconds}, {"inputs", std::move(inputs)},
-                {"robots", std::move(robots)}});
+  auto cell = [&](CellIndex c) { return TraceWriter::gridCell(g.cell(c)); };
+  check::TraceWorld w;
+  w.rows = g.rows;
+  w.cols = g.cols;
+  w.cellSide = g.cellSize;
+  w.moves = g.moves;
+  for (CellIndex c : world_->blockedCells()) w.blocked.push_back(cell(c));
+  for (const auto& [name, r] : model_.regions)
+    for (CellIndex c : r.cells) w.regions[name].push_back(cell(c));
+  for (CellIndex c : model_.slippery) w.slippery.push_back(cell(c));
+  w.tick = SimTime::kTickSeconds;
+  for (const auto& [n, r] : model_.inputs) w.inputs.push_back(n);
+  if (model_.robot) w.robots.push_back({model_.robot->name, model_.robot->radius, model_.robot->speed});
+  return w;
 }
 
 }  // namespace btsynth::interp

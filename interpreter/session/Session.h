@@ -11,9 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "interpreter/session/StatementRunner.h"
+#include "lang/StatementRunner.h"
 
 namespace btsynth::interp {
+
+using lang::RunStatus;
+using lang::StatementRunner;
 
 // What one session may cost (docs/robustness.md has the table and messages).
 // The command line keeps the defaults; tests and the fuzzers shrink them.

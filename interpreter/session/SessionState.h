@@ -108,6 +108,7 @@ class SessionState {
   // false: Ctrl-C stopped it, and world_ is as it was.
   bool rebuildWorld();
   void traceWorldIfStale();
+  check::TraceWorld traceWorld() const;   // the world as its trace line states it
   bool watchedTerminal() const;
 
   // ---- The one path for every change (Changes.cpp) -----------------------

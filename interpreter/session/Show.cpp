@@ -68,7 +68,7 @@ void SessionState::showWinning(const MissionRecord& m) {
     for (int32_t r = 1; r <= g.rows; ++r) {
       std::ostringstream line;
       line << std::setw(4) << r << ' ';
-      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(3) << cellText(CellIndex((r - 1) * g.cols + (c - 1)));
+      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(3) << cellText(g.index(world::Cell{r, c}));
       out_ << line.str() << '\n';
     }
   };
@@ -112,7 +112,7 @@ void SessionState::showWorld() {
     for (int32_t r = 1; r <= g.rows; ++r) {
       std::ostringstream line;
       line << std::setw(4) << r << ' ';
-      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(width) << grid[size_t(r - 1) * g.cols + (c - 1)];
+      for (int32_t c = 1; c <= g.cols; ++c) line << std::setw(width) << grid[g.index(world::Cell{r, c})];
       out_ << line.str() << '\n';
     }
     std::string l = "legend: ";

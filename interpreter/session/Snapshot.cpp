@@ -19,7 +19,7 @@ using lang::Diagnostic;
 namespace {
 
 render::Cell toCell(const world::GridSpec& g, CellIndex c) {
-  return {int(c / g.cols + 1), int(c % g.cols + 1)};
+  return {g.cell(c).row, g.cell(c).col};
 }
 
 // A printf pattern with exactly one integer conversion, nothing else.
@@ -203,7 +203,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       render::RenderRequest req{scene(), path, backend};
       auto r = render::renderToPng(req);
       if (!r.ok) {
-        trace_.write(exec_->now(), "error", {{"message", "snapshot: " + r.error}});
+        trace_.error(exec_->time(), {"snapshot: " + r.error});
         out_ << "snapshot frame failed: " << r.error << "; frames stop\n";
         exec_->afterTick = nullptr;
       }

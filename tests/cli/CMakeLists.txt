@@ -12,12 +12,11 @@ add_executable(cli_tests
   ColourTest.cpp
   CommandLineTest.cpp
   DriverTest.cpp
-  HelpTextTest.cpp
   HistoryFileTest.cpp
   PtyTest.cpp
   ReplTest.cpp
   ScriptFileTest.cpp)
-target_link_libraries(cli_tests PRIVATE cli_fake_runner btsynth_help GTest::gtest_main util)
+target_link_libraries(cli_tests PRIVATE cli_fake_runner GTest::gtest_main util)
 target_compile_definitions(cli_tests PRIVATE
   BTSYNTH_FAKE_PROMPT="$<TARGET_FILE:cli_fake_prompt>")
 add_dependencies(cli_tests cli_fake_prompt)

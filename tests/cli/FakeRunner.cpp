@@ -8,13 +8,13 @@
 
 namespace btsynth::cli::test {
 
-interp::RunStatus FakeRunner::runSource(const lang::SourceBuffer& source) {
+lang::RunStatus FakeRunner::runSource(const lang::SourceBuffer& source) {
   const std::string& text = source.text();
   runs_.push_back({source.name(), text});
-  if (text == "quit") return interp::RunStatus::Quit;
+  if (text == "quit") return lang::RunStatus::Quit;
   if (text.find("bad") != std::string::npos) {
     err_ << source.name() << ":1:1: error: unknown statement" << std::endl;
-    return interp::RunStatus::Error;
+    return lang::RunStatus::Error;
   }
   if (text == "spin") {
     const int before = cancelRequests_.load();
@@ -23,16 +23,16 @@ interp::RunStatus FakeRunner::runSource(const lang::SourceBuffer& source) {
     while (cancelRequests_.load() == before && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     out_ << (cancelRequests_.load() != before ? "cancelled" : "not cancelled") << std::endl;
-    return interp::RunStatus::Ok;
+    return lang::RunStatus::Ok;
   }
   if (text == "raise") {
     const int before = cancelRequests_.load();
     std::raise(SIGINT);
     out_ << (cancelRequests_.load() != before ? "cancelled" : "not cancelled") << std::endl;
-    return interp::RunStatus::Ok;
+    return lang::RunStatus::Ok;
   }
   out_ << "ran: " << text << std::endl;
-  return interp::RunStatus::Ok;
+  return lang::RunStatus::Ok;
 }
 
 bool FakeRunner::inputIncomplete(std::string_view text) const {

@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "interpreter/session/StatementRunner.h"
+#include "lang/StatementRunner.h"
 #include "lang/Source.h"
 
 namespace btsynth::cli::test {
 
-class FakeRunner final : public interp::StatementRunner {
+class FakeRunner final : public lang::StatementRunner {
  public:
   struct Run {
     std::string name;
@@ -29,7 +29,7 @@ class FakeRunner final : public interp::StatementRunner {
   // `quit` quits; text containing "bad" fails; `spin` waits (up to 10 s)
   // until requestCancel; `raise` sends itself SIGINT and reports whether
   // requestCancel came; anything else succeeds.
-  interp::RunStatus runSource(const lang::SourceBuffer& source) override;
+  lang::RunStatus runSource(const lang::SourceBuffer& source) override;
 
   // Unfinished when the text ends in '&' or ',' or has an unclosed '(' (the
   // real parser's rule, reduced to what the tests type).
@@ -52,10 +52,10 @@ class FakeRunner final : public interp::StatementRunner {
 
 // Hands a runner that the test keeps to code that wants to own one
 // (RunnerFactory), so the test can look at it afterwards.
-class BorrowedRunner final : public interp::StatementRunner {
+class BorrowedRunner final : public lang::StatementRunner {
  public:
-  explicit BorrowedRunner(interp::StatementRunner& r) : r_(r) {}
-  interp::RunStatus runSource(const lang::SourceBuffer& s) override { return r_.runSource(s); }
+  explicit BorrowedRunner(lang::StatementRunner& r) : r_(r) {}
+  lang::RunStatus runSource(const lang::SourceBuffer& s) override { return r_.runSource(s); }
   bool inputIncomplete(std::string_view t) const override { return r_.inputIncomplete(t); }
   std::vector<std::string> completions(std::string_view p) const override {
     return r_.completions(p);
@@ -63,7 +63,7 @@ class BorrowedRunner final : public interp::StatementRunner {
   void requestCancel() override { r_.requestCancel(); }
 
  private:
-  interp::StatementRunner& r_;
+  lang::StatementRunner& r_;
 };
 
 }  // namespace btsynth::cli::test

@@ -22,7 +22,7 @@ endif()
 
 # Coverage for the fuzzer's guidance, in all the code under test, and the
 # asserts on whatever the build type: a failed assert is a bug found.
-foreach(lib btsynth_lang btsynth_world btsynth_check btsynth_interpreter btsynth_render btsynth_help
+foreach(lib btsynth_lang btsynth_world btsynth_check ${BTSYNTH_INTERPRETER_LIBS} btsynth_render
             btsynth_fuzz_targets)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link -UNDEBUG)

@@ -88,7 +88,7 @@ bool fuzzInterpreter(const uint8_t* data, size_t size) {
     lang::SourceBuffer source("<fuzz:" + std::to_string(++chunk) + ">", std::string(piece));
     if (touchesFiles(lang::parse(source))) continue;
     (void)session.inputIncomplete(piece);
-    if (session.runSource(source) == interp::RunStatus::Quit) break;
+    if (session.runSource(source) == lang::RunStatus::Quit) break;
   }
   (void)session.completions("");
   // The oracle: the independent checker accepts the whole trace (no

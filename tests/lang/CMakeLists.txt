@@ -4,6 +4,7 @@ add_executable(lang_tests
   DiagnosticTest.cpp
   ExamplesTest.cpp
   FormulaTest.cpp
+  HelpTextTest.cpp
   LexerTest.cpp
   LimitsTest.cpp
   ParserTest.cpp

@@ -16,7 +16,7 @@
 namespace btsynth::robustness {
 namespace {
 
-using interp::RunStatus;
+using lang::RunStatus;
 
 TEST(Limits, DefaultsAreTheDocumentedOnes) {
   interp::Limits l;

@@ -15,7 +15,7 @@
 namespace btsynth::robustness {
 namespace {
 
-using interp::RunStatus;
+using lang::RunStatus;
 
 const char* const kPatrol =
     "world 6 by 6\n"

@@ -16,7 +16,7 @@ class SessionHarness {
   explicit SessionHarness(interp::SessionOptions options = {}) : session_(std::move(options), out_, err_) {}
 
   // Runs `text` as one input named <stdin>, like one line at the prompt.
-  interp::RunStatus run(const std::string& text) {
+  lang::RunStatus run(const std::string& text) {
     return session_.runSource(lang::SourceBuffer("<stdin>", text));
   }
   // What the session printed since the last take.

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "interpreter/bt/DotRender.h"
+#include "interpreter/export/DotRender.h"
 #include "interpreter/session/Session.h"
 #include "tests/interpreter/export/XmlDom.h"
 
@@ -29,7 +29,7 @@ namespace btsynth::test {
 namespace {
 
 namespace fs = std::filesystem;
-using interp::RunStatus;
+using lang::RunStatus;
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -148,7 +148,7 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
       failedAfterChange += run.verdict == check::MissionVerdict::Failed;
     }
     for (const auto& e : parsed.events) {
-      if (const auto* o = std::get_if<check::OtherEvent>(&e.body); o && o->ev == "replan") ++replans;
+      if (std::holds_alternative<check::ReplanEvent>(e.body)) ++replans;
       // The executor's own alarms (asserts in a release build) are bugs too.
       if (const auto* err = std::get_if<check::ErrorEvent>(&e.body))
         ASSERT_EQ(err->message.find("(a bug)"), std::string::npos) << "seed " << seed << ": " << err->message;

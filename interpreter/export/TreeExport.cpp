@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "interpreter/bt/TreeExport.h"
+#include "interpreter/export/TreeExport.h"
 
 #include <map>
 #include <set>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The text behind `help` and `help TOPIC`: data, not code, so that the
-// interpreter core can print it without linking the prompt (target
-// btsynth_help has no dependencies). Every statement of the language has a
-// topic, plus `formulas`, `trace` and `cli`.
+// The text behind `help` and `help TOPIC`: data beside the statements it
+// describes. Every keyword of lang/Statements.def has a topic (or an alias
+// of one), checked when HelpText.cpp compiles, plus `formulas`, `trace` and
+// `cli`.
 #pragma once
 
 #include <optional>
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace btsynth::cli {
+namespace btsynth::lang {
 
 // The help for one statement keyword or topic, ending in a newline; nullopt
 // when there is no such topic. A few aliases are accepted (`formula`, `ltl`).
@@ -24,4 +24,4 @@ std::string helpIndex();
 // of `help TOPIC` and for tests).
 const std::vector<std::string_view>& helpTopics();
 
-}  // namespace btsynth::cli
+}  // namespace btsynth::lang

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The help text: a topic for every statement of LANGUAGE.md and for
 // formulas, trace and cli, each with usage and examples, all in the index.
-#include "interpreter/cli/HelpText.h"
+#include "lang/HelpText.h"
 
 #include <sstream>
 
@@ -9,7 +9,7 @@
 
 #include "lang/Parser.h"
 
-namespace btsynth::cli {
+namespace btsynth::lang {
 namespace {
 
 const std::vector<std::string> kStatements = {
@@ -120,4 +120,4 @@ TEST(HelpText, EveryStatementKeywordOfTheParserHasHelp) {
 }
 
 }  // namespace
-}  // namespace btsynth::cli
+}  // namespace btsynth::lang

@@ -3,12 +3,14 @@
 // and examples that run as written (they follow LANGUAGE.md and the scripts
 // in samples/). The index is generated from the same table, so a topic can
 // never be missing from it.
-#include "interpreter/cli/HelpText.h"
+#include "lang/HelpText.h"
 
 #include <algorithm>
 #include <array>
 
-namespace btsynth::cli {
+#include "lang/Statements.h"
+
+namespace btsynth::lang {
 namespace {
 
 struct Topic {
@@ -490,6 +492,33 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 7> kAliases 
     {"options", "cli"},
 }};
 
+// Every statement keyword has a topic of its own, listed as a statement, or
+// an alias of one: a statement added to lang/Statements.def without help
+// does not compile.
+constexpr bool everyStatementHasHelp() {
+  for (std::string_view keyword : kStatementKeywords) {
+    std::string_view name = keyword;
+    for (const auto& [alias, target] : kAliases)
+      if (name == alias) name = target;
+    bool found = false;
+    for (const Topic& t : kTopics) found = found || (t.name == name && t.statement && !t.body.empty());
+    if (!found) return false;
+  }
+  return true;
+}
+static_assert(everyStatementHasHelp(), "a keyword of lang/Statements.def has no help topic");
+
+// ... and every statement topic is a keyword.
+constexpr bool everyStatementTopicIsAKeyword() {
+  for (const Topic& t : kTopics) {
+    bool found = !t.statement;
+    for (std::string_view keyword : kStatementKeywords) found = found || t.name == keyword;
+    if (!found) return false;
+  }
+  return true;
+}
+static_assert(everyStatementTopicIsAKeyword(), "a statement topic that is no keyword of lang/Statements.def");
+
 const Topic* findTopic(std::string_view name) {
   for (const auto& [alias, target] : kAliases)
     if (name == alias) name = target;
@@ -532,4 +561,4 @@ const std::vector<std::string_view>& helpTopics() {
   return topics;
 }
 
-}  // namespace btsynth::cli
+}  // namespace btsynth::lang

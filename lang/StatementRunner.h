@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// What the prompt and the script driver need from the interpreter. The REPL
-// and `btsynth FILE` share one code path through this interface, and tests
-// drive the prompt with a fake runner.
+// What the prompt and the script driver need from whatever runs the
+// language (interp::Session). The REPL and `btsynth FILE` share one code path
+// through this interface, and tests drive the prompt with a fake runner. It
+// lives in lang/ so that cli/ and session/ both depend on it, never on each
+// other.
 #pragma once
 
 #include <string>
@@ -10,7 +12,7 @@
 
 #include "lang/Source.h"
 
-namespace btsynth::interp {
+namespace btsynth::lang {
 
 enum class RunStatus {
   Ok,       // every statement succeeded
@@ -43,4 +45,4 @@ class StatementRunner {
   virtual bool verdictFailed() const { return false; }
 };
 
-}  // namespace btsynth::interp
+}  // namespace btsynth::lang

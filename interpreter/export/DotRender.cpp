@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "interpreter/bt/DotRender.h"
+#include "interpreter/export/DotRender.h"
 
 #ifdef BTSYNTH_HAVE_GRAPHVIZ
 #include <dlfcn.h>
