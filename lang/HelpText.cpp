@@ -427,12 +427,19 @@ exit
   happen, flushed as they happen. Every line has "t" (simulated seconds) and
   "ev" (its kind):
 
-    world      rows, cols, cell, moves, blocked, regions, slippery
+    world      rows, cols, cell, moves, blocked, regions, slippery, tick,
+               inputs, robots
     mission    name, formula, status, bt_nodes
     winning    mission, cells, realizable, reason (when not realizable)
+    replan     mission, cause, realizable, cells, reason, queued (a change
+               re-solved the mission)
     start      mission
     done       mission, cycles
-    action     robot, action, status (start / success / failure)
+    failed     mission, reason, after_change
+    cancelled  mission, reason, after_change
+    end        reason (done, amount, cap, interrupted), ticks
+    action     robot, action, status (start / success / failure), halted
+    move       robot, from, to, intended
     cell       robot, cell
     fact       fact, value
     emit       event
@@ -440,12 +447,13 @@ exit
     collision  robot, with (should never appear)
     error      message
 
+  The full contract is docs/trace-format.md.
   Atoms are written as in the language with one space after each comma, e.g.
   "at(O, T)"; cells as [r,c] in cell fields and (r,c) inside atoms.
 
   Example:
     btsynth --trace run.jsonl paper_scenario1.bts
-    {"t":0,"ev":"world","rows":7,"cols":9,...}
+    {"t":0.0,"ev":"world","rows":7,"cols":9,...}
 
   See also: cli, check.
 )~"},

@@ -25,27 +25,29 @@ void Scenario::declareWorld(int32_t rows, int32_t cols, int moves) {
 }
 
 void Scenario::region(const std::string& name, std::vector<CellIndex> cells) {
-  model.regions.emplace(name, Region{name, CellSet(std::move(cells)), {}});
+  model.regions.emplace(name, Region{name, CellSet(std::move(cells))});
 }
 
 void Scenario::robot(const std::string& name, CellIndex at) {
-  model.robot = Robot{name, at, 0.3, 1.0, {}};
+  model.robot = Robot{name, at, 0.3, 1.0};
   start.robot = CellSet::single(at);
-  start.robotTerm = cellName(model.grid, at);
+  start.robotTerm = model.grid.cell(at);
 }
 
 void Scenario::object(const std::string& name, CellIndex at) {
-  model.objects.emplace(name, Object{name, at, {}});
+  model.objects.emplace(name, Object{name, at});
   uint32_t id = symbols.objects.intern(name);
   if (start.objects.size() <= id) start.objects.resize(id + 1);
-  start.objects[id] = {true, CellSet::single(at), cellName(model.grid, at)};
+  start.objects[id] = {true, CellSet::single(at), Term(model.grid.cell(at))};
 }
 
 void Scenario::fact(const std::string& predicate, const std::vector<std::string>& args) {
   Model probe = model;
   probe.initialFacts.insert(predicate);
   Resolver r(probe, symbols);
-  auto a = r.ground(predicate, args, false);
+  std::vector<Term> terms;
+  for (const auto& a : args) terms.push_back(Entity{a});
+  auto a = r.ground(predicate, terms, false);
   assert(std::holds_alternative<AtomRef>(a));
   const AtomRef& atom = std::get<AtomRef>(a);
   model.initialFacts.insert(atom.text);
@@ -71,12 +73,8 @@ SchemaLiteral schemaLiteral(const std::string& text) {
     std::string arg = inner.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     while (!arg.empty() && arg.front() == ' ') arg.erase(arg.begin());
     SchemaTerm st;
-    if (!arg.empty() && arg[0] == '$') {
-      st.isParam = true;
-      st.param = size_t(std::stoul(arg.substr(1)));
-    } else {
-      st.constant = arg;
-    }
+    if (!arg.empty() && arg[0] == '$') st = Param{size_t(std::stoul(arg.substr(1)))};
+    else st = Term(Entity{arg});
     l.atom.args.push_back(st);
     if (comma == std::string::npos) break;
     pos = comma + 1;
@@ -94,7 +92,8 @@ void Scenario::action(const std::string& name, std::vector<std::string> params, 
   for (const auto& p : pre) s.pre.push_back(schemaLiteral(p));
   for (const auto& e : eff) {
     SchemaLiteral l = schemaLiteral(e);
-    if (l.atom.predicate == "at" && !l.atom.args[0].isParam && model.robot && l.atom.args[0].constant == model.robot->name)
+    if (l.atom.predicate == "at" && groundOf(l.atom.args[0]) && model.robot &&
+        isEntity(*groundOf(l.atom.args[0]), model.robot->name))
       s.motionEffect = s.eff.size();
     s.eff.push_back(std::move(l));
   }

@@ -237,7 +237,7 @@ EventBody readWorld(Fields& f, const TraceLimits& limits) {
   return WorldEvent{std::move(w)};
 }
 
-// body ::= the fields of kind `ev` (TRACE.md); an unknown kind has none we read
+// body ::= the fields of kind `ev` (docs/trace-format.md); an unknown kind has none we read
 EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) {
   constexpr int64_t kMaxCount = INT64_MAX;
   if (ev == "world") return readWorld(f, limits);

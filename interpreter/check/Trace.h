@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The event trace (spec TRACE.md) read back as typed events. The checker
+// The event trace (docs/trace-format.md, extending the spec's TRACE.md) read back as typed events. The checker
 // trusts nothing it did not read here: every field it relies on is required
 // and type-checked, every other known field is type-checked when present,
 // unknown kinds and fields are kept or skipped as the contract allows. A bad

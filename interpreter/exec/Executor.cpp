@@ -136,11 +136,11 @@ bool Executor::event(uint32_t id) const {
 PlanState Executor::currentPrediction(size_t objectCount) const {
   PlanState s;
   s.robot = CellSet::single(restCell());
-  s.robotTerm = cellText(restCell());
+  s.robotTerm = model_.grid.cell(restCell());
   s.objects.resize(objectCount);
   for (size_t i = 0; i < objectCount && i < objects_.size(); ++i) {
     if (!objects_[i]) continue;
-    s.objects[i] = {true, CellSet::single(*objects_[i]), cellText(*objects_[i])};
+    s.objects[i] = {true, CellSet::single(*objects_[i]), Term(model_.grid.cell(*objects_[i]))};
   }
   for (size_t i = 0; i < facts_.size(); ++i)
     if (facts_[i]) s.facts.insert(static_cast<uint32_t>(i));

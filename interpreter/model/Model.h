@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "interpreter/model/CellSet.h"
+#include "interpreter/model/Term.h"
 #include "lang/Ast.h"
 #include "world/GridWorld.h"
 
@@ -20,7 +21,6 @@ namespace btsynth::interp {
 struct Region {
   std::string name;
   CellSet cells;
-  lang::SourceRange declared;
 };
 
 struct Robot {
@@ -28,21 +28,13 @@ struct Robot {
   CellIndex start = 0;        // the cell it was declared at
   double radius = 0.3;        // metres
   double speed = 1.0;         // metres per second
-  lang::SourceRange declared;
 };
 
 struct Object {
   std::string name;
   CellIndex start = 0;
-  lang::SourceRange declared;
 };
 
-// A parameter or a constant inside an action schema.
-struct SchemaTerm {
-  bool isParam = false;
-  size_t param = 0;           // isParam
-  std::string constant;       // a robot/object/region name, or a cell "(r,c)"
-};
 
 struct SchemaAtom {
   std::string predicate;
@@ -64,7 +56,6 @@ struct ActionSchema {
   uint32_t durationTicks = 0;  // `takes`, in ticks of 0.1 s
   // The index into `eff` of `at(ROBOT, p)`, when this is a motion action.
   std::optional<size_t> motionEffect;
-  lang::SourceRange declared;
 };
 
 struct Model {

@@ -1,40 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/model/Resolver.h"
 
-#include <charconv>
+#include <algorithm>
+#include <climits>
 
 namespace btsynth::interp {
 
-std::string atomText(const std::string& predicate, const std::vector<std::string>& args, bool bare) {
-  if (bare) return predicate;
-  std::string s = predicate + "(";
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (i) s += ", ";
-    s += args[i];
+std::optional<CellSet> Resolver::location(const Term& term) const {
+  if (const auto* c = std::get_if<world::Cell>(&term)) {
+    if (!model_.grid.contains(*c)) return std::nullopt;
+    return CellSet::single(model_.grid.index(*c));
   }
-  return s + ")";
-}
-
-std::optional<CellSet> Resolver::location(const std::string& term) const {
-  if (auto it = model_.regions.find(term); it != model_.regions.end()) return it->second.cells;
-  if (term.size() >= 5 && term.front() == '(' && term.back() == ')') {
-    int64_t r = 0, c = 0;
-    const char* p = term.data() + 1;
-    const char* end = term.data() + term.size() - 1;
-    auto a = std::from_chars(p, end, r);
-    if (a.ec != std::errc() || a.ptr == end || *a.ptr != ',') return std::nullopt;
-    auto b = std::from_chars(a.ptr + 1, end, c);
-    if (b.ec != std::errc() || b.ptr != end) return std::nullopt;
-    if (r < 1 || c < 1 || r > model_.grid.rows || c > model_.grid.cols) return std::nullopt;
-    return CellSet::single(model_.grid.index(world::Cell{int32_t(r), int32_t(c)}));
-  }
+  if (auto it = model_.regions.find(std::get<Entity>(term).name); it != model_.regions.end()) return it->second.cells;
   return std::nullopt;
 }
 
-std::string Resolver::termText(const lang::Term& t) const {
-  if (t.kind == lang::Term::Kind::Cell)
-    return "(" + std::to_string(t.cell.row) + "," + std::to_string(t.cell.col) + ")";
-  return t.name.text;
+Term Resolver::termOf(const lang::Term& t) {
+  if (t.kind == lang::Term::Kind::Name) return Entity{t.name.text};
+  // Coordinates beyond int32 are outside every grid; clamp so they stay so.
+  auto clamp = [](int64_t v) { return int32_t(std::clamp<int64_t>(v, INT32_MIN, INT32_MAX)); };
+  return world::Cell{clamp(t.cell.row), clamp(t.cell.col)};
 }
 
 bool Resolver::isEventPredicate(const std::string& predicate, size_t arity) const {
@@ -44,8 +29,7 @@ bool Resolver::isEventPredicate(const std::string& predicate, size_t arity) cons
   return false;
 }
 
-std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate,
-                                                    const std::vector<std::string>& args,
+std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate, const std::vector<Term>& args,
                                                     bool bare) const {
   AtomRef r;
   r.text = atomText(predicate, args, bare);
@@ -59,7 +43,7 @@ std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate
       r.kind = AtomRef::Kind::RobotIn;
       r.cells = it->second.cells;
       r.predicate = "at";
-      r.args = {robot, predicate};
+      r.args = {Entity{robot}, Entity{predicate}};
       return r;
     }
     if (model_.inputs.count(predicate)) {
@@ -84,20 +68,22 @@ std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate
   }
   if (predicate == "at" && args.size() == 2) {
     auto where = location(args[1]);
-    if (!where) return "'" + args[1] + "' is not a region or a cell of the grid";
-    if (model_.robot && args[0] == robot) {
+    if (!where) return "'" + termText(args[1]) + "' is not a region or a cell of the grid";
+    const Entity* who = entityOf(args[0]);
+    if (model_.robot && who && who->name == robot) {
       r.kind = AtomRef::Kind::RobotIn;
       r.cells = *where;
       return r;
     }
-    if (model_.objects.count(args[0])) {
+    if (who && model_.objects.count(who->name)) {
       r.kind = AtomRef::Kind::ObjectIn;
-      r.id = symbols_.objects.intern(args[0]);
+      r.id = symbols_.objects.intern(who->name);
       r.cells = *where;
       return r;
     }
-    return "at(" + args[0] + ", ...) needs the robot or an object first, and '" + args[0] + "' is " +
-           nameKindNoun(model_.kindOf(args[0]));
+    if (!who) return "at(" + termText(args[0]) + ", ...) needs the robot or an object first, not a cell";
+    return "at(" + who->name + ", ...) needs the robot or an object first, and '" + who->name + "' is " +
+           nameKindNoun(model_.kindOf(who->name));
   }
   if (isEventPredicate(predicate, args.size())) {
     r.kind = AtomRef::Kind::Event;
@@ -110,12 +96,12 @@ std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate
 }
 
 std::variant<AtomRef, lang::Diagnostic> Resolver::atom(const lang::Atom& a) const {
-  std::vector<std::string> args;
+  std::vector<Term> args;
   for (const auto& t : a.args) {
     if (t.kind == lang::Term::Kind::Cell) {
       if (t.cell.row < 1 || t.cell.col < 1 || t.cell.row > model_.grid.rows ||
           t.cell.col > model_.grid.cols)
-        return lang::Diagnostic::error(t.range, "cell " + termText(t) + " is outside the " +
+        return lang::Diagnostic::error(t.range, "cell " + termText(termOf(t)) + " is outside the " +
                                                     std::to_string(model_.grid.rows) + " by " +
                                                     std::to_string(model_.grid.cols) + " grid");
     } else {
@@ -127,7 +113,7 @@ std::variant<AtomRef, lang::Diagnostic> Resolver::atom(const lang::Atom& a) cons
                                                     "; an atom's arguments are the robot, objects, "
                                                     "regions and cells");
     }
-    args.push_back(termText(t));
+    args.push_back(termOf(t));
   }
   const bool bare = !a.hasParens && a.args.empty();
   auto r = ground(a.predicate.text, args, bare);

@@ -21,19 +21,18 @@ class Resolver {
  public:
   Resolver(const Model& model, Symbols& symbols) : model_(model), symbols_(symbols) {}
 
-  // A ground atom given as text pieces (names and "(r,c)" cells).
-  std::variant<AtomRef, std::string> ground(const std::string& predicate,
-                                            const std::vector<std::string>& args,
+  // A ground atom; the error says why it names nothing.
+  std::variant<AtomRef, std::string> ground(const std::string& predicate, const std::vector<Term>& args,
                                             bool bare) const;
   // An atom of a formula, `fact` statement, or mission.
   std::variant<AtomRef, lang::Diagnostic> atom(const lang::Atom& a) const;
   // A state formula (no temporal operators; the classifier guarantees it).
   std::variant<StateFormula, lang::Diagnostic> stateFormula(const lang::Formula& f) const;
 
-  // The cells a location term denotes: a region name or "(r,c)".
-  std::optional<CellSet> location(const std::string& term) const;
-  // The text of a term as atoms write it.
-  std::string termText(const lang::Term& t) const;
+  // The cells a location term denotes: a region or a cell of the grid.
+  std::optional<CellSet> location(const Term& term) const;
+  // A term as written (its cell is checked by atom()).
+  static Term termOf(const lang::Term& t);
   bool isEventPredicate(const std::string& predicate, size_t arity) const;
   uint32_t objectId(const std::string& name) const { return symbols_.objects.find(name); }
 
@@ -43,7 +42,5 @@ class Resolver {
   const Model& model_;
   Symbols& symbols_;
 };
-
-std::string atomText(const std::string& predicate, const std::vector<std::string>& args, bool bare);
 
 }  // namespace btsynth::interp

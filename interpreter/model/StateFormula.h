@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "interpreter/model/CellSet.h"
+#include "interpreter/model/Term.h"
 
 namespace btsynth::interp {
 
@@ -29,7 +30,7 @@ struct AtomRef {
   // The ground atom in normal form: a bare region `T` becomes at(ROBOT, T),
   // so that goals and effects unify on (predicate, args) alone.
   std::string predicate;
-  std::vector<std::string> args;
+  std::vector<Term> args;
   bool dependsOnCell() const { return kind == Kind::RobotIn; }
 };
 

@@ -289,7 +289,7 @@ StmtResult SessionState::removeObject(const lang::Statement& s, const lang::Name
   for (const auto& a : model_.actions) {
     auto names = [&](const SchemaAtom& at) {
       for (const auto& t : at.args)
-        if (!t.isParam && t.constant == name.text) return true;
+        if (const Term* g = groundOf(t); g && isEntity(*g, name.text)) return true;
       return false;
     };
     bool uses = false;

@@ -218,14 +218,14 @@ StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportSt
       std::vector<bt::ActionInfo> infos;
       for (const auto& a : m->synth.plan.actions) {
         bt::ActionInfo info{model_.actions[a.schema].name, {}};
-        for (size_t i = 0; i < a.args.size(); ++i) info.ports.emplace_back(model_.actions[a.schema].params[i], a.args[i]);
+        for (size_t i = 0; i < a.args.size(); ++i) info.ports.emplace_back(model_.actions[a.schema].params[i], termText(a.args[i]));
         infos.push_back(std::move(info));
       }
       text = bt::toBtCppXml(m->name, m->synth.tree, infos);
     } else if (ext == ".dot") {
       text = bt::toDot(m->name, m->synth.tree);
     } else if (ext == ".svg" || ext == ".png") {
-      // Drawn by Graphviz's library where the build found it (bt/DotRender.h).
+      // Drawn by Graphviz's library where the build found it (export/DotRender.h).
       bt::DotRenderResult drawn = bt::renderDot(bt::toDot(m->name, m->synth.tree), ext.substr(1));
       if (!drawn.ok) return Diagnostic::error(e.pathRange, drawn.error);
       text = std::move(drawn.bytes);

@@ -154,7 +154,7 @@ StmtResult SessionState::doRegion(const lang::Statement& s, const lang::RegionSt
     if (auto e = checkNewName(r.name)) return e;
   auto cells = cellsOf(r.cells, limits_.maxRegionCells, "a region");
   if (auto* d = std::get_if<Diagnostic>(&cells)) return *d;
-  Region reg{r.name.text, CellSet(std::get<std::vector<CellIndex>>(std::move(cells))), r.name.range};
+  Region reg{r.name.text, CellSet(std::get<std::vector<CellIndex>>(std::move(cells)))};
   Change change;
   if (existing != model_.regions.end()) {
     Region before = existing->second;
@@ -194,7 +194,7 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
                                                "); this version runs one robot per world");
   if (auto e = checkNewName(r.name)) return e;
   if (auto e = cellInGrid(r.at)) return e;
-  Robot robot{r.name.text, indexOf(r.at), r.radius.value_or(0.3), r.speed.value_or(1.0), r.name.range};
+  Robot robot{r.name.text, indexOf(r.at), r.radius.value_or(0.3), r.speed.value_or(1.0)};
   if (!(robot.radius > 0) || robot.radius > 100 * model_.grid.cellSize)
     return Diagnostic::error(s.range, "the robot's radius must be more than 0 and at most 100 cells");
   if (!(robot.speed > 0) || robot.speed > 1000)
@@ -269,7 +269,7 @@ StmtResult SessionState::doObject(const lang::Statement& s, const lang::ObjectSt
     change.undo = [this, id, back = *from] { exec_->moveObject(id, back); };
     return commitChange(s, std::move(change));
   }
-  model_.objects.emplace(o.name.text, Object{o.name.text, c, o.name.range});
+  model_.objects.emplace(o.name.text, Object{o.name.text, c});
   uint32_t id = symbols_.objects.intern(o.name.text);
   traceWorldIfStale();
   exec_->placeObject(id, c);
@@ -334,7 +334,6 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
   if (auto e = checkNewName(a.name)) return e;
   ActionSchema schema;
   schema.name = a.name.text;
-  schema.declared = a.name.range;
   for (const auto& p : a.params) {
     for (const auto& q : schema.params)
       if (q == p.text) return Diagnostic::error(p.range, "parameter '" + p.text + "' appears twice");
@@ -351,18 +350,17 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
       SchemaTerm st;
       if (t.kind == lang::Term::Kind::Cell) {
         if (auto e = cellInGrid(t.cell)) return e;
-        st.constant = cellText(indexOf(t.cell));
+        st = Term(Resolver::termOf(t));
       } else {
         auto it = std::find(schema.params.begin(), schema.params.end(), t.name.text);
         if (it != schema.params.end()) {
-          st.isParam = true;
-          st.param = size_t(it - schema.params.begin());
+          st = Param{size_t(it - schema.params.begin())};
         } else {
           auto k = model_.kindOf(t.name.text);
           if (k != Model::NameKind::Robot && k != Model::NameKind::Object && k != Model::NameKind::Region)
             return Diagnostic::error(t.range, "'" + t.name.text + "' is neither a parameter of " + schema.name +
                                                   " nor the robot, an object or a region");
-          st.constant = t.name.text;
+          st = Term(Entity{t.name.text});
         }
       }
       out.args.push_back(std::move(st));
@@ -387,7 +385,7 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
       if (sl.atom.args.size() != 2)
         return Diagnostic::error(l.range, "at(...) takes two arguments: who and where");
       const SchemaTerm& who = sl.atom.args[0];
-      if (!who.isParam && who.constant == robot) {
+      if (const Term* g = groundOf(who); g && isEntity(*g, robot)) {
         if (sl.negated)
           return Diagnostic::error(l.range, "an effect cannot take the robot out of a place; move it somewhere instead");
         if (schema.motionEffect)

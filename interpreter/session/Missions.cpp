@@ -62,7 +62,7 @@ PlanState SessionState::predictionAfter(const MissionRecord& m) const {
   for (uint32_t o = 0; o < objectTouched.size(); ++o) {
     if (objectTouched[o]) continue;
     PlanState::ObjectPlace place;
-    if (auto c = exec_->objectCell(o)) place = {true, CellSet::single(*c), cellText(*c)};
+    if (auto c = exec_->objectCell(o)) place = {true, CellSet::single(*c), Term(model_.grid.cell(*c))};
     s.objects[o] = std::move(place);
   }
   return s;

@@ -28,7 +28,10 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string termText(const SchemaTerm& t, const ActionSchema& a) { return t.isParam ? a.params[t.param] : t.constant; }
+std::string termText(const SchemaTerm& t, const ActionSchema& a) {
+  if (const Param* p = paramOf(t)) return a.params[p->index];
+  return termText(*groundOf(t));
+}
 
 std::string atomText(const SchemaAtom& at, const ActionSchema& a) {
   if (at.bare) return at.predicate;

@@ -125,12 +125,12 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
           auto lits = item.body.asConjunctionOfLiterals();
           if (lits)
             for (const auto& l : *lits)
-              if (l.negated && l.atom->kind == AtomRef::Kind::RobotIn && l.atom->args.size() == 2 && l.atom->args[1] == name)
+              if (l.negated && l.atom->kind == AtomRef::Kind::RobotIn && l.atom->args.size() == 2 && isEntity(l.atom->args[1], name))
                 reg.kind = render::RegionKind::Restricted;
         }
         if (reg.kind == render::RegionKind::Other)
           for (const auto& a : m->synth.plan.actions)
-            if (a.isMotion() && a.motionTerm == name) reg.kind = render::RegionKind::Target;
+            if (a.isMotion() && isEntity(a.motionTerm, name)) reg.kind = render::RegionKind::Target;
       }
       sc.regions.push_back(std::move(reg));
     }

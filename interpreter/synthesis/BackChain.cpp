@@ -43,17 +43,15 @@ void BackChainer::restore(const Snapshot& s, PlanState& st) {
 namespace {
 
 // Unifies a schema atom with a ground (predicate, args), extending `binding`.
-bool unify(const SchemaAtom& sa, const std::string& predicate, const std::vector<std::string>& args,
-           std::vector<std::optional<std::string>>& binding) {
+bool unify(const SchemaAtom& sa, const std::string& predicate, const std::vector<Term>& args, Binding& binding) {
   if (sa.predicate != predicate || sa.args.size() != args.size()) return false;
   for (size_t i = 0; i < args.size(); ++i) {
-    const SchemaTerm& t = sa.args[i];
-    if (!t.isParam) {
-      if (t.constant != args[i]) return false;
-    } else if (binding[t.param]) {
-      if (*binding[t.param] != args[i]) return false;
+    if (const Term* constant = groundOf(sa.args[i])) {
+      if (*constant != args[i]) return false;
+    } else if (auto& slot = binding[paramOf(sa.args[i])->index]) {
+      if (*slot != args[i]) return false;
     } else {
-      binding[t.param] = args[i];
+      slot = args[i];
     }
   }
   return true;
@@ -61,14 +59,14 @@ bool unify(const SchemaAtom& sa, const std::string& predicate, const std::vector
 
 }  // namespace
 
-std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> BackChainer::achievers(
+std::vector<std::pair<size_t, Binding>> BackChainer::achievers(
     const Literal& goal) const {
-  std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> out;
+  std::vector<std::pair<size_t, Binding>> out;
   const AtomRef& g = goal.atom;
   for (size_t s = 0; s < model_.actions.size(); ++s) {
     const ActionSchema& a = model_.actions[s];
     auto tryAtom = [&](const SchemaAtom& sa) {
-      std::vector<std::optional<std::string>> b(a.params.size());
+      Binding b(a.params.size());
       if (unify(sa, g.predicate, g.args, b)) out.emplace_back(s, std::move(b));
     };
     if (g.kind == AtomRef::Kind::Event) {
@@ -83,7 +81,7 @@ std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> BackChai
 }
 
 std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
-                                                  std::vector<std::optional<std::string>> b,
+                                                  Binding b,
                                                   const PlanState& st, std::string& why) {
   const ActionSchema& schema = model_.actions[schemaIndex];
   const std::string robot = model_.robot ? model_.robot->name : std::string();
@@ -98,19 +96,23 @@ std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
     for (const auto& lit : schema.pre) {
       if (lit.negated) continue;
       const SchemaAtom& sa = lit.atom;
-      auto value = [&](const SchemaTerm& t) -> std::optional<std::string> {
-        return t.isParam ? b[t.param] : std::optional<std::string>(t.constant);
+      auto value = [&](const SchemaTerm& t) -> std::optional<Term> {
+        if (const Param* p = paramOf(t)) return b[p->index];
+        return *groundOf(t);
       };
       bool unbound = false;
-      for (const auto& t : sa.args) unbound = unbound || (t.isParam && !b[t.param]);
+      for (const auto& t : sa.args) unbound = unbound || (paramOf(t) && !b[paramOf(t)->index]);
       if (!unbound) continue;
-      if (sa.predicate == "at" && sa.args.size() == 2 && sa.args[1].isParam && value(sa.args[0])) {
-        const std::string who = *value(sa.args[0]);
-        if (who == robot && useRobot && !st.robotTerm.empty()) {
-          b[sa.args[1].param] = st.robotTerm;
+      if (sa.predicate == "at" && sa.args.size() == 2 && paramOf(sa.args[1]) && value(sa.args[0])) {
+        const std::optional<Term> who = value(sa.args[0]);
+        const Entity* name = entityOf(*who);
+        std::optional<Term>& where = b[paramOf(sa.args[1])->index];
+        if (name && name->name == robot && useRobot && st.robotTerm) {
+          where = st.robotTerm;
           progress = true;
-        } else if (uint32_t oid = resolver_.objectId(who); oid != UINT32_MAX && st.objects[oid].present) {
-          b[sa.args[1].param] = st.objects[oid].term;
+        } else if (uint32_t oid = name ? resolver_.objectId(name->name) : UINT32_MAX;
+                   oid != UINT32_MAX && st.objects[oid].present) {
+          where = st.objects[oid].term;
           progress = true;
         }
         continue;
@@ -146,14 +148,14 @@ std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
   g.durationTicks = schema.durationTicks;
   for (const auto& v : b) g.args.push_back(*v);
   g.label = schema.name + "(";
-  for (size_t i = 0; i < g.args.size(); ++i) g.label += (i ? ", " : "") + g.args[i];
+  for (size_t i = 0; i < g.args.size(); ++i) g.label += (i ? ", " : "") + termText(g.args[i]);
   g.label += ")";
   for (const auto& a : plan_.actions)
     if (a.label == g.label) return static_cast<uint32_t>(&a - plan_.actions.data());
 
   auto subst = [&](const SchemaAtom& sa) {
-    std::vector<std::string> args;
-    for (const auto& t : sa.args) args.push_back(t.isParam ? *b[t.param] : t.constant);
+    std::vector<Term> args;
+    for (const auto& t : sa.args) args.push_back(paramOf(t) ? *b[paramOf(t)->index] : *groundOf(t));
     return args;
   };
   auto resolve = [&](const SchemaAtom& sa, AtomRef& out) -> bool {

@@ -62,6 +62,9 @@ struct SynthesisControl {
   std::function<void(uint64_t ordersTried)> progress;
 };
 
+// An action's parameters as far as they are bound, by index.
+using Binding = std::vector<std::optional<Term>>;
+
 class BackChainer {
  public:
   BackChainer(const Model& model, const Resolver& resolver, Plan& plan)
@@ -108,9 +111,9 @@ class BackChainer {
   Status expandSequence(const std::vector<Literal>& pres, PlanState& st, int depth,
                         std::vector<PlanNode>& kids, const std::string& owner);
   Status applyAction(uint32_t action, PlanState& st);
-  std::optional<uint32_t> groundAction(size_t schema, std::vector<std::optional<std::string>> binding,
+  std::optional<uint32_t> groundAction(size_t schema, Binding binding,
                                        const PlanState& st, std::string& why);
-  std::vector<std::pair<size_t, std::vector<std::optional<std::string>>>> achievers(const Literal& goal) const;
+  std::vector<std::pair<size_t, Binding>> achievers(const Literal& goal) const;
   Snapshot snapshot(const PlanState& st) const { return {st, plan_.steps.size(), protected_.size()}; }
   void restore(const Snapshot& s, PlanState& st);
   PlanNode conditionNode(const Literal& l);

@@ -40,7 +40,7 @@ void applyEffects(const GroundAction& a, PlanState& s) {
     } else if (o.present && !o.cells.disjointFrom(e.where)) {
       o.present = false;
       o.cells = CellSet();
-      o.term.clear();
+      o.term.reset();
     }
   }
   for (auto [fact, value] : a.factEffects) {

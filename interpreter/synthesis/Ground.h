@@ -23,16 +23,16 @@ struct Literal {
 struct GroundAction {
   std::string label;                 // "Pick(O, (1,1))"
   size_t schema = 0;                 // index into Model::actions
-  std::vector<std::string> args;
+  std::vector<Term> args;
   std::vector<Literal> pre;
   // Effects.
   std::optional<CellSet> motionTarget;   // at(ROBOT, p): move along the winning path
-  std::string motionTerm;                // p as written: "T" or "(1,1)"
+  Term motionTerm;                       // p: a region or a cell
   struct ObjectEffect {
     uint32_t object = 0;
     bool place = false;                  // at(o, t): o now lies in the robot's cell; !at(o, p): o is gone
     CellSet where;
-    std::string term;
+    Term term;
   };
   std::vector<ObjectEffect> objectEffects;
   std::vector<std::pair<uint32_t, bool>> factEffects;   // fact id, new value
@@ -44,11 +44,11 @@ struct GroundAction {
 // What the planner predicts about the world at a point of the plan.
 struct PlanState {
   CellSet robot;                     // the cells the robot may be in
-  std::string robotTerm;             // how the planner names that place ("(7,1)", "T")
+  std::optional<Term> robotTerm;     // how the planner names that place (a cell, a region)
   struct ObjectPlace {
     bool present = false;            // false: held or gone
     CellSet cells;
-    std::string term;
+    std::optional<Term> term;
     friend bool operator==(const ObjectPlace&, const ObjectPlace&) = default;
   };
   std::vector<ObjectPlace> objects;  // by object id

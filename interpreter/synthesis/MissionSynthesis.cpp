@@ -172,7 +172,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     const auto& item = spec.items[rs[r]];
     PlanState rst = start;
     rst.robot = CellSet();
-    rst.robotTerm.clear();
+    rst.robotTerm.reset();
     size_t begin = m.plan.steps.size();
     BackChainer chainer(model, resolver, m.plan);
     chainer.setControl(control);

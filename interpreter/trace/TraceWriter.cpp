@@ -82,7 +82,7 @@ void TraceWriter::world(SimTime t, const check::TraceWorld& w) {
   emitLine(l);
 }
 
-// mission ::= name formula status bt_nodes
+// mission ::= name formula status [robot] bt_nodes
 void TraceWriter::mission(SimTime t, const check::MissionEvent& e) {
   Line l(t, "mission");
   l.with("name", e.name).with("formula", e.formula).with("status", e.status);

@@ -167,16 +167,11 @@ class Solver {
         readsEvents = readsEvents || f->mentions(AtomRef::Kind::Event);
       }
     }
-    std::string key;
-    if (facts) for (uint32_t f : st.facts) key += std::to_string(f) + ",";
-    key += "|";
+    SafeKey key;
+    if (facts) key.facts.assign(st.facts.begin(), st.facts.end());
     if (objects)
-      for (const auto& o : st.objects) {
-        key += o.present ? "p" : "-";
-        for (CellIndex c : o.cells) key += std::to_string(c) + ",";
-      }
-    key += "|";
-    if (readsEvents) for (uint32_t e : events) key += std::to_string(e) + ",";
+      for (const auto& o : st.objects) key.objects.emplace_back(o.present, std::vector<CellIndex>(o.cells.begin(), o.cells.end()));
+    if (readsEvents) key.events = events;
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
@@ -211,7 +206,7 @@ class Solver {
   }
 
   std::string whyUnreachable(const GroundAction& a, const CellSet& starts, const CellBits& safe) {
-    const std::string target = a.motionTerm;
+    const std::string target = termText(a.motionTerm);
     const std::string from = cellListText(grid_, starts);
     CellBits targetBits = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
     const CellBits freeBits = freeCells(g_);
@@ -320,7 +315,16 @@ class Solver {
   const SynthesizedMission& m_;
   const world::GridSpec& grid_;
   WinningResult res_;
-  std::map<std::string, CellBits> safe_cache_;
+  // What a safe set depends on, as far as the safety formulas read it: a
+  // part no formula reads stays empty, so predictions differing only there
+  // share one set.
+  struct SafeKey {
+    std::vector<uint32_t> facts;
+    std::vector<std::pair<bool, std::vector<CellIndex>>> objects;   // present, cells; by object id
+    std::vector<uint32_t> events;
+    friend auto operator<=>(const SafeKey&, const SafeKey&) = default;
+  };
+  std::map<SafeKey, CellBits> safe_cache_;
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
 };
 

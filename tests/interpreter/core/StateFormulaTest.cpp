@@ -25,8 +25,8 @@ struct Names {
     model.hasWorld = true;
     model.grid.rows = 3;
     model.grid.cols = 3;
-    model.regions.emplace("T", Region{"T", CellSet::single(0), {}});
-    model.robot = Robot{"R", 4, 0.3, 1.0, {}};
+    model.regions.emplace("T", Region{"T", CellSet::single(0)});
+    model.robot = Robot{"R", 4, 0.3, 1.0};
     for (const char* f : {"a", "b", "c", "d"}) model.initialFacts.insert(f);
     for (int i = 1; i <= 10; ++i) model.initialFacts.insert("a" + std::to_string(i));
   }

@@ -447,7 +447,7 @@ TEST_F(ExportTest, SvgAndPngAreDrawnWithGraphvizOrRefused) {
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
-// Graphviz is dlopen()ed on the first drawing (bt/DotRender.h). Where its
+// Graphviz is dlopen()ed on the first drawing (export/DotRender.h). Where its
 // library is missing at run time, or is not Graphviz, drawing is an error that
 // names the library and the way out, nothing is written, and once the names
 // are right again it draws. The overrides point dlopen at other libraries.

@@ -63,7 +63,8 @@ TEST(TraceRoundTrip, World) {
 TEST(TraceRoundTrip, Mission) {
   expectRoundTrip(check::MissionEvent{.name = "m", .formula = "F at(R, A)", .status = "synthesized", .btNodes = 7},
                   R"J({"t":12.3,"ev":"mission","name":"m","formula":"F at(R, A)","status":"synthesized","bt_nodes":7})J");
-  expectRoundTrip(check::MissionEvent{"m", "G !Z", "synthesized", "R", 3});
+  expectRoundTrip(check::MissionEvent{"m", "G !Z", "synthesized", "R", 3},
+                  R"J({"t":12.3,"ev":"mission","name":"m","formula":"G !Z","status":"synthesized","robot":"R","bt_nodes":3})J");
 }
 
 TEST(TraceRoundTrip, Winning) {
@@ -120,7 +121,8 @@ TEST(TraceRoundTrip, FactEmitInput) {
 
 TEST(TraceRoundTrip, CollisionAndError) {
   expectRoundTrip(check::CollisionEvent{"R", "box b"}, R"J({"t":12.3,"ev":"collision","robot":"R","with":"box b"})J");
-  expectRoundTrip(check::ErrorEvent{"quote \" and \\ and \n"});
+  expectRoundTrip(check::ErrorEvent{"quote \" and \\ and \n"},
+                  R"J({"t":12.3,"ev":"error","message":"quote \" and \\ and \n"})J");
 }
 
 TEST(TraceRoundTrip, TextThatIsNotUtf8IsReplacedNotThrown) {
