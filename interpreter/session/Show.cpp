@@ -163,6 +163,7 @@ void SessionState::showMissions() {
     statusWidth = std::max(statusWidth, st.size());
     statuses.push_back(std::move(st));
   }
+  out_ << "missions:\n";
   for (size_t i = 0; i < missions_.size(); ++i) {
     const auto& m = missions_[i];
     out_ << "  " << m->name << std::string(nameWidth - m->name.size() + 2, ' ') << statuses[i]

@@ -288,7 +288,9 @@ class GoldenCase : public ::testing::Test {
     req.extraEnv = {"NO_COLOR=1"};   // transcripts never hold colour codes
     req.extraEnv.insert(req.extraEnv.end(), env.begin(), env.end());
     req.timeout = kCaseTimeout;
-    const ProcessResult result = runProcess(req);
+    ProcessResult result = runProcess(req);
+    // A case pins the mission report lines it tests (`# report:`), no others.
+    result.out = narrowMissionReports(result.out, reportPinsFromScript(scriptText));
     const std::string received = renderTranscript(result);
 
     if (updating()) {

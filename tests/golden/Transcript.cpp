@@ -2,6 +2,7 @@
 #include "tests/golden/Transcript.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <map>
@@ -243,6 +244,78 @@ std::vector<Edit> editScript(const std::vector<std::string_view>& a,
 }
 
 }  // namespace
+
+std::vector<std::string> reportPinsFromScript(std::string_view text) {
+  std::vector<std::string> pins;
+  while (!text.empty() && text.front() == '#') {
+    std::string_view line = text.substr(0, text.find('\n'));
+    text.remove_prefix(std::min(text.size(), line.size() + 1));
+    constexpr std::string_view kTag = "# report:";
+    if (!line.starts_with(kTag)) continue;
+    line.remove_prefix(kTag.size());
+    while (!line.empty()) {
+      std::string_view item = line.substr(0, line.find(','));
+      line.remove_prefix(std::min(line.size(), item.size() + 1));
+      while (!item.empty() && (item.front() == ' ' || item.front() == '\t')) item.remove_prefix(1);
+      while (!item.empty() && (item.back() == ' ' || item.back() == '\t' || item.back() == '\r')) item.remove_suffix(1);
+      if (!item.empty()) pins.emplace_back(item);
+    }
+  }
+  return pins;
+}
+
+std::string reportLabel(std::string_view line) {
+  if (!line.starts_with("  ") || line.size() < 3 || line[2] == ' ') return "";
+  line.remove_prefix(2);
+  if (line.starts_with("on ")) return "on";
+  if (line.starts_with("not queued")) return "not queued";
+  if (line.starts_with("queued")) return "queued";
+  // Any other detail line: its words up to ':' (the whole line without one),
+  // so a line added or reworded later is still a report line, kept only
+  // where a case pins it.
+  return std::string(line.substr(0, line.find(':')));
+}
+
+namespace {
+
+// "mission NAME: " with NAME an identifier.
+bool isReportHeader(std::string_view line) {
+  if (!line.starts_with("mission ")) return false;
+  line.remove_prefix(8);
+  size_t n = 0;
+  while (n < line.size() && (std::isalnum(static_cast<unsigned char>(line[n])) || line[n] == '_')) ++n;
+  return n > 0 && !std::isdigit(static_cast<unsigned char>(line[0])) && line.substr(n).starts_with(": ");
+}
+
+}  // namespace
+
+std::string narrowMissionReports(std::string_view out, const std::vector<std::string>& keep) {
+  const bool all = std::find(keep.begin(), keep.end(), "all") != keep.end();
+  std::vector<std::string_view> lines;
+  for (size_t begin = 0; begin < out.size();) {
+    size_t end = out.find('\n', begin);
+    if (end == std::string_view::npos) end = out.size();
+    lines.push_back(out.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  std::string result;
+  const bool trailingNewline = !out.empty() && out.back() == '\n';
+  bool inReport = false;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const std::string_view line = lines[i];
+    const std::string label = inReport ? reportLabel(line) : "";
+    if (label.empty()) {
+      // A report: "mission NAME: ..." at the start of a stdout line, then
+      // its detail lines, each indented by two spaces.
+      inReport = isReportHeader(line) && i + 1 < lines.size() && !reportLabel(lines[i + 1]).empty();
+    } else if (!all && std::find(keep.begin(), keep.end(), label) == keep.end()) {
+      continue;
+    }
+    result.append(line);
+    if (i + 1 < lines.size() || trailingNewline) result.push_back('\n');
+  }
+  return result;
+}
 
 std::string renderTranscript(const ProcessResult& r) {
   std::string s = section("stdout", r.out) + section("stderr", r.err);

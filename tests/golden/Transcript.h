@@ -41,7 +41,27 @@ ProcessResult runProcess(const ProcessRequest& request);
 // unterminated quote.
 std::vector<std::string> argsFromScript(std::string_view scriptText, std::string& error);
 
+// `# report: plan, winning set` among the comment lines that open the
+// script: the lines of each mission report the case pins (see
+// narrowMissionReports). `all` pins every line; no such line pins none.
+std::vector<std::string> reportPinsFromScript(std::string_view scriptText);
+
 // ---- Transcripts ------------------------------------------------------------
+
+// The label of a mission report's detail line ("  plan: ..." -> "plan",
+// "  on alarm: ..." -> "on", "  queued after 1 mission" -> "queued",
+// "  not queued: ..." -> "not queued", "  UNREALIZABLE: ..." ->
+// "UNREALIZABLE", "  other words: x" -> "other words"); "" for a line not
+// indented by exactly two spaces.
+std::string reportLabel(std::string_view line);
+
+// `out` with each mission report (a line "mission NAME: ..." followed by
+// its detail lines, each indented by two spaces) cut down to its
+// first line and the detail lines whose label is in `keep` ("all" keeps
+// them all). A case pins what it tests, so rewording another report line
+// changes no transcript but those that pin it.
+std::string narrowMissionReports(std::string_view out, const std::vector<std::string>& keep);
+
 
 // What a case is compared by:
 //   --- stdout

@@ -146,5 +146,66 @@ TEST(Process, AMissingBinary) {
   EXPECT_TRUE(renderTranscript(r).ends_with("--- could not start: No such file or directory\n"));
 }
 
+// ---- Mission reports narrowed to what a case pins ---------------------------
+
+constexpr const char* kReports =
+    "mission m: F T\n"
+    "  behavior tree: 8 nodes (show bt m)\n"
+    "  plan: MoveTo(T)\n"
+    "  on alarm: MoveTo(H)\n"
+    "  winning set: 9 of 9 free cells; realizable from (1,1)\n"
+    "  queued: runs next\n"
+    "run: m done\n"
+    "  not a report line: it follows no header\n"
+    "mission q: G !Z & F T\n"
+    "  behavior tree: 0 nodes\n"
+    "  UNREALIZABLE: T cannot be reached\n"
+    "  not queued: it will not run\n";
+
+TEST(MissionReports, ANonPinningCaseKeepsOnlyEachReportsFirstLine) {
+  EXPECT_EQ(narrowMissionReports(kReports, {}),
+            "mission m: F T\n"
+            "run: m done\n"
+            "  not a report line: it follows no header\n"
+            "mission q: G !Z & F T\n");
+}
+
+TEST(MissionReports, PinnedLabelsStay) {
+  EXPECT_EQ(narrowMissionReports(kReports, {"plan", "UNREALIZABLE", "on"}),
+            "mission m: F T\n"
+            "  plan: MoveTo(T)\n"
+            "  on alarm: MoveTo(H)\n"
+            "run: m done\n"
+            "  not a report line: it follows no header\n"
+            "mission q: G !Z & F T\n"
+            "  UNREALIZABLE: T cannot be reached\n");
+  EXPECT_EQ(narrowMissionReports(kReports, {"all"}), kReports);
+}
+
+TEST(MissionReports, OnlyAReportStartsABlock) {
+  // "mission" not followed by NAME ": " starts no report.
+  for (const std::string text : {"mission 1m: X T\n  plan: kept\n", "missions:\n  m  queued  F T\n",
+                                 "mission m F T\n  plan: kept\n", "mission m: F T\n    deeper: kept\n"})
+    EXPECT_EQ(narrowMissionReports(text, {}), text);
+  EXPECT_EQ(narrowMissionReports("no newline\nmission m: F T\n  behavior tree: 1 nodes", {}),
+            "no newline\nmission m: F T\n");
+}
+
+TEST(MissionReports, Labels) {
+  EXPECT_EQ(reportLabel("  each cycle: a, b"), "each cycle");
+  EXPECT_EQ(reportLabel("  queued after 2 missions"), "queued");
+  EXPECT_EQ(reportLabel("  took: synthesis 1 ms"), "took");
+  EXPECT_EQ(reportLabel("  a line added later: x"), "a line added later");
+  EXPECT_EQ(reportLabel("    plan: deeper"), "");
+  EXPECT_EQ(reportLabel("plan: unindented"), "");
+}
+
+TEST(MissionReports, PinsFromTheOpeningComments) {
+  EXPECT_EQ(reportPinsFromScript("# args: --seed 3\n# report: plan, winning set ,UNREALIZABLE\nworld 1 by 1\n"),
+            (std::vector<std::string>{"plan", "winning set", "UNREALIZABLE"}));
+  EXPECT_TRUE(reportPinsFromScript("world 1 by 1\n# report: plan\n").empty());
+  EXPECT_TRUE(reportPinsFromScript("").empty());
+}
+
 }  // namespace
 }  // namespace btsynth::golden

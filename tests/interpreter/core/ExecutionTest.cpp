@@ -274,6 +274,7 @@ TEST(Execution, RunUntilDoneGivesAQueuedPatrolOneCycle) {
       "[    8.1 s] TakeImage(p1) succeeds",
       "[    8.1 s] patrol completes cycle 1",
       "ran 82 ticks to t=8.2 s; R at (1,4)",
+      "missions:",
       "  first   done              F at(R, T)",
       "  patrol  running, 1 cycle  GF image(p1)",
   }));

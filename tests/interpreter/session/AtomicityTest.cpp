@@ -47,7 +47,7 @@ TEST(Atomicity, FailedRobotAndMissionLeaveNoTrace) {
   EXPECT_EQ(p.enter("mission m: F G at(R, goal)"), RunStatus::Error);     // outside the fragment
   EXPECT_EQ(p.enter("mission m: F at(R, goal)"), RunStatus::Ok) << p.err.str();
   ASSERT_EQ(p.enter("show missions"), RunStatus::Ok);
-  EXPECT_EQ(p.out.str(), "  m  queued  F at(R, goal)\n");
+  EXPECT_EQ(p.out.str(), "missions:\n  m  queued  F at(R, goal)\n");
 }
 
 TEST(Atomicity, TheSessionGoesOnAfterEveryError) {
