@@ -16,7 +16,7 @@ add_executable(cli_tests
   PtyTest.cpp
   ReplTest.cpp
   ScriptFileTest.cpp)
-target_link_libraries(cli_tests PRIVATE cli_fake_runner GTest::gtest_main util)
+target_link_libraries(cli_tests PRIVATE cli_fake_runner btsynth_test_support GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   BTSYNTH_FAKE_PROMPT="$<TARGET_FILE:cli_fake_prompt>")
 add_dependencies(cli_tests cli_fake_prompt)

@@ -2,14 +2,13 @@
 # Limits, runtime errors, Ctrl-C and kills (README.md). The tests that need
 # the real binary are compiled only when `btsynth` is a target.
 add_executable(robustness_tests
-  Child.cpp
   FuzzRegressionTest.cpp
   InterruptTest.cpp
   LimitsTest.cpp
   RuntimeErrorTest.cpp)
 target_include_directories(robustness_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(robustness_tests PRIVATE btsynth_fuzz_targets btsynth_interpreter btsynth_check
-                                               GTest::gtest_main util)
+                                               btsynth_test_support GTest::gtest_main)
 target_compile_definitions(robustness_tests PRIVATE BTSYNTH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz")
 if(TARGET btsynth)
   target_compile_definitions(robustness_tests PRIVATE BTSYNTH_BINARY="$<TARGET_FILE:btsynth>")

@@ -11,9 +11,11 @@
 #include <gtest/gtest.h>
 
 #include "tests/fuzz/FuzzTargets.h"
-#include "tests/robustness/Child.h"
+#include "tests/support/Child.h"
 
 namespace btsynth::robustness {
+
+using namespace btsynth::support;
 namespace {
 
 namespace fs = std::filesystem;

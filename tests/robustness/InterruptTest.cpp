@@ -13,9 +13,11 @@
 
 #include "interpreter/check/Trace.h"
 #include "interpreter/check/TraceCheck.h"
-#include "tests/robustness/Child.h"
+#include "tests/support/Child.h"
 
 namespace btsynth::robustness {
+
+using namespace btsynth::support;
 namespace {
 
 #ifdef BTSYNTH_BINARY

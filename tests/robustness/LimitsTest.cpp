@@ -10,10 +10,12 @@
 #include "interpreter/check/TraceCheck.h"
 #include "interpreter/exec/Executor.h"
 #include "lang/Parser.h"
-#include "tests/robustness/Child.h"
+#include "tests/support/Child.h"
 #include "tests/robustness/SessionHarness.h"
 
 namespace btsynth::robustness {
+
+using namespace btsynth::support;
 namespace {
 
 using lang::RunStatus;

@@ -9,10 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "interpreter/check/Trace.h"
-#include "tests/robustness/Child.h"
+#include "tests/support/Child.h"
 #include "tests/robustness/SessionHarness.h"
 
 namespace btsynth::robustness {
+
+using namespace btsynth::support;
 namespace {
 
 using lang::RunStatus;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "tests/robustness/Child.h"
+#include "tests/support/Child.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -15,7 +15,7 @@
 #include <sstream>
 #include <thread>
 
-namespace btsynth::robustness {
+namespace btsynth::support {
 
 namespace {
 
@@ -193,7 +193,7 @@ std::string slurp(const std::string& path) {
 }
 
 TempDir::TempDir() {
-  char tmpl[] = "/tmp/btsynth-robust-XXXXXX";
+  char tmpl[] = "/tmp/btsynth-test-XXXXXX";
   if (mkdtemp(tmpl)) path_ = tmpl;
 }
 
@@ -208,4 +208,4 @@ std::string TempDir::write(const std::string& name, std::string_view text) const
   return p;
 }
 
-}  // namespace btsynth::robustness
+}  // namespace btsynth::support

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Runs the real btsynth in a child process, on pipes or on a pseudo-terminal,
+// Runs a program (the real btsynth, or a test double of it) in a child
+// process, on pipes or on a pseudo-terminal,
 // with a timeout on every wait so that a hang fails the test instead of
 // stalling the suite.
 #pragma once
@@ -10,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace btsynth::robustness {
+namespace btsynth::support {
 
 constexpr int kTimeoutMs = 20000;
 
@@ -91,4 +92,4 @@ class TempDir {
   std::string path_;
 };
 
-}  // namespace btsynth::robustness
+}  // namespace btsynth::support
