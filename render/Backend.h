@@ -30,4 +30,15 @@ struct BackendOpenResult {
   std::string error;  // "cannot load libOSMesa.so.8: ..." when backend is null
 };
 
+// A back end B (with `std::string open(library)`: "" or why not) opened,
+// or the reason.
+template <class B>
+BackendOpenResult openBackend(const std::string& library) {
+  auto backend = std::make_unique<B>();
+  BackendOpenResult result;
+  result.error = backend->open(library);
+  if (result.error.empty()) result.backend = std::move(backend);
+  return result;
+}
+
 }  // namespace btsynth::render

@@ -211,12 +211,6 @@ std::string EglBackend::bind(int width, int height) {
 
 }  // namespace
 
-BackendOpenResult openEglBackend(const std::string& library) {
-  auto backend = std::make_unique<EglBackend>();
-  BackendOpenResult result;
-  result.error = backend->open(library);
-  if (result.error.empty()) result.backend = std::move(backend);
-  return result;
-}
+BackendOpenResult openEglBackend(const std::string& library) { return openBackend<EglBackend>(library); }
 
 }  // namespace btsynth::render

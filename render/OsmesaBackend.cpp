@@ -79,12 +79,6 @@ std::string OsmesaBackend::bind(int width, int height) {
 
 }  // namespace
 
-BackendOpenResult openOsmesaBackend(const std::string& library) {
-  auto backend = std::make_unique<OsmesaBackend>();
-  BackendOpenResult result;
-  result.error = backend->open(library);
-  if (result.error.empty()) result.backend = std::move(backend);
-  return result;
-}
+BackendOpenResult openOsmesaBackend(const std::string& library) { return openBackend<OsmesaBackend>(library); }
 
 }  // namespace btsynth::render

@@ -1,21 +1,24 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The benchmarks' worlds, built in code the way the session's declarations
-// build them (interpreter/session/Declarations.cpp), so that a benchmark can
-// time synthesis, the winning region and execution one by one: the paper's
-// Scenario 1 (Fig. 6) and Scenario 2 on an n×n grid with restricted zones,
-// robot and targets placed by a fixed seed, optionally with a share of
-// random obstacles and of slippery cells.
+// The benchmarks' worlds, declared in the language and run through the real
+// front end and session (the statements a user types), so that a benchmark
+// can then time synthesis, the winning region and execution one by one: the
+// paper's Scenario 1 (Fig. 6, read from samples/paper_scenario1.bts) and
+// Scenario 2 on an n×n grid with restricted zones, robot and targets placed
+// by a fixed seed, optionally with a share of random obstacles and of
+// slippery cells.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "interpreter/model/Model.h"
 #include "interpreter/model/Resolver.h"
 #include "interpreter/model/Symbols.h"
+#include "interpreter/session/SessionState.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
 #include "interpreter/winning/Game.h"
 #include "interpreter/winning/WinningRegion.h"
@@ -25,16 +28,25 @@ namespace btsynth::bench {
 
 using interp::CellIndex;
 
-// A model under construction plus everything a mission needs besides it.
-struct Scenario {
-  interp::Model model;
-  interp::Symbols symbols;
-  std::map<uint32_t, interp::AtomRef> factAtoms;
-  interp::PlanState start;
-  std::unique_ptr<world::GridWorld> world;
-  std::unique_ptr<interp::Game> game;
+// A session that has run a script's declarations, and what a mission needs
+// from it. Missions are resolved as the `mission` statement resolves them,
+// then synthesized or solved by the benchmark, never queued.
+class Scenario {
+ public:
+  // Runs `declarations`; a diagnostic aborts the benchmark with its text.
+  explicit Scenario(const std::string& declarations);
+  // More statements on the same session (aborts likewise).
+  void run(const std::string& statements);
 
-  // A mission resolved and synthesized against the model.
+  const interp::Model& model() const { return session_->model(); }
+  interp::Symbols& symbols() { return session_->symbols(); }
+  const world::GridWorld& world() const { return *session_->world(); }
+  const interp::Game& game() const { return *session_->game(); }
+  // Where a mission declared now would start.
+  interp::PlanState start() const { return session_->predictedStart(); }
+  CellIndex cell(int32_t row, int32_t col) const { return model().grid.index(world::Cell{row, col}); }
+
+  // A mission resolved and synthesized against the session's model.
   struct Mission {
     interp::MissionSpec spec;
     interp::SynthesizedMission synth;
@@ -45,21 +57,17 @@ struct Scenario {
   interp::SynthesizedMission synthesize(const interp::MissionSpec& spec);
   interp::WinningRequest request(const Mission& m) const;
 
-  // Declarations, as the language has them.
-  void declareWorld(int32_t rows, int32_t cols, int moves = 4);
-  void region(const std::string& name, std::vector<CellIndex> cells);
-  void robot(const std::string& name, CellIndex at);
-  void object(const std::string& name, CellIndex at);
-  void fact(const std::string& predicate, const std::vector<std::string>& args);
-  // pre/eff/emits as "pred(arg, ...)" or "!pred(...)"; `$k` is parameter k.
-  void action(const std::string& name, std::vector<std::string> params, const std::vector<std::string>& pre,
-              const std::vector<std::string>& eff, const std::vector<std::string>& emits, double takes = 0);
-  // Builds the abstraction from the obstacles and slippery cells so far.
-  void buildWorld(const std::vector<world::Obstacle>& obstacles, const std::vector<CellIndex>& slippery);
-  CellIndex cell(int32_t row, int32_t col) const { return CellIndex(row - 1) * CellIndex(model.grid.cols) + CellIndex(col - 1); }
+ private:
+  std::ostringstream out_, err_;
+  std::unique_ptr<interp::SessionState> session_;
+  std::map<uint32_t, interp::AtomRef> fact_atoms_;   // the session's, and what synthesis added
 };
 
-// The paper's Scenario 1 world (Fig. 6), as samples/paper_scenario1.bts.
+// "(r,c)", as the language writes a cell.
+std::string cellText(int32_t row, int32_t col);
+
+// The paper's Scenario 1 world (Fig. 6): the declarations of
+// samples/paper_scenario1.bts, up to its first mission.
 std::unique_ptr<Scenario> scenario1();
 inline const char* kPhi1 = "G !RZ1 & G !RZ2 & F at(O, T)";
 inline const char* kPhi2 = "G !RZ1 & G !RZ2 & GF image(p1) & GF image(p2) & GF image(p3)";

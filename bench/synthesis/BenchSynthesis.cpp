@@ -36,22 +36,21 @@ void BM_Scenario1(benchmark::State& state) {
   state.counters["bt_nodes"] = double(nodes);
 }
 
+// n actions A_i making f_i true, and Finish needing them: kind 0 independent,
+// kind 1 each A_i undoing f_{i-1} (conflicts to reorder), kind 2 each A_i
+// needing f_{i-1} (a chain).
 std::unique_ptr<Scenario> chain(int n, int kind) {
-  auto s = std::make_unique<Scenario>();
-  s->declareWorld(1, 2);
-  s->robot("R", 0);
-  s->buildWorld({}, {});
-  std::vector<std::string> finishPre;
+  std::string script = "world 1 by 2\nrobot R at (1,1)\n";
+  std::string finishPre;
   for (int i = 1; i <= n; ++i) {
     const std::string f = "f" + std::to_string(i), prev = "f" + std::to_string(i - 1);
-    std::vector<std::string> pre, eff = {f};
-    if (kind == 1 && i > 1) eff.push_back("!" + prev);
-    if (kind == 2 && i > 1) pre.push_back(prev);
-    s->action("A" + std::to_string(i), {}, pre, eff, {});
-    if (kind != 2 || i == n) finishPre.push_back(f);
+    std::string pre = kind == 2 && i > 1 ? prev : "-";
+    std::string eff = f + (kind == 1 && i > 1 ? ", !" + prev : "");
+    script += "action A" + std::to_string(i) + "() pre " + pre + " eff " + eff + "\n";
+    if (kind != 2 || i == n) finishPre += (finishPre.empty() ? "" : ", ") + f;
   }
-  s->action("Finish", {}, finishPre, {"done"}, {});
-  return s;
+  script += "action Finish() pre " + finishPre + " eff done\n";
+  return std::make_unique<Scenario>(script);
 }
 
 void BM_Chain(benchmark::State& state) {

@@ -64,18 +64,18 @@ Prepared& prepared(int32_t n, int variant) {
   p->s = scenario2(o);
   Scenario& sc = *p->s.scenario;
   p->product = getWinningRegion(sc.request(p->s.mission));
-  p->freeBits = freeCells(*sc.game);
-  p->baselineGame = std::make_unique<ByteGame>(*sc.game);
+  p->freeBits = freeCells(sc.game());
+  p->baselineGame = std::make_unique<ByteGame>(sc.game());
   for (const char* rz : {"RZ1", "RZ2"}) {
     CellBits good = p->freeBits;
-    for (CellIndex c : sc.model.regions.at(rz).cells) good.reset(c);
+    for (CellIndex c : sc.model().regions.at(rz).cells) good.reset(c);
     p->goods.push_back(std::move(good));
   }
   return *p;
 }
 
 void setScenarioCounters(benchmark::State& state, const Prepared& p) {
-  state.counters["cells"] = double(p.s.scenario->world->cellCount());
+  state.counters["cells"] = double(p.s.scenario->world().cellCount());
   state.counters["blocked"] = double(p.s.blocked);
   state.counters["slippery"] = double(p.s.slippery);
   state.counters["seed"] = double(p.s.seedUsed);
@@ -86,7 +86,7 @@ std::vector<CellBits> attractorTargets(const Prepared& p) {
   const Scenario& sc = *p.s.scenario;
   std::vector<CellBits> out(p.product.attractors.size());
   for (const auto& [action, idx] : p.product.attractorOf)
-    out[idx] = CellBits::fromCellSet(sc.world->cellCount(), *p.s.mission.synth.plan.actions[action].motionTarget);
+    out[idx] = CellBits::fromCellSet(sc.world().cellCount(), *p.s.mission.synth.plan.actions[action].motionTarget);
   return out;
 }
 
@@ -122,7 +122,7 @@ void BM_GetWinningRegion(benchmark::State& state) {
     layerBytes += a.layers.bytes();
     escapes += a.layers.escapes();
   }
-  state.counters["layer_bytes_per_cell"] = double(layerBytes) / double(sc.world->cellCount());
+  state.counters["layer_bytes_per_cell"] = double(layerBytes) / double(sc.world().cellCount());
   state.counters["escapes"] = double(escapes);
 }
 
@@ -156,10 +156,10 @@ void BM_Execution(benchmark::State& state) {
     record->winning = p.product;
     TraceWriter trace;
     std::ostringstream out;
-    Symbols symbols = sc.symbols;
-    auto exec = std::make_unique<Executor>(sc.model, symbols, trace, out, 1);
-    exec->setWorld(sc.world.get(), sc.game.get());
-    exec->placeRobot(sc.model.robot->start);
+    Symbols symbols = sc.symbols();
+    auto exec = std::make_unique<Executor>(sc.model(), symbols, trace, out, 1);
+    exec->setWorld(&sc.world(), &sc.game());
+    exec->placeRobot(sc.model().robot->start);
     exec->enqueue(record.get());
     std::atomic<bool> cancel{false};
     state.ResumeTiming();
@@ -222,7 +222,7 @@ void BM_Worklist(benchmark::State& state) {
 // The product's attractors alone (what Worklist is compared with).
 void BM_Reach(benchmark::State& state) {
   Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
-  const Game& g = *p.s.scenario->game;
+  const Game& g = p.s.scenario->game();
   const auto targets = attractorTargets(p);
   for (auto _ : state)
     for (const auto& t : targets) {
@@ -254,10 +254,10 @@ void BM_Memory(benchmark::State& state) {
     }
     above = double(peakResidentBytes()) - double(before);
   }
-  const double cells = double(sc.world->cellCount());
+  const double cells = double(sc.world().cellCount());
   state.counters["peak_bytes_per_cell"] = above / cells;
   state.counters["result_bytes_per_cell"] = held / cells;
-  state.counters["abstraction_bytes_per_cell"] = double(sc.world->abstractionBytes()) / cells;
+  state.counters["abstraction_bytes_per_cell"] = double(sc.world().abstractionBytes()) / cells;
 }
 
 // ---- Registration and the table ----------------------------------------------------

@@ -124,6 +124,16 @@ std::unique_ptr<PendingPlan> SessionState::planFromNow(MissionRecord& m, const s
   return p;
 }
 
+StmtResult SessionState::commitSlippery(const lang::Statement& s, std::vector<CellIndex> cells, bool on) {
+  markSlippery(cells, on);
+  Change change;
+  change.cause = std::string(on ? "slippery " : "removing slippery ") + cellText(cells.front()) +
+                 (cells.size() > 1 ? " and more" : "");
+  change.world = true;
+  change.undo = [this, cells, on] { markSlippery(cells, !on); };
+  return commitChange(s, std::move(change));
+}
+
 StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
   auto applied = applyChange(s, std::move(change));
   if (auto* d = std::get_if<Diagnostic>(&applied)) return *d;
@@ -244,8 +254,10 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   }
 
   // 3. Commit: nothing below can fail.
+  // The new world line goes out before the first event that reads it (a
+  // re-plan here, a run's moves later), not on every change: a script of
+  // 10^5 obstacle statements would otherwise write 10^5 world lines.
   if (change.world) world_trace_stale_ = true;
-  traceWorldIfStale();
   for (auto& [m, spec, p] : solved) {
     // Traced when the plan or its winning set is not what it was.
     const bool same = m->synth.tree.size() == p.synth.tree.size() && m->winning.winning == p.winning.winning &&
@@ -255,6 +267,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     m->winning = std::move(p.winning);
     m->startCells = std::move(p.startCells);
     m->startState = std::move(p.startState);
+    if (!same) traceWorldIfStale();
     if (!same)
       trace_.replan(exec_->time(), {.mission = m->name, .cause = change.cause, .realizable = true,
                                     .cells = int64_t(m->winning.winning.count()), .queued = true});
@@ -269,6 +282,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     r.nodes = runPlan->synth.tree.size();
     r.cells = runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0;
     r.reason = runPlan->reason;
+    traceWorldIfStale();
     trace_.replan(exec_->time(), {r.mission, change.cause, r.realizable, int64_t(r.cells),
                                   r.realizable ? std::string() : r.reason});
     running->pending = std::move(runPlan);
@@ -349,12 +363,7 @@ StmtResult SessionState::doRemove(const lang::Statement& s, const lang::RemoveSt
     for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
       if (model_.slippery.count(c)) taken.push_back(c);
     if (taken.empty()) return Diagnostic::error(s.range, "none of these cells is slippery");
-    markSlippery(taken, false);
-    Change change;
-    change.cause = "removing slippery " + cellText(taken.front()) + (taken.size() > 1 ? " and more" : "");
-    change.world = true;
-    change.undo = [this, taken] { markSlippery(taken, true); };
-    return commitChange(s, std::move(change));
+    return commitSlippery(s, std::move(taken), false);
   }
   // Obstacles: by name (every part of it), or the whole-cell obstacles on cells.
   std::vector<size_t> which;

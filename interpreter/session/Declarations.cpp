@@ -179,12 +179,7 @@ StmtResult SessionState::doSlippery(const lang::Statement& s, const lang::Slippe
   for (CellIndex c : std::get<std::vector<CellIndex>>(cells))
     if (!model_.slippery.count(c)) added.push_back(c);
   if (added.empty()) return std::nullopt;   // nothing new
-  markSlippery(added, true);
-  Change change;
-  change.cause = "slippery " + cellText(added.front()) + (added.size() > 1 ? " and more" : "");
-  change.world = true;
-  change.undo = [this, added] { markSlippery(added, false); };
-  return commitChange(s, std::move(change));
+  return commitSlippery(s, std::move(added), true);
 }
 
 StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt& r) {

@@ -14,6 +14,7 @@
 #include "interpreter/synthesis/MissionSynthesis.h"
 #include "interpreter/winning/WinningRegion.h"
 #include "lang/Classifier.h"
+#include "lang/Parser.h"
 
 namespace btsynth::interp {
 
@@ -148,6 +149,18 @@ SessionState::Planned SessionState::planMission(const std::string& name, const M
   p.startCells = startCells;
   p.startState = start;
   return p;
+}
+
+std::variant<MissionSpec, Diagnostic> SessionState::resolveFormula(const std::string& formula) {
+  lang::SourceBuffer source("<formula>", formula);
+  lang::FormulaParseResult parsed = lang::parseFormula(source);
+  if (!parsed.formula) {
+    if (!parsed.diagnostics.empty()) return parsed.diagnostics.front();
+    return Diagnostic::error(lang::SourceRange{}, "not a formula: " + formula);
+  }
+  auto classified = lang::classifyMission(*parsed.formula);
+  if (auto* d = std::get_if<Diagnostic>(&classified)) return *d;
+  return resolveSpec(std::get<lang::ClassifiedMission>(classified));
 }
 
 StmtResult SessionState::doMission(const lang::Statement& s, const lang::MissionStmt& m) {

@@ -44,6 +44,19 @@ class SessionState {
   const std::vector<std::string>& traceLines() const { return trace_.lines(); }
   std::optional<std::string> startupError;
 
+  // ---- Read-only views for tools that time one phase at a time ------------
+  // (bench/common/Scenario.h): what the declarations so far have built.
+  const Model& model() const { return model_; }
+  Symbols& symbols() { return symbols_; }
+  const world::GridWorld* world() const { return world_.get(); }
+  const Game* game() const { return game_.get(); }
+  const std::map<uint32_t, AtomRef>& factAtoms() const { return fact_atoms_; }
+  // Where the next mission would start (after the queued ones).
+  PlanState predictedStart() const;
+  // `formula` parsed, classified and resolved as the `mission` statement
+  // does it; not planned and not queued. The diagnostic on failure.
+  std::variant<MissionSpec, lang::Diagnostic> resolveFormula(const std::string& formula);
+
  private:
   RunStatus runStatements(const std::vector<lang::Statement>& stmts, const lang::SourceBuffer& source);
   StmtResult execute(const lang::Statement& s, const lang::SourceBuffer& source, bool& quit);
@@ -104,6 +117,8 @@ class SessionState {
   lang::Diagnostic notA(const lang::Name& n, const std::string& noun, const std::string& article) const;
   // Sets or clears the slippery flag of `cells` in the model and the world.
   void markSlippery(const std::vector<CellIndex>& cells, bool on);
+  // Marks `cells` slippery (on) or not, then commits that as one change.
+  StmtResult commitSlippery(const lang::Statement& s, std::vector<CellIndex> cells, bool on);
   // Builds (or rebuilds, for a new robot radius) the abstraction.
   // false: Ctrl-C stopped it, and world_ is as it was.
   bool rebuildWorld();
@@ -168,7 +183,6 @@ class SessionState {
                       const CellSet& startCells);
   // Where `m` gives way: its (re-)plan's predicted end.
   PlanState predictionAfter(const MissionRecord& m) const;
-  PlanState predictedStart() const;
   void runAndReport(const RunLimit& limit);
 
   SessionOptions options_;

@@ -82,6 +82,24 @@ TEST(Limits, ObstacleCellsAcrossStatements) {
             "^~~~~~~~~~~~~~\n");
 }
 
+// Each change used to write the whole world as a trace line: 3000 obstacle
+// statements on a 100x100 grid wrote 3000 lines of up to 3000 cells each
+// (quadratic memory in the trace kept for `check`). The world line is now
+// written once, before the first event that reads it.
+TEST(Limits, ManyChangesWriteOneWorldLine) {
+  SessionHarness h;
+  std::string script = "world 100 by 100\n";
+  for (int r = 2; r <= 100; r += 2)
+    for (int c = 1; c <= 60; ++c) script += "obstacle (" + std::to_string(r) + "," + std::to_string(c) + ")\n";
+  script += "robot R at (1,1)\naction MoveTo(p) pre - eff at(R, p)\nmission m: F at(R, (1,5))\nrun\n";
+  ASSERT_EQ(h.run(script), RunStatus::Ok) << h.takeErr();
+  size_t worlds = 0;
+  for (const std::string& line : h.session().traceLines()) worlds += line.find("\"ev\":\"world\"") != std::string::npos;
+  EXPECT_EQ(worlds, 1u);
+  EXPECT_EQ(h.run("check m"), RunStatus::Ok);
+  EXPECT_NE(h.takeOut().find("m: satisfied"), std::string::npos);
+}
+
 TEST(Limits, ObstacleCellsAtTheDefault) {
   SessionHarness h;
   ASSERT_EQ(h.run("world 1001 by 1000"), RunStatus::Ok);
