@@ -60,7 +60,7 @@ class SafetyMonitor final : public Monitor {
   std::string text_;
   uint64_t observations_ = 0, failures_ = 0;
   std::optional<FirstFailure> first_;
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 // F s: s in some observation.
@@ -86,7 +86,7 @@ class ReachMonitor final : public Monitor {
   lang::Conjunct c_;
   std::string text_;
   std::optional<double> seen_;
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 // G F s: the observations where s holds, counted.
@@ -118,7 +118,7 @@ class RecurMonitor final : public Monitor {
   std::string text_;
   uint64_t count_ = 0;
   double last_ = 0;
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 // G (q -> X s): at every decision point where q holds, s holds at the next
@@ -171,7 +171,7 @@ class NextResponseMonitor final : public Monitor {
   bool waitingArrival_ = false;
   std::optional<double> due_;
   std::optional<FirstFailure> first_;
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 // G (q -> G s): from the first observation where q holds on, s always.
@@ -204,7 +204,7 @@ class PersistResponseMonitor final : public Monitor {
   std::optional<double> trigger_;
   uint64_t observations_ = 0;
   std::optional<FirstFailure> first_;
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 // G (q -> F s): every rise of q is answered by a later-or-equal observation
@@ -259,7 +259,7 @@ class ReactionMonitor final : public Monitor {
   std::vector<Trigger> triggers_;
   size_t unanswered_ = 0;     // triggers_[unanswered_..] wait for s
   bool previous_ = false;     // q at the previous observation; false before the window
-  double tick_ = 0.1;
+  double tick_ = kDefaultTick;
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "interpreter/check/StateEval.h"
+#include "interpreter/check/Trace.h"
 #include "lang/Classifier.h"
 
 namespace btsynth::check {
@@ -33,7 +34,7 @@ struct ConjunctReport {
 // The state after one group of same-time events inside the window.
 struct Observation {
   double t = 0;
-  double tick = 0.1;
+  double tick = kDefaultTick;
   const EvalContext* ctx = nullptr;   // emitsNow = true
   // Decision points of the mission's robot: it is at rest when placed and
   // not in transit, or when its departure is in this very group.
@@ -46,7 +47,7 @@ struct WindowEnd {
   bool done = false;        // the mission's done line closed the window
   int64_t cycles = 0;       // from that line
   double t = 0;             // the time of the window's last event
-  double tick = 0.1;
+  double tick = kDefaultTick;
 };
 
 class Monitor {

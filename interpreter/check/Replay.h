@@ -44,7 +44,7 @@ class Replay {
   void finish();
 
   const TraceWorld* world() const { return world_.get(); }
-  double tick() const { return world_ ? world_->tick : 0.1; }
+  double tick() const { return world_ ? world_->tick : kDefaultTick; }
   double now() const { return now_; }
   size_t applied() const { return applied_; }
 

@@ -20,6 +20,10 @@
 
 namespace btsynth::check {
 
+// The tick of a trace whose world line gives none (spec TRACE.md): the
+// checker's one copy, independent of the interpreter's SimTime.
+inline constexpr double kDefaultTick = 0.1;
+
 // A grid cell `(row, col)`, 1-based as in the language.
 struct GridCell {
   int64_t row = 0;
@@ -45,7 +49,7 @@ struct TraceWorld {
   std::vector<GridCell> blocked;                   // sorted, unique
   std::map<std::string, std::vector<GridCell>> regions;  // cells sorted, unique
   std::vector<GridCell> slippery;                  // sorted, unique
-  double tick = 0.1;                               // seconds
+  double tick = kDefaultTick;                      // seconds
   std::vector<std::string> inputs;                 // as listed
   std::vector<TraceRobot> robots;                  // as listed
 

@@ -47,7 +47,7 @@ struct CheckReport {
 
   // The window (docs/trace-check.md, "Windows").
   double begin = 0, end = 0;
-  double tick = 0.1;
+  double tick = kDefaultTick;
   bool done = false;
   int64_t cycles = 0;
   std::string endedBy;          // the mission that started and closed it, if any
