@@ -64,6 +64,7 @@ add_library(btsynth_session STATIC
   session/Missions.cpp
   session/Changes.cpp
   session/Save.cpp
+  session/Files.cpp
   session/Commands.cpp
   session/Show.cpp
   session/Snapshot.cpp)

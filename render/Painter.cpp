@@ -46,6 +46,15 @@ constexpr Rgba kLegendFill{247, 247, 247, 255};
 constexpr Rgba kLegendEdge{189, 189, 189, 255};
 constexpr Rgba kWhite{255, 255, 255, 255};
 
+// Level of detail: below kDetailPx pixels a cell, the ground is drawn by
+// blocks of cells about a pixel wide, each the mean colour of its cells
+// (region fills, zone hatches and slippery waves blended in), and grid lines,
+// hatches, waves, whole-cell obstacle walls and the outlines of regions larger
+// than kOutlineCells are left out: they would be narrower than a pixel and,
+// at 5000 x 5000, tens of millions of triangles (docs/robustness.md).
+constexpr float kDetailPx = 4.0f;
+constexpr std::size_t kOutlineCells = 4096;
+
 // Winning-set ramp: layer 0 (the goal) saturated green, the far layers pale.
 constexpr Rgba kRampNear{102, 189, 99, 255};
 constexpr Rgba kRampMid{217, 239, 139, 255};
@@ -173,6 +182,10 @@ class ScenePainter {
   Projection projectInto(Viewport world) const;
   int flowLegend(int columns);
   void ground();
+  void groundCells();      // one quad a cell, grid lines, hatches, waves
+  void groundByBlocks();   // below kDetailPx pixels a cell
+  void groundOverlays();   // obstacles, border, outlines, paths
+  bool detailed() const { return cellPx_ >= kDetailPx; }
   void solids();
   void labels();
   void legend();
@@ -533,6 +546,12 @@ void ScenePainter::finishLayout() {
 
 void ScenePainter::ground() {
   out_.setDepth(oblique_ ? DepthMode::Ground : DepthMode::None);
+  if (detailed()) groundCells();
+  else groundByBlocks();
+  groundOverlays();
+}
+
+void ScenePainter::groundCells() {
   int top = maxLayer();
   for (int r = 1; r <= s_.rows; ++r) {
     for (int c = 1; c <= s_.cols; ++c) {
@@ -565,9 +584,87 @@ void ScenePainter::ground() {
     lineGround({c * s_.cellSize, 0}, {c * s_.cellSize, H}, gridW, kGrid);
   for (int r = 1; r < s_.rows; ++r)
     lineGround({0, r * s_.cellSize}, {W, r * s_.cellSize}, gridW, kGrid);
+}
 
+namespace {
+
+// `over` composited onto the opaque `under` (its alpha scaled by `share`).
+void blendOnto(float rgb[3], Rgba over, float share = 1.0f) {
+  const float a = over.a / 255.0f * share;
+  rgb[0] = rgb[0] * (1 - a) + over.r * a;
+  rgb[1] = rgb[1] * (1 - a) + over.g * a;
+  rgb[2] = rgb[2] * (1 - a) + over.b * a;
+}
+
+}  // namespace
+
+void ScenePainter::groundByBlocks() {
+  const std::size_t cells = std::size_t(s_.rows) * std::size_t(s_.cols);
+  // What covers each cell besides its base colour, as bits.
+  enum : std::uint8_t { kZone = 1, kTarget = 2, kOther = 4, kWall = 8 };
+  std::vector<std::uint8_t> cover(cells, 0);
+  for (const SceneRegion& g : s_.regions) {
+    const std::uint8_t bit = g.kind == RegionKind::Restricted ? kZone : g.kind == RegionKind::Target ? kTarget : kOther;
+    for (Cell c : g.cells)
+      if (inGrid(s_, c)) cover[s_.cellIndex(c)] |= bit;
+  }
+  for (const SceneObstacle& o : s_.obstacles)
+    if (o.shape == ObstacleShape::Cell && inGrid(s_, o.cell)) cover[s_.cellIndex(o.cell)] |= kWall;
+  const int top = maxLayer();
+  // The colour a cell shows at full detail, without the lines on it.
+  auto shown = [&](std::size_t i, float rgb[3]) {
+    Rgba base = kFreeCell;
+    if (!s_.winningLayer.empty()) base = s_.winningLayer[i] >= 0 ? rampColour(s_.winningLayer[i], top) : kNotWinning;
+    if (!s_.blocked.empty() && s_.blocked[i]) base = kBlocked;
+    if (cover[i] & kWall) base = kObstacle;
+    rgb[0] = base.r, rgb[1] = base.g, rgb[2] = base.b;
+    if (cover[i] & kOther) blendOnto(rgb, kRegionFill);
+    if (cover[i] & kTarget) blendOnto(rgb, kTargetFill);
+    if (cover[i] & kZone) {
+      blendOnto(rgb, kZoneFill);
+      blendOnto(rgb, kZoneLine, 0.36f);   // the hatch's share of the cell
+    }
+    if (!s_.slippery.empty() && s_.slippery[i]) blendOnto(rgb, kSlippery, 0.3f);   // the waves'
+  };
+  // Blocks of b x b cells, b cells about a pixel.
+  const int b = std::max(1, int(std::ceil(1.0f / std::max(cellPx_, 1e-6f))));
+  const double side = s_.cellSize;
+  auto fillBlocks = [&](int r0, int r1, int c0, int c1, Rgba colour) {
+    const double x0 = (c0 - 1) * side, x1 = c1 * side, y0 = (s_.rows - r1) * side, y1 = (s_.rows - r0 + 1) * side;
+    fillGround({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, colour);
+  };
+  for (int r0 = 1; r0 <= s_.rows; r0 += b) {
+    const int r1 = std::min(s_.rows, r0 + b - 1);
+    int runStart = 0;
+    Rgba runColour{};
+    for (int c0 = 1; c0 <= s_.cols; c0 += b) {
+      const int c1 = std::min(s_.cols, c0 + b - 1);
+      float sum[3] = {0, 0, 0};
+      for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c) {
+          float rgb[3];
+          shown(s_.cellIndex({r, c}), rgb);
+          sum[0] += rgb[0], sum[1] += rgb[1], sum[2] += rgb[2];
+        }
+      const float n = float((r1 - r0 + 1) * (c1 - c0 + 1));
+      const Rgba colour{std::uint8_t(sum[0] / n + 0.5f), std::uint8_t(sum[1] / n + 0.5f), std::uint8_t(sum[2] / n + 0.5f),
+                        255};
+      if (runStart && colour == runColour) continue;
+      if (runStart) fillBlocks(r0, r1, runStart, c0 - 1, runColour);
+      runStart = c0;
+      runColour = colour;
+    }
+    if (runStart) fillBlocks(r0, r1, runStart, s_.cols, runColour);
+  }
+}
+
+void ScenePainter::groundOverlays() {
+  float gridW = std::max(1.0f, std::round(cellPx_ / 70.0f));
+  double W = s_.cols * s_.cellSize, H = s_.rows * s_.cellSize;
   if (!oblique_) {
     for (const SceneObstacle& o : s_.obstacles) {
+      if (!detailed() && o.shape == ObstacleShape::Cell) continue;   // in the blocks
+
       std::vector<Point2> outline = obstacleOutline(s_, o);
       fillGround(outline, kObstacle);
       if (o.shape != ObstacleShape::Cell)
@@ -583,6 +680,7 @@ void ScenePainter::ground() {
 
   float outlineW = std::max(2.0f, cellPx_ / 24.0f);
   for (const SceneRegion& g : s_.regions) {
+    if (!detailed() && g.cells.size() > kOutlineCells) continue;   // its fill shows it
     Rgba line = g.kind == RegionKind::Restricted ? kZoneLine
                 : g.kind == RegionKind::Target   ? kTargetLine
                                                  : kRegionLine;
@@ -608,7 +706,8 @@ void ScenePainter::solids() {
   if (oblique_) {
     out_.setDepth(DepthMode::Solid);
     for (const SceneObstacle& o : s_.obstacles)
-      prism(obstacleOutline(s_, o), 0.0, obstacleHeight(o), kObstacleTop, kObstacle);
+      if (detailed() || o.shape != ObstacleShape::Cell)   // else drawn flat, in the blocks
+        prism(obstacleOutline(s_, o), 0.0, obstacleHeight(o), kObstacleTop, kObstacle);
     for (const SceneRobot& r : s_.robots)
       prism(circle(r.pose, r.radius, 32), 0.0, robotHeight(r), kRobot, kRobot);
     for (const SceneObject& o : s_.objects) {

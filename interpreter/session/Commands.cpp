@@ -16,6 +16,7 @@
 #include "lang/HelpText.h"
 #include "interpreter/model/SimTime.h"
 #include "interpreter/session/Progress.h"
+#include "interpreter/session/Files.h"
 #include "interpreter/session/SessionState.h"
 #include "lang/Parser.h"
 
@@ -30,15 +31,6 @@ std::string seconds(uint64_t ticks) { return SimTime::ofTicks(ticks).text(); }
 // A diagnostic that was already printed (by a nested `load`): it fails the
 // statement without printing anything more.
 Diagnostic alreadyReported() { return Diagnostic::error({}, ""); }
-
-std::optional<std::string> writeFile(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
-  f << text;
-  f.close();
-  if (!f) return "cannot write '" + path + "': " + std::strerror(errno);
-  return std::nullopt;
-}
 
 }  // namespace
 

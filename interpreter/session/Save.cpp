@@ -13,6 +13,7 @@
 #include <map>
 
 #include "interpreter/model/SimTime.h"
+#include "interpreter/session/Files.h"
 #include "interpreter/session/SessionState.h"
 
 namespace btsynth::interp {
@@ -152,10 +153,7 @@ std::string SessionState::sessionScript() const {
 StmtResult SessionState::doSave(const lang::Statement& s, const lang::SaveStmt& sv) {
   if (auto e = needWorld(s)) return e;
   const std::string text = sessionScript();
-  std::ofstream f(sv.path, std::ios::binary | std::ios::trunc);
-  if (f) f << text;
-  if (f) f.close();
-  if (!f) return Diagnostic::error(sv.pathRange, "cannot write '" + sv.path + "': " + std::strerror(errno));
+  if (auto err = writeFile(sv.path, text)) return Diagnostic::error(sv.pathRange, *err);
   out_ << "saved the session to " << sv.path << '\n';
   return std::nullopt;
 }

@@ -3,11 +3,13 @@
 // `snapshot every N s "frames/f%04d.png"`: the session's state as a
 // render::Scene, drawn off-screen (render/README.md).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "interpreter/model/SimTime.h"
+#include "interpreter/session/Files.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/Fixpoints.h"
 #include "render/Renderer.h"
@@ -38,13 +40,11 @@ bool validFramePattern(const std::string& p) {
   return conversions == 1;
 }
 
-// Missing folders on the way to a picture are made, as someone who writes
-// `snapshot every 1 s "frames/f%04d.png"` expects; when that fails, writing
-// the PNG says why.
-void makeParentFolders(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+// A snapshot writes PNG: a name ending otherwise would get PNG bytes.
+bool pngName(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return ext == ".png";
 }
 
 // The motion actions of a mission in the order they run: each goal's first
@@ -84,6 +84,9 @@ std::optional<size_t> legToShow(const MissionRecord& m, bool active, int current
 
 StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::SnapshotStmt& sn) {
   if (auto e = needWorld(s)) return e;
+  if (!pngName(sn.path))
+    return Diagnostic::error(sn.pathRange, "snapshot writes PNG images: the file name must end in .png, not '" +
+                                               std::filesystem::path(sn.path).filename().string() + "'");
   if (sn.width < 16 || sn.height < 16 || sn.width > 8192 || sn.height > 8192)
     return Diagnostic::error(s.range, "a snapshot is between 16 and 8192 pixels wide and high");
   const MissionRecord* winning = nullptr;
