@@ -497,8 +497,11 @@ TEST_F(ExportTest, BadExportsAreErrors) {
   EXPECT_NE(err_.str().find("error: no mission named 'nope'"), std::string::npos) << err_.str();
   run("export world \"" + (dir_ / "w.xml").string() + "\"\n", RunStatus::Error);
   EXPECT_NE(err_.str().find("error: export world writes .json"), std::string::npos) << err_.str();
-  run("export bt phi1 \"" + (dir_ / "missing" / "phi1.xml").string() + "\"\n", RunStatus::Error);
-  EXPECT_NE(err_.str().find("No such file or directory"), std::string::npos) << err_.str();
+  // A missing folder is made; a path through a file cannot be.
+  run("export bt phi1 \"" + (dir_ / "missing" / "phi1.xml").string() + "\"\n", RunStatus::Ok);
+  EXPECT_TRUE(fs::exists(dir_ / "missing" / "phi1.xml"));
+  run("export bt phi1 \"/dev/null/phi1.xml\"\n", RunStatus::Error);
+  EXPECT_NE(err_.str().find("cannot write '/dev/null/phi1.xml': Not a directory"), std::string::npos) << err_.str();
 }
 
 }  // namespace
