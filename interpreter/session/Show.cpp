@@ -72,8 +72,10 @@ void SessionState::showWinning(const MissionRecord& m) {
       out_ << line.str() << '\n';
     }
   };
-  map("W (. in W, x outside, # obstacle):", [&](CellIndex c) -> std::string {
+  // The start is marked, in W (R) or not (r), refused missions included.
+  map("W (. in W, x outside, # obstacle; R the start in W, r outside):", [&](CellIndex c) -> std::string {
     if (!world_->isFree(c)) return "#";
+    if (m.startCells.contains(c)) return w.winning.test(c) ? "R" : "r";
     return w.winning.test(c) ? "." : "x";
   });
   for (size_t i = 0; i < w.attractors.size(); ++i) {

@@ -335,10 +335,15 @@ WinningResult Solver::run() {
   // 10^8-cell grid each is 12.5 MB. The start's moves into res_.safe at the end.
   const CellBits& safe0 = safeFor(req_.startState);
   safe0_ = &safe0;
+  // A start outside the safe set refuses the mission, but W (the union of
+  // the attractors, docs/semantics.md) is still solved: it is the map of
+  // where the robot could start instead (`show winning`, snapshots).
+  bool startRefused = false;
   for (CellIndex c : req_.startCells) {
     if (!safe0.test(c)) {
       fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
-      return finish();
+      startRefused = true;
+      break;
     }
   }
   // Each motion action gets one attractor, inside the intersection of the
@@ -443,6 +448,7 @@ WinningResult Solver::run() {
     for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
   }
   res_.reachMs += msSince(t0);
+  if (startRefused) return finish();
 
   // Algorithm 7: the legs in execution order, each starting where the last
   // can end; then the G F cycle again from its own end until the set of
