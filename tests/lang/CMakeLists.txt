@@ -16,5 +16,6 @@ target_link_libraries(lang_tests PRIVATE btsynth_lang GTest::gtest_main)
 # are checked too, so that neither drifts.
 target_compile_definitions(lang_tests PRIVATE
   BTSYNTH_SPEC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/../shared/spec/examples"
-  BTSYNTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+  BTSYNTH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
+  BTSYNTH_FUZZ_DICT="${PROJECT_SOURCE_DIR}/tests/fuzz/btsynth.dict")
 gtest_discover_tests(lang_tests)

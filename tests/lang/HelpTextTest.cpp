@@ -3,6 +3,7 @@
 // formulas, trace and cli, each with usage and examples, all in the index.
 #include "lang/HelpText.h"
 
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,18 @@ TEST(HelpText, EveryExampleParses) {
 TEST(HelpText, EveryStatementKeywordOfTheParserHasHelp) {
   for (std::string_view keyword : lang::statementKeywords())
     EXPECT_TRUE(helpText(keyword).has_value()) << keyword;
+}
+
+// The fuzzer's dictionary (tests/fuzz/btsynth.dict) offers every statement
+// keyword, so that new statements get fuzzed too.
+TEST(Keywords, TheFuzzDictionaryListsEveryStatementKeyword) {
+  std::ifstream in(BTSYNTH_FUZZ_DICT);
+  ASSERT_TRUE(in) << BTSYNTH_FUZZ_DICT;
+  std::stringstream text;
+  text << in.rdbuf();
+  for (std::string_view keyword : statementKeywords())
+    EXPECT_NE(text.str().find("=\"" + std::string(keyword) + "\"\n"), std::string::npos)
+        << "tests/fuzz/btsynth.dict lacks kw_" << keyword << "=\"" << keyword << "\"";
 }
 
 }  // namespace
