@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "interpreter/session/MissionReport.h"
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
@@ -201,7 +202,7 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
                                  record->winning.realizable ? std::string() : record->winning.reason});
 
   out_ << "mission " << record->name << ": " << record->spotText << '\n';
-  out_ << "  behavior tree: " << nodes << " nodes";
+  out_ << "  " << report::kTree << ": " << nodes << " nodes";
   if (nodes) out_ << " (show bt " << record->name << ")";
   out_ << '\n';
   auto planText = [&](StepRange r) {
@@ -215,30 +216,30 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
     std::string t = planText(g.steps);
     if (!t.empty()) first += (first.empty() ? "" : ", ") + t;
   }
-  if (!first.empty()) out_ << "  plan: " << first << '\n';
+  if (!first.empty()) out_ << "  " << report::kPlan << ": " << first << '\n';
   if (record->synth.cycleSteps.end > record->synth.cycleSteps.begin)
-    out_ << "  each cycle: " << planText(record->synth.cycleSteps) << '\n';
+    out_ << "  " << report::kCycle << ": " << planText(record->synth.cycleSteps) << '\n';
   for (const auto& r : record->synth.reactions)
-    out_ << "  on " << record->spec.items[r.item].trigger.text << ": " << planText(r.steps) << '\n';
+    out_ << "  " << report::kOn << " " << record->spec.items[r.item].trigger.text << ": " << planText(r.steps) << '\n';
   if (record->winning.realizable) {
     std::string from;
     for (CellIndex c : record->startCells) from += (from.empty() ? "" : ", ") + cellText(c);
-    out_ << "  winning set: " << record->winning.winning.count() << " of " << world_->freeCellCount()
+    out_ << "  " << report::kWinning << ": " << record->winning.winning.count() << " of " << world_->freeCellCount()
          << " free cells; realizable from " << from << '\n';
   } else {
-    out_ << "  UNREALIZABLE: " << record->winning.reason << '\n';
+    out_ << "  " << report::kUnrealizable << ": " << record->winning.reason << '\n';
   }
   if (options_.timing)
-    out_ << "  took: synthesis " << ms(planned.synthMs) << ", safety " << ms(record->winning.safetyMs)
+    out_ << "  " << report::kTook << ": synthesis " << ms(planned.synthMs) << ", safety " << ms(record->winning.safetyMs)
          << ", reachable " << ms(record->winning.reachMs) << '\n';
   if (record->winning.realizable) {
     size_t ahead = exec_->queue().size() + (exec_->active() ? 1 : 0);
-    out_ << "  queued" << (ahead ? " after " + std::to_string(ahead) + (ahead == 1 ? " mission" : " missions")
+    out_ << "  " << report::kQueued << (ahead ? " after " + std::to_string(ahead) + (ahead == 1 ? " mission" : " missions")
                                  : std::string(": runs next")) << '\n';
     record->status = MissionRecord::Status::Queued;
     exec_->enqueue(record.get());
   } else {
-    out_ << "  not queued: it will not run\n";
+    out_ << "  " << report::kNotQueued << ": it will not run\n";
     record->status = MissionRecord::Status::Unrealizable;
     verdict_failed_ = true;
   }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tests/golden/Transcript.h"
 
+#include "interpreter/session/MissionReport.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -267,13 +269,16 @@ std::vector<std::string> reportPinsFromScript(std::string_view text) {
 std::string reportLabel(std::string_view line) {
   if (!line.starts_with("  ") || line.size() < 3 || line[2] == ' ') return "";
   line.remove_prefix(2);
-  if (line.starts_with("on ")) return "on";
-  if (line.starts_with("not queued")) return "not queued";
-  if (line.starts_with("queued")) return "queued";
-  // Any other detail line: its words up to ':' (the whole line without one),
-  // so a line added or reworded later is still a report line, kept only
-  // where a case pins it.
-  return std::string(line.substr(0, line.find(':')));
+  // The labels are the ones Missions.cpp prints (MissionReport.h): a line
+  // with another label is no report line (a `check` right after a mission
+  // prints "  ok ..."), and stays.
+  for (std::string_view label : interp::report::kLabels) {
+    if (!line.starts_with(label) || line.size() == label.size()) continue;
+    const char next = line[label.size()];
+    if (next == ':' || (next == ' ' && (label == interp::report::kOn || label == interp::report::kQueued)))
+      return std::string(label);
+  }
+  return "";
 }
 
 namespace {

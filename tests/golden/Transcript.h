@@ -51,8 +51,8 @@ std::vector<std::string> reportPinsFromScript(std::string_view scriptText);
 // The label of a mission report's detail line ("  plan: ..." -> "plan",
 // "  on alarm: ..." -> "on", "  queued after 1 mission" -> "queued",
 // "  not queued: ..." -> "not queued", "  UNREALIZABLE: ..." ->
-// "UNREALIZABLE", "  other words: x" -> "other words"); "" for a line not
-// indented by exactly two spaces.
+// "UNREALIZABLE"), one of interpreter/session/MissionReport.h's labels; ""
+// for any other line.
 std::string reportLabel(std::string_view line);
 
 // `out` with each mission report (a line "mission NAME: ..." followed by

@@ -183,6 +183,9 @@ TEST(MissionReports, PinnedLabelsStay) {
 }
 
 TEST(MissionReports, OnlyAReportStartsABlock) {
+  // A check right after a report keeps its lines.
+  EXPECT_EQ(narrowMissionReports("mission m: F T\n  plan: MoveTo(T)\n  ok   grid: 3 events\nm: satisfied\n", {}),
+            "mission m: F T\n  ok   grid: 3 events\nm: satisfied\n");
   // "mission" not followed by NAME ": " starts no report.
   for (const std::string text : {"mission 1m: X T\n  plan: kept\n", "missions:\n  m  queued  F T\n",
                                  "mission m F T\n  plan: kept\n", "mission m: F T\n    deeper: kept\n"})
@@ -195,7 +198,9 @@ TEST(MissionReports, Labels) {
   EXPECT_EQ(reportLabel("  each cycle: a, b"), "each cycle");
   EXPECT_EQ(reportLabel("  queued after 2 missions"), "queued");
   EXPECT_EQ(reportLabel("  took: synthesis 1 ms"), "took");
-  EXPECT_EQ(reportLabel("  a line added later: x"), "a line added later");
+  EXPECT_EQ(reportLabel("  ok   grid: 12 events follow the grid rules"), "");   // a check's line
+  EXPECT_EQ(reportLabel("  planned: not a label"), "");
+  EXPECT_EQ(reportLabel("  on alarm: MoveTo(H)"), "on");
   EXPECT_EQ(reportLabel("    plan: deeper"), "");
   EXPECT_EQ(reportLabel("plan: unindented"), "");
 }
