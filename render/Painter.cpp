@@ -639,16 +639,17 @@ void ScenePainter::groundByBlocks() {
     Rgba runColour{};
     for (int c0 = 1; c0 <= s_.cols; c0 += b) {
       const int c1 = std::min(s_.cols, c0 + b - 1);
-      float sum[3] = {0, 0, 0};
+      // In double: a block may hold 10^8 cells, where float sums stall.
+      double sum[3] = {0, 0, 0};
       for (int r = r0; r <= r1; ++r)
         for (int c = c0; c <= c1; ++c) {
           float rgb[3];
           shown(s_.cellIndex({r, c}), rgb);
           sum[0] += rgb[0], sum[1] += rgb[1], sum[2] += rgb[2];
         }
-      const float n = float((r1 - r0 + 1) * (c1 - c0 + 1));
-      const Rgba colour{std::uint8_t(sum[0] / n + 0.5f), std::uint8_t(sum[1] / n + 0.5f), std::uint8_t(sum[2] / n + 0.5f),
-                        255};
+      const double n = double(r1 - r0 + 1) * double(c1 - c0 + 1);
+      auto channel = [n](double total) { return std::uint8_t(std::clamp(total / n + 0.5, 0.0, 255.0)); };
+      const Rgba colour{channel(sum[0]), channel(sum[1]), channel(sum[2]), 255};
       if (runStart && colour == runColour) continue;
       if (runStart) fillBlocks(r0, r1, runStart, c0 - 1, runColour);
       runStart = c0;

@@ -118,6 +118,8 @@ Scenario2 scenario2(const Scenario2Options& o) {
     if (!cells.empty()) script += "obstacle" + cells + "\n";
     out.scenario = std::make_unique<Scenario>(script);
     Scenario& s = *out.scenario;
+    // `w` is the session's world until `robot R at` below rebuilds it: it is
+    // read only before s.run(rest).
     const world::GridWorld& w = s.world();
     // Five distinct free cells: RZ1, RZ2, p1, p2, the robot.
     std::set<CellIndex> used;

@@ -14,6 +14,14 @@
 
 namespace btsynth::interp {
 
+namespace {
+
+// |W| as a re-plan reports it: also for an unrealizable plan, whatever of W
+// was solved (0 when none was).
+size_t winningCount(const WinningResult& w) { return w.winning.size() ? w.winning.count() : 0; }
+
+}  // namespace
+
 using lang::Diagnostic;
 
 namespace {
@@ -51,7 +59,7 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   }
   m.status = MissionRecord::Status::Failed;
   m.failure = "unrealizable from " + cause + ": " + p->reason;
-  trace_.replan(exec_->time(), {m.name, cause, false, 0, p->reason});
+  trace_.replan(exec_->time(), {m.name, cause, false, int64_t(winningCount(p->winning)), p->reason});
   trace_.stop(exec_->time(), {m.name, m.failure, false, true});
   return Executor::StartCheck::Failed;
 }
@@ -280,7 +288,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     r.realizable = runPlan->realizable;
     r.from = exec_->restCell();
     r.nodes = runPlan->synth.tree.size();
-    r.cells = runPlan->winning.winning.size() ? runPlan->winning.winning.count() : 0;
+    r.cells = winningCount(runPlan->winning);
     r.reason = runPlan->reason;
     traceWorldIfStale();
     trace_.replan(exec_->time(), {r.mission, change.cause, r.realizable, int64_t(r.cells),

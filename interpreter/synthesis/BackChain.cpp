@@ -111,7 +111,7 @@ std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
           where = st.robotTerm;
           progress = true;
         } else if (uint32_t oid = name ? resolver_.objectId(name->name) : UINT32_MAX;
-                   oid != UINT32_MAX && st.objects[oid].present) {
+                   oid != UINT32_MAX && st.objects[oid].present && st.objects[oid].term) {
           where = st.objects[oid].term;
           progress = true;
         }

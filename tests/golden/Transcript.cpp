@@ -306,15 +306,32 @@ std::string narrowMissionReports(std::string_view out, const std::vector<std::st
   std::string result;
   const bool trailingNewline = !out.empty() && out.back() == '\n';
   bool inReport = false;
+  size_t lastLabel = 0;   // index in kLabels of the report's previous line + 1
+  auto labelIndex = [](const std::string& label) {
+    return size_t(std::find(interp::report::kLabels.begin(), interp::report::kLabels.end(), label) -
+                  interp::report::kLabels.begin());
+  };
   for (size_t i = 0; i < lines.size(); ++i) {
     const std::string_view line = lines[i];
-    const std::string label = inReport ? reportLabel(line) : "";
+    std::string label = inReport ? reportLabel(line) : "";
+    // The lines come in kLabels' order (each cycle and `on` may repeat) and
+    // end with `queued` or `not queued`: a label out of order is the next
+    // statement's output (a mission named `on` re-planned, say).
+    if (!label.empty()) {
+      const size_t at = labelIndex(label);
+      const bool repeats = at + 1 == lastLabel && label == interp::report::kOn;
+      if (at + 1 <= lastLabel && !repeats) label.clear();
+      else lastLabel = at + 1;
+    }
     if (label.empty()) {
+      lastLabel = 0;
       // A report: "mission NAME: ..." at the start of a stdout line, then
       // its detail lines, each indented by two spaces.
       inReport = isReportHeader(line) && i + 1 < lines.size() && !reportLabel(lines[i + 1]).empty();
-    } else if (!all && std::find(keep.begin(), keep.end(), label) == keep.end()) {
-      continue;
+    } else {
+      const bool last = label == interp::report::kQueued || label == interp::report::kNotQueued;
+      if (last) inReport = false;
+      if (!all && std::find(keep.begin(), keep.end(), label) == keep.end()) continue;
     }
     result.append(line);
     if (i + 1 < lines.size() || trailingNewline) result.push_back('\n');

@@ -186,6 +186,14 @@ TEST(MissionReports, OnlyAReportStartsABlock) {
   // A check right after a report keeps its lines.
   EXPECT_EQ(narrowMissionReports("mission m: F T\n  plan: MoveTo(T)\n  ok   grid: 3 events\nm: satisfied\n", {}),
             "mission m: F T\n  ok   grid: 3 events\nm: satisfied\n");
+  // The report ends with its queued line: a mission named `on` or `queued`
+  // re-planned right after it keeps its line; labels out of order end it too.
+  EXPECT_EQ(narrowMissionReports("mission m: F T\n  plan: a\n  queued: runs next\n  on re-planned from (1,1)\n", {}),
+            "mission m: F T\n  on re-planned from (1,1)\n");
+  EXPECT_EQ(narrowMissionReports("mission m: F T\n  winning set: 3\n  plan: later\n", {}),
+            "mission m: F T\n  plan: later\n");
+  EXPECT_EQ(narrowMissionReports("mission m: F T\n  on a: x\n  on b: y\n  queued: runs next\n", {"on"}),
+            "mission m: F T\n  on a: x\n  on b: y\n");
   // "mission" not followed by NAME ": " starts no report.
   for (const std::string text : {"mission 1m: X T\n  plan: kept\n", "missions:\n  m  queued  F T\n",
                                  "mission m F T\n  plan: kept\n", "mission m: F T\n    deeper: kept\n"})
