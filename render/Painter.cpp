@@ -204,6 +204,8 @@ class ScenePainter {
   void labelAt(float x, float y, const std::string& text, int scale, Rgba colour);
 
   int maxLayer() const;
+  // A cell's ground colour: its winning-set layer, or blocked.
+  Rgba cellFill(std::size_t i, int top) const;   // top: the highest layer
   const SceneRobot* robotNamed(const std::string& name) const;
   Point2 objectCentre(const SceneObject& o) const;
   double obstacleHeight(const SceneObstacle& o) const {
@@ -551,18 +553,17 @@ void ScenePainter::ground() {
   groundOverlays();
 }
 
+Rgba ScenePainter::cellFill(std::size_t i, int top) const {
+  Rgba fill = kFreeCell;
+  if (!s_.winningLayer.empty()) fill = s_.winningLayer[i] >= 0 ? rampColour(s_.winningLayer[i], top) : kNotWinning;
+  if (!s_.blocked.empty() && s_.blocked[i]) fill = kBlocked;
+  return fill;
+}
+
 void ScenePainter::groundCells() {
   int top = maxLayer();
-  for (int r = 1; r <= s_.rows; ++r) {
-    for (int c = 1; c <= s_.cols; ++c) {
-      std::size_t i = s_.cellIndex({r, c});
-      Rgba fill = kFreeCell;
-      if (!s_.winningLayer.empty())
-        fill = s_.winningLayer[i] >= 0 ? rampColour(s_.winningLayer[i], top) : kNotWinning;
-      if (!s_.blocked.empty() && s_.blocked[i]) fill = kBlocked;
-      fillGround(cellSquare({r, c}), fill);
-    }
-  }
+  for (int r = 1; r <= s_.rows; ++r)
+    for (int c = 1; c <= s_.cols; ++c) fillGround(cellSquare({r, c}), cellFill(s_.cellIndex({r, c}), top));
   for (const SceneRegion& g : s_.regions) {
     for (Cell c : g.cells) {
       if (g.kind == RegionKind::Restricted) {
@@ -613,10 +614,7 @@ void ScenePainter::groundByBlocks() {
   const int top = maxLayer();
   // The colour a cell shows at full detail, without the lines on it.
   auto shown = [&](std::size_t i, float rgb[3]) {
-    Rgba base = kFreeCell;
-    if (!s_.winningLayer.empty()) base = s_.winningLayer[i] >= 0 ? rampColour(s_.winningLayer[i], top) : kNotWinning;
-    if (!s_.blocked.empty() && s_.blocked[i]) base = kBlocked;
-    if (cover[i] & kWall) base = kObstacle;
+    const Rgba base = cover[i] & kWall ? kObstacle : cellFill(i, top);
     rgb[0] = base.r, rgb[1] = base.g, rgb[2] = base.b;
     if (cover[i] & kOther) blendOnto(rgb, kRegionFill);
     if (cover[i] & kTarget) blendOnto(rgb, kTargetFill);

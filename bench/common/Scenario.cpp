@@ -35,10 +35,6 @@ void Scenario::run(const std::string& statements) {
   for (const auto& [id, atom] : session_->factAtoms()) fact_atoms_.emplace(id, atom);
 }
 
-std::string cellText(int32_t row, int32_t col) {
-  return "(" + std::to_string(row) + "," + std::to_string(col) + ")";
-}
-
 // ---- Missions -------------------------------------------------------------------
 
 MissionSpec Scenario::resolve(const std::string& formula, std::string& error) {
@@ -107,7 +103,7 @@ Scenario2 scenario2(const Scenario2Options& o) {
     for (uint64_t i = 0; i < blocks; ++i) {
       const int32_t r = corner(rng), c = corner(rng);
       if (k == 1) {
-        cells += " " + cellText(r, c);
+        cells += " " + termText(world::Cell{r, c});
       } else {
         char box[128];
         std::snprintf(box, sizeof box, "obstacle box at %g %g size %d %d\n", (c - 1) + k / 2.0,
@@ -129,7 +125,7 @@ Scenario2 scenario2(const Scenario2Options& o) {
         if (w.isFree(c) && used.insert(c).second) return c;
       }
     };
-    auto text = [&](CellIndex c) { return cellText(w.rowOf(c), w.colOf(c)); };
+    auto text = [&](CellIndex c) { return termText(w.spec().cell(c)); };
     const CellIndex rz1 = freeCell(), rz2 = freeCell(), p1 = freeCell(), p2 = freeCell(), r = freeCell();
     std::string rest;
     if (o.slipperyShare > 0) {

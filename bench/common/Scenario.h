@@ -63,9 +63,6 @@ class Scenario {
   std::map<uint32_t, interp::AtomRef> fact_atoms_;   // the session's, and what synthesis added
 };
 
-// "(r,c)", as the language writes a cell.
-std::string cellText(int32_t row, int32_t col);
-
 // The paper's Scenario 1 world (Fig. 6): the declarations of
 // samples/paper_scenario1.bts, up to its first mission.
 std::unique_ptr<Scenario> scenario1();

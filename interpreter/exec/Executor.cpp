@@ -59,8 +59,8 @@ void Executor::traceObjectAt(uint32_t object, CellIndex cell, bool value) {
   trace_.fact(time(), {"at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")", value});
 }
 
-void Executor::traceAction(const GroundAction& a, const char* status) {
-  trace_.action(time(), {robotName(), a.label, status});
+void Executor::traceAction(const GroundAction& a, const char* status, bool halted) {
+  trace_.action(time(), {robotName(), a.label, status, halted});
 }
 
 check::GridCell Executor::gridCell(CellIndex c) const { return TraceWriter::gridCell(model_.grid.cell(c)); }
@@ -458,7 +458,7 @@ void Executor::halt(uint32_t id) {
     say(a.label + " succeeds at " + cellText(robot_cell_));
     return;
   }
-  trace_.action(time(), {robotName(), a.label, "failure", true});
+  traceAction(a, "failure", /*halted=*/true);
   say(a.label + " is halted");
 }
 

@@ -135,7 +135,7 @@ class Executor final : private bt::Host, private WorldView {
   std::string cellText(CellIndex c) const;
   check::GridCell gridCell(CellIndex c) const;
   void traceObjectAt(uint32_t object, CellIndex cell, bool value);
-  void traceAction(const GroundAction& a, const char* status);
+  void traceAction(const GroundAction& a, const char* status, bool halted = false);
 
   // bt::Host
   bool condition(uint32_t id) override;

@@ -12,37 +12,35 @@
 
 namespace btsynth::interp {
 
-// A plan made for a running mission after a change (interpreter/session/
-// Changes.cpp): the executor swaps it in at the robot's next decision point
-// (a cell centre), or, when the mission cannot be won from there, stops the
-// robot at that centre and fails the mission with `reason`.
-struct PendingPlan {
-  bool realizable = false;
-  std::string reason;            // !realizable: why, in cells and names
-  std::string cause;             // the change that asked for it, e.g. "obstacle (2,3)"
-  // The conjuncts the current plan is for: all of them at first; after a
-  // re-plan, less the F conjuncts already witnessed (Item::conjunct says
-  // which conjunct of `classified` each item is).
-  MissionSpec spec;
-  SynthesizedMission synth;
-  WinningResult winning;
-  CellSet startCells;
-  PlanState startState;
-};
-
-struct MissionRecord {
-  std::string name;
-  std::string formulaText;       // as written
-  std::string spotText;          // printed back in Spot's form
-  lang::ClassifiedMission classified;
-  // The conjuncts the current plan is for: all of them at first; after a
-  // re-plan, less the F conjuncts already witnessed (Item::conjunct says
-  // which conjunct of `classified` each item is).
+// What a mission is planned as: the conjuncts, the tree, the strategy and
+// where it starts. A mission has one; a change or a start check makes a new
+// one, which MissionRecord::adopt takes over whole.
+struct MissionPlan {
+  // The conjuncts the plan is for: all of them at first; after a re-plan,
+  // less the F conjuncts already witnessed (Item::conjunct says which
+  // conjunct of `classified` each item is).
   MissionSpec spec;
   SynthesizedMission synth;
   WinningResult winning;
   CellSet startCells;            // where it was checked to start from
   PlanState startState;
+};
+
+// A plan made for a running mission after a change (interpreter/session/
+// Changes.cpp): the executor swaps it in at the robot's next decision point
+// (a cell centre), or, when the mission cannot be won from there, stops the
+// robot at that centre and fails the mission with `reason`.
+struct PendingPlan : MissionPlan {
+  bool realizable = false;
+  std::string reason;            // !realizable: why, in cells and names
+  std::string cause;             // the change that asked for it, e.g. "obstacle (2,3)"
+};
+
+struct MissionRecord : MissionPlan {
+  std::string name;
+  std::string formulaText;       // as written
+  std::string spotText;          // printed back in Spot's form
+  lang::ClassifiedMission classified;
   enum class Status { Unrealizable, Queued, Running, Done, Failed, Cancelled } status = Status::Queued;
   std::string failure;           // Failed: why
   uint64_t cycles = 0;           // completed G F cycles
@@ -58,13 +56,7 @@ struct MissionRecord {
   }
   bool hasGoals() const { return !synth.goals.empty(); }
   // Takes a new plan's spec, tree, strategy and start as its own.
-  void adopt(PendingPlan&& p) {
-    spec = std::move(p.spec);
-    synth = std::move(p.synth);
-    winning = std::move(p.winning);
-    startCells = std::move(p.startCells);
-    startState = std::move(p.startState);
-  }
+  void adopt(MissionPlan&& p) { static_cast<MissionPlan&>(*this) = std::move(p); }
 };
 
 const char* missionStatusName(MissionRecord::Status s);

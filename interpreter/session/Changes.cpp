@@ -125,10 +125,7 @@ std::unique_ptr<PendingPlan> SessionState::planFromNow(MissionRecord& m, const s
   } else {
     p->realizable = true;
   }
-  p->synth = std::move(planned.synth);
-  p->winning = std::move(planned.winning);
-  p->startCells = std::move(planned.startCells);
-  p->startState = std::move(planned.startState);
+  static_cast<MissionPlan&>(*p) = std::move(planned);
   return p;
 }
 
@@ -231,7 +228,6 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // 2. Every queued mission, in order, from where the one before gives way.
   struct Solved {
     MissionRecord* m;
-    MissionSpec spec;
     Planned planned;
   };
   std::vector<Solved> solved;
@@ -258,7 +254,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                    " unrealizable: " + p.winning.reason + "; cancel it first"));
     next = p.synth.endState;
     next.robot = p.winning.endCells;
-    solved.push_back({m, std::get<MissionSpec>(std::move(spec)), std::move(p)});
+    solved.push_back({m, std::move(p)});
   }
 
   // 3. Commit: nothing below can fail.
@@ -266,19 +262,15 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // re-plan here, a run's moves later), not on every change: a script of
   // 10^5 obstacle statements would otherwise write 10^5 world lines.
   if (change.world) world_trace_stale_ = true;
-  for (auto& [m, spec, p] : solved) {
+  for (auto& [m, p] : solved) {
     // Traced when the plan or its winning set is not what it was.
     const bool same = m->synth.tree.size() == p.synth.tree.size() && m->winning.winning == p.winning.winning &&
                       m->startCells == p.startCells;
-    m->spec = std::move(spec);
-    m->synth = std::move(p.synth);
-    m->winning = std::move(p.winning);
-    m->startCells = std::move(p.startCells);
-    m->startState = std::move(p.startState);
-    if (!same) traceWorldIfStale();
-    if (!same)
-      trace_.replan(exec_->time(), {.mission = m->name, .cause = change.cause, .realizable = true,
-                                    .cells = int64_t(m->winning.winning.count()), .queued = true});
+    m->adopt(std::move(p));
+    if (same) continue;
+    traceWorldIfStale();
+    trace_.replan(exec_->time(), {.mission = m->name, .cause = change.cause, .realizable = true,
+                                  .cells = int64_t(m->winning.winning.count()), .queued = true});
   }
   ChangeOutcome outcome;
   outcome.cause = change.cause;

@@ -107,6 +107,7 @@ std::variant<MissionSpec, Diagnostic> SessionState::resolveSpec(const lang::Clas
 SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
                                                 const PlanState& start, const CellSet& startCells) {
   Planned p;
+  p.spec = spec;
   const auto t0 = std::chrono::steady_clock::now();
   // Ctrl-C at the prompt stops synthesis and the winning-set search; on a
   // terminal, either shows how far it got once it takes over half a second.
@@ -188,10 +189,7 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
                                                  record->name + "; the mission is not added");
   if (!planned.synth.ok())
     return Diagnostic::error(m.formula->range, "cannot synthesize " + record->name + ": " + planned.synth.error);
-  record->synth = std::move(planned.synth);
-  record->winning = std::move(planned.winning);
-  record->startCells = std::move(planned.startCells);
-  record->startState = std::move(planned.startState);
+  record->adopt(std::move(planned));
 
   // Report, then trace, then queue.
   traceWorldIfStale();

@@ -169,11 +169,7 @@ class SessionState {
   Executor::StartCheck checkStart(MissionRecord& m);
 
   // ---- Missions (Missions.cpp) -----------------------------------------
-  struct Planned {
-    SynthesizedMission synth;
-    WinningResult winning;
-    CellSet startCells;
-    PlanState startState;
+  struct Planned : MissionPlan {
     bool cancelled = false;
     double synthMs = 0;
   };
