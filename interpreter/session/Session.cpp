@@ -172,29 +172,20 @@ StmtResult SessionState::checkNewName(const lang::Name& n) const {
   // A fact or event already spoken of (an action's pre, eff or emits, a
   // fact statement, a mission's atom) keeps its meaning: a region or input
   // of that name would change what those atoms read (found by review).
-  auto predicateUse = [&]() -> const char* {
+  // The first action that speaks of it, and how.
+  auto predicateUse = [&]() -> std::optional<std::string> {
     for (const auto& a : model_.actions) {
       for (const auto& l : a.eff)
-        if (l.atom.predicate == n.text) return "a fact (an effect of the action ";
+        if (l.atom.predicate == n.text) return "a fact (an effect of the action " + a.name + ")";
       for (const auto& e : a.emits)
-        if (e.predicate == n.text) return "an event (emitted by the action ";
+        if (e.predicate == n.text) return "an event (emitted by the action " + a.name + ")";
       for (const auto& l : a.pre)
-        if (l.atom.predicate == n.text) return "a fact (a precondition of the action ";
+        if (l.atom.predicate == n.text) return "a fact (a precondition of the action " + a.name + ")";
     }
-    return nullptr;
+    return std::nullopt;
   };
   if (k == Model::NameKind::None) {
-    if (const char* what = predicateUse()) {
-      std::string action;
-      for (const auto& a : model_.actions) {
-        bool uses = false;
-        for (const auto& l : a.eff) uses = uses || l.atom.predicate == n.text;
-        for (const auto& e : a.emits) uses = uses || e.predicate == n.text;
-        for (const auto& l : a.pre) uses = uses || l.atom.predicate == n.text;
-        if (uses) { action = a.name; break; }
-      }
-      return lang::Diagnostic::error(n.range, "'" + n.text + "' is already " + what + action + ")");
-    }
+    if (auto what = predicateUse()) return lang::Diagnostic::error(n.range, "'" + n.text + "' is already " + *what);
     for (const auto& f : model_.initialFacts)
       if (f == n.text || f.rfind(n.text + "(", 0) == 0)
         return lang::Diagnostic::error(n.range, "'" + n.text + "' is already a fact ('fact " + f + "')");
