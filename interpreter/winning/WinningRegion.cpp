@@ -46,11 +46,6 @@ std::string forbiddenName(const MissionSpec::Item& item) {
 // guessed (InputSearchTooLarge, caught by getWinningRegion).
 constexpr uint64_t kInputSearchBudget = uint64_t(1) << 20;
 
-// A mission refused at its start whose W then could not be solved.
-struct RefusedAtStart {
-  std::string reason;
-};
-
 struct InputSearchTooLarge {
   std::string formula;
 };
@@ -153,6 +148,9 @@ class Solver {
       : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid) {}
 
   WinningResult run();
+  // After run() threw: whether the start had been refused, and why.
+  bool refusedAtStart() const { return start_refused_; }
+  const std::string& reason() const { return res_.reason; }
 
  private:
   // The safe set for one prediction: the G conjuncts (and G (q -> G s),
@@ -331,6 +329,7 @@ class Solver {
   };
   std::map<SafeKey, CellBits> safe_cache_;
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
+  bool start_refused_ = false;        // W is solved, the legs are not walked
 };
 
 WinningResult Solver::run() {
@@ -343,122 +342,116 @@ WinningResult Solver::run() {
   // A start outside the safe set refuses the mission, but W (the union of
   // the attractors, docs/semantics.md) is still solved: it is the map of
   // where the robot could start instead (`show winning`, snapshots).
-  bool startRefused = false;
   for (CellIndex c : req_.startCells) {
     if (!safe0.test(c)) {
       fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
-      startRefused = true;
+      start_refused_ = true;
       break;
     }
   }
+  // Each motion action gets one attractor, inside the intersection of the
+  // safe sets of every prediction it runs under (a reaction's: all of them).
+  // Most actions run under one prediction: a copy only where they differ.
+  struct Within {
+    const CellBits* set = nullptr;
+    std::optional<CellBits> own;
+  };
+  std::map<uint32_t, Within> within;
+  auto intersect = [](const CellBits*& set, std::optional<CellBits>& own, const CellBits& with) {
+    if (set == &with) return;
+    if (!own) {
+      own = *set;
+      set = &*own;
+    }
+    *own &= with;
+  };
+  auto use = [&](uint32_t action, const CellBits& safe) {
+    auto [it, added] = within.try_emplace(action);
+    if (added) it->second.set = &safe;
+    else intersect(it->second.set, it->second.own, safe);
+  };
+  std::vector<StepRange> mainRanges;
+  for (const auto& goal : m_.goals) mainRanges.push_back(goal.steps);
+  mainRanges.push_back(m_.cycleSteps);
   const CellBits* everySafe = &safe0;
   std::optional<CellBits> everyOwn;
-  try {
-    // Each motion action gets one attractor, inside the intersection of the
-    // safe sets of every prediction it runs under (a reaction's: all of them).
-    // Most actions run under one prediction: a copy only where they differ.
-    struct Within {
-      const CellBits* set = nullptr;
-      std::optional<CellBits> own;
-    };
-    std::map<uint32_t, Within> within;
-    auto intersect = [](const CellBits*& set, std::optional<CellBits>& own, const CellBits& with) {
-      if (set == &with) return;
-      if (!own) {
-        own = *set;
-        set = &*own;
-      }
-      *own &= with;
-    };
-    auto use = [&](uint32_t action, const CellBits& safe) {
-      auto [it, added] = within.try_emplace(action);
-      if (added) it->second.set = &safe;
-      else intersect(it->second.set, it->second.own, safe);
-    };
-    std::vector<StepRange> mainRanges;
-    for (const auto& goal : m_.goals) mainRanges.push_back(goal.steps);
-    mainRanges.push_back(m_.cycleSteps);
-    for (const auto& r : mainRanges)
-      for (size_t i = r.begin; i < r.end; ++i) {
-        const PlanStep& step = m_.plan.steps[i];
-        const CellBits& safe = safeFor(step.before);
-        intersect(everySafe, everyOwn, safe);
-        if (m_.plan.actions[step.action].isMotion()) use(step.action, safe);
-      }
-    for (const auto& r : m_.reactions)
-      for (size_t i = r.steps.begin; i < r.steps.end; ++i)
-        if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, *everySafe);
-    // Moves that only a reaction's detour makes necessary can run any time.
-    for (uint32_t action : m_.plan.standby) use(action, *everySafe);
+  for (const auto& r : mainRanges)
+    for (size_t i = r.begin; i < r.end; ++i) {
+      const PlanStep& step = m_.plan.steps[i];
+      const CellBits& safe = safeFor(step.before);
+      intersect(everySafe, everyOwn, safe);
+      if (m_.plan.actions[step.action].isMotion()) use(step.action, safe);
+    }
+  for (const auto& r : m_.reactions)
+    for (size_t i = r.steps.begin; i < r.steps.end; ++i)
+      if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, *everySafe);
+  // Moves that only a reaction's detour makes necessary can run any time.
+  for (uint32_t action : m_.plan.standby) use(action, *everySafe);
 
-    auto t0 = Clock::now();
-    // The attractors are independent: on a large grid two run at once (the
-    // machine has two cores), each on its own output, reading the same const
-    // game; the results are the same as one after the other. The progress
-    // callback writes to the terminal and is not thread-safe: with it, they
-    // run one after the other.
-    std::vector<std::pair<uint32_t, const CellBits*>> jobs;
-    for (const auto& [action, w] : within) jobs.emplace_back(action, w.set);
-    std::vector<Attractor> solved(jobs.size());
-    auto solve = [&](size_t i) {
-      const GroundAction& a = m_.plan.actions[jobs[i].first];
-      SearchControl control;
-      control.cancel = req_.cancel;
-      if (req_.progress)
-        control.progress = [&, i](size_t reached, size_t of) {
-          req_.progress(a.label, i, jobs.size(), of ? double(reached) / double(of) : 1.0);
-        };
-      if (control.cancelled()) {
-        solved[i].cancelled = true;
-        return;
-      }
-      solved[i] = reachFixpoint(g_, *jobs[i].second, *a.motionTarget, &control);
-    };
-    constexpr size_t kParallelCells = size_t(1) << 16;
-    if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
-      std::exception_ptr failure;
-      std::thread other([&] {
-        try {
-          for (size_t i = 1; i < jobs.size(); i += 2) solve(i);
-        } catch (...) {
-          failure = std::current_exception();
-        }
-      });
+  auto t0 = Clock::now();
+  // The attractors are independent: on a large grid two run at once (the
+  // machine has two cores), each on its own output, reading the same const
+  // game; the results are the same as one after the other. The progress
+  // callback writes to the terminal and is not thread-safe: with it, they
+  // run one after the other.
+  std::vector<std::pair<uint32_t, const CellBits*>> jobs;
+  for (const auto& [action, w] : within) jobs.emplace_back(action, w.set);
+  std::vector<Attractor> solved(jobs.size());
+  auto solve = [&](size_t i) {
+    const GroundAction& a = m_.plan.actions[jobs[i].first];
+    SearchControl control;
+    control.cancel = req_.cancel;
+    if (req_.progress)
+      control.progress = [&, i](size_t reached, size_t of) {
+        req_.progress(a.label, i, jobs.size(), of ? double(reached) / double(of) : 1.0);
+      };
+    if (control.cancelled()) {
+      solved[i].cancelled = true;
+      return;
+    }
+    solved[i] = reachFixpoint(g_, *jobs[i].second, *a.motionTarget, &control);
+  };
+  constexpr size_t kParallelCells = size_t(1) << 16;
+  if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
+    std::exception_ptr failure;
+    std::thread other([&] {
       try {
-        for (size_t i = 0; i < jobs.size(); i += 2) solve(i);
+        for (size_t i = 1; i < jobs.size(); i += 2) solve(i);
       } catch (...) {
-        other.join();
-        throw;
+        failure = std::current_exception();
       }
+    });
+    try {
+      for (size_t i = 0; i < jobs.size(); i += 2) solve(i);
+    } catch (...) {
       other.join();
-      if (failure) std::rethrow_exception(failure);
-    } else {
-      for (size_t i = 0; i < jobs.size(); ++i) {
-        solve(i);
-        if (solved[i].cancelled) return cancelled();
-      }
+      throw;
     }
+    other.join();
+    if (failure) std::rethrow_exception(failure);
+  } else {
     for (size_t i = 0; i < jobs.size(); ++i) {
+      solve(i);
       if (solved[i].cancelled) return cancelled();
-      res_.attractorOf[jobs[i].first] = res_.attractors.size();
-      res_.attractors.push_back(std::move(solved[i]));
-      res_.attractorLabels.push_back(m_.plan.actions[jobs[i].first].label);
     }
-    within.clear();
-    // W: the union of the attractors, made once they are all there (the
-    // search's scratch is gone by then).
-    if (res_.attractors.empty()) {
-      res_.winning = safe0;
-    } else {
-      res_.winning = res_.attractors.front().cells;
-      for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
-    }
-    res_.reachMs += msSince(t0);
-  } catch (const InputSearchTooLarge&) {
-    if (startRefused) throw RefusedAtStart{res_.reason};
-    throw;
   }
-  if (startRefused) return finish();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (solved[i].cancelled) return cancelled();
+    res_.attractorOf[jobs[i].first] = res_.attractors.size();
+    res_.attractors.push_back(std::move(solved[i]));
+    res_.attractorLabels.push_back(m_.plan.actions[jobs[i].first].label);
+  }
+  within.clear();
+  // W: the union of the attractors, made once they are all there (the
+  // search's scratch is gone by then).
+  if (res_.attractors.empty()) {
+    res_.winning = safe0;
+  } else {
+    res_.winning = res_.attractors.front().cells;
+    for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
+  }
+  res_.reachMs += msSince(t0);
+  if (start_refused_) return finish();
 
   // Algorithm 7: the legs in execution order, each starting where the last
   // can end; then the G F cycle again from its own end until the set of
@@ -561,22 +554,18 @@ WinningResult Solver::run() {
 }  // namespace
 
 WinningResult getWinningRegion(const WinningRequest& request) {
+  Solver solver(request);
   try {
-    return Solver(request).run();
-  } catch (const RefusedAtStart& refused) {
-    // W could not be solved for a mission already refused at its start
-    // (an input search too large on a later prediction): the refusal
-    // stands, with an empty W.
-    WinningResult r;
-    r.realizable = false;
-    r.reason = refused.reason;
-    r.winning = CellBits(request.game->cellCount());
-    return r;
+    return solver.run();
   } catch (const InputSearchTooLarge& e) {
     WinningResult r;
     r.realizable = false;
-    r.reason = "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
-               std::to_string(kInputSearchBudget) + " partial valuations searched)";
+    // A mission already refused at its start keeps that reason (its W, which
+    // the search was solving for `show winning`, stays empty).
+    r.reason = solver.refusedAtStart()
+                   ? solver.reason()
+                   : "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
+                         std::to_string(kInputSearchBudget) + " partial valuations searched)";
     r.winning = CellBits(request.game->cellCount());
     return r;
   }
