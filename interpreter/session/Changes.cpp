@@ -14,17 +14,13 @@
 
 namespace btsynth::interp {
 
+using lang::Diagnostic;
+
 namespace {
 
 // |W| as a re-plan reports it: also for an unrealizable plan, whatever of W
 // was solved (0 when none was).
 size_t winningCount(const WinningResult& w) { return w.winning.size() ? w.winning.count() : 0; }
-
-}  // namespace
-
-using lang::Diagnostic;
-
-namespace {
 
 bool formulaReadsFact(const StateFormula& f, const std::vector<uint32_t>& facts) {
   for (const auto& a : f.atoms())
@@ -92,6 +88,13 @@ bool SessionState::touches(const MissionRecord& m, const Change& change) const {
     for (const auto& [fact, value] : a.factEffects)
       if (std::find(change.facts.begin(), change.facts.end(), fact) != change.facts.end()) return true;
   return false;
+}
+
+std::optional<std::string> SessionState::objectInObstacle() const {
+  for (const auto& [name, obj] : model_.objects)
+    if (auto c = exec_->objectCell(symbols_.objects.find(name)); c && !world_->isFree(*c))
+      return name + " at " + cellText(*c);
+  return std::nullopt;
 }
 
 bool SessionState::robotClear() const {
@@ -177,10 +180,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // Objects lie in cells the robot can stand in, whatever the obstacle's
   // shape (a saved session declares obstacles before objects: found by
   // review, for a box on an object).
-  for (const auto& [name, obj] : model_.objects)
-    if (auto c = exec_->objectCell(symbols_.objects.find(name)); c && !world_->isFree(*c))
-      return refuse(Diagnostic::error(s.range, "this would leave the object " + name + " at " + cellText(*c) +
-                                                   " in an obstacle"));
+  if (auto object = objectInObstacle())
+    return refuse(Diagnostic::error(s.range, "this would leave the object " + *object + " in an obstacle"));
 
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();

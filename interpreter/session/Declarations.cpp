@@ -213,18 +213,14 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
   }
   // Objects lie in cells the robot can stand in: a wider footprint may
   // make one of them unusable.
-  std::string blockedObject;
-  for (const auto& [objectName, obj] : model_.objects)
-    if (auto c = exec_->objectCell(symbols_.objects.find(objectName)); c && !world_->isFree(*c) && blockedObject.empty())
-      blockedObject = objectName + " at " + cellText(*c);
-  if (!blockedObject.empty()) {
+  if (auto blockedObject = objectInObstacle()) {
     model_.robot.reset();
     world_ = std::move(previous);
     game_ = std::move(previousGame);
     obstacle_ids_ = previousIds;
     exec_->setWorld(world_.get(), game_.get());
     return Diagnostic::error(s.range, "with radius " + number(robot.radius) + " m the robot could not reach the object " +
-                                          blockedObject + ": it would lie in an obstacle");
+                                          *blockedObject + ": it would lie in an obstacle");
   }
   if (!world_->isFree(robot.start)) {
     model_.robot.reset();

@@ -162,6 +162,8 @@ class SessionState {
   std::unique_ptr<PendingPlan> planFromNow(MissionRecord& m, const std::string& cause);
   // The robot's footprint, at rest or along the rest of its move, is clear.
   bool robotClear() const;
+  // The first object lying in a cell the robot cannot stand in, as "NAME at (r,c)".
+  std::optional<std::string> objectInObstacle() const;
   MissionRecord* runningMission();
   // Executor::beforeStart: a queued mission whose predicted start differs
   // from the state it really starts in (a reaction of the mission before it
