@@ -48,6 +48,7 @@ target_link_libraries(btsynth_synthesis PUBLIC btsynth_model btsynth_bt)
 add_library(btsynth_winning STATIC
   winning/Game.cpp
   winning/Fixpoints.cpp
+  winning/Cut.cpp
   winning/WinningRegion.cpp)
 target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRIVATE Threads::Threads)
 

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/winning/WinningRegion.h"
 
+#include <cassert>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <exception>
 #include <optional>
 #include <thread>
+
+#include "interpreter/winning/Cut.h"
 
 namespace btsynth::interp {
 
@@ -208,57 +212,153 @@ class Solver {
     return "outside the safe set";
   }
 
-  std::string whyUnreachable(const GroundAction& a, const CellSet& starts, const CellBits& safe) {
+  // Which conjunct keeps each of `cells` (free, outside a safe set of
+  // `st`) out, grouped: "RZ1 at (2,2), (3,2) and RZ2 at (1,4)".
+  std::string owners(const CellSet& cells, const PlanState& st, const std::vector<uint32_t>& events,
+                     bool withCells = true) {
+    std::vector<std::pair<std::string, std::vector<CellIndex>>> groups;
+    std::vector<std::optional<CellBits>> good(spec_.items.size());
+    bool responses = false;
+    for (const auto& item : spec_.items) responses = responses || item.kind == ConjunctKind::NextResponse;
+    // A zone by its name ("RZ1") when the conjunct is G !RZ1, else the conjunct.
+    auto ownerName = [](const MissionSpec::Item& item) {
+      auto lits = item.body.asConjunctionOfLiterals();
+      if (lits && lits->size() == 1 && (*lits)[0].negated) return (*lits)[0].atom->text;
+      return item.text;
+    };
+    for (CellIndex c : cells) {
+      std::string who;
+      for (size_t i = 0; i < spec_.items.size() && who.empty(); ++i) {
+        const auto& item = spec_.items[i];
+        if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
+        if (!good[i]) good[i] = cellsWhere(g_, item.body, st, true, events);
+        if (!good[i]->test(c)) who = ownerName(item);
+      }
+      if (who.empty()) {
+        // Not a G conjunct: the next-step responses' fixpoint took it out
+        // (or, for a move that runs under several predictions, another's).
+        std::vector<const MissionSpec::Item*> rs;
+        for (const auto& item : spec_.items)
+          if (item.kind == ConjunctKind::NextResponse) rs.push_back(&item);
+        who = rs.size() == 1 ? rs[0]->text : responses ? "the next-step responses" : "another step's safe set";
+      }
+      auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == who; });
+      if (it == groups.end()) groups.push_back({who, {c}});
+      else it->second.push_back(c);
+    }
+    std::string out;
+    for (size_t i = 0; i < groups.size(); ++i)
+      out += (i ? (i + 1 == groups.size() ? " and " : ", ") : "") + groups[i].first +
+             (withCells ? " at " + cellListText(grid_, CellSet(groups[i].second)) : "");
+    return out;
+  }
+
+  // Why the move `a` cannot be forced from `starts` (all outside `u`, its
+  // attractor towards its whole target inside `within`), in the cells that
+  // cause it (Cut.h).
+  std::string whyUnreachable(const GroundAction& a, const CellSet& starts, const CellBits& within,
+                             const Attractor& u, const PlanState& st) {
     const std::string target = termText(a.motionTerm);
-    const std::string from = cellListText(grid_, starts);
-    CellBits targetBits = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
-    const CellBits freeBits = freeCells(g_);
-    CellBits freeTarget = targetBits;
-    freeTarget &= freeBits;
+    CellBits freeTarget = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
+    freeTarget &= freeCells(g_);
     if (!freeTarget.any()) return target + " cannot be reached: every cell of it is blocked by an obstacle";
     CellBits safeTarget = freeTarget;
-    safeTarget &= safe;
-    if (!safeTarget.any()) {
-      CellIndex c = *a.motionTarget->begin();
-      return target + " cannot be reached: it lies " + whyUnsafe(c, req_.startState, {});
+    safeTarget &= within;
+    if (!safeTarget.any())
+      return target + " cannot be reached: every cell of it is outside the safe set (" +
+             owners(freeTarget.toCellSet(), st, {}) + ")";
+    CutRequest request{&g_, &within, &u, starts};
+    const CutResult cut = cutOf(request);
+    std::vector<std::string> parts;
+    if (!cut.walled.empty()) {
+      std::string by = cut.cut.empty() ? "" : owners(cut.cut, st, {});
+      if (cut.obstacles) {
+        const size_t lastAnd = by.rfind(" and ");
+        if (lastAnd != std::string::npos) by.replace(lastAnd, 5, ", ");
+        by += (by.empty() ? "" : " and ") + std::string("obstacles");
+      }
+      if (by.empty()) by = "the edge of the grid";
+      parts.push_back(cellListText(grid_, cut.walled) + ": every way is cut by " + by);
     }
-    Attractor free = reachFixpoint(g_, freeBits, freeTarget);
-    if (!free.cells.containsAll(starts)) {
-      Attractor still = reachFixpoint(g_.withoutSlips(), freeBits, freeTarget);
-      if (still.cells.containsAll(starts))
-        return target + " cannot be reached from " + from +
-               ": every way crosses a slippery cell that may slide off it";
-      return target + " cannot be reached from " + from + ": obstacles wall it off";
+    if (!cut.sliding.empty()) {
+      std::string list;
+      for (size_t i = 0; i < cut.slides.size(); ++i) {
+        if (i == 3) { list += ", ..."; break; }
+        const CellIndex to = cut.slides[i].to;
+        list += (i ? ", " : "") + cellName(grid_, cut.slides[i].from) + " may slide to " + cellName(grid_, to);
+        if (!within.test(to)) list += " (" + owners(CellSet::single(to), st, {}, false) + ")";
+      }
+      parts.push_back(cellListText(grid_, cut.sliding) + ": the ice on the way may slide it off (" + list + ")");
     }
-    // A conjunct is to blame only if it cuts every way even with no slips;
-    // one that merely borders a slippery cell is the slip's fault, which
-    // the no-slip attractor below then names.
-    std::vector<std::string> blockers;
-    const Game noSlips = g_.withoutSlips();
-    for (const auto& item : spec_.items) {
-      if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
-      CellBits only = freeBits;
-      only &= cellsWhere(g_, item.body, req_.startState, true);
-      CellBits t = freeTarget;
-      t &= only;
-      if (!reachFixpoint(noSlips, only, t).cells.containsAll(starts)) blockers.push_back(forbiddenName(item));
+    if (parts.size() == 1) return target + " cannot be reached from " + parts[0];
+    return target + " cannot be reached: from " + parts[0] + "; from " + parts[1];
+  }
+
+  // A step's name in a message: a move of a mission with several says
+  // which leg it is ("MoveTo(Q) (cycle leg 2 of 2: P → Q)").
+  std::string stepName(size_t pos) const {
+    const GroundAction& a = m_.plan.actions[m_.plan.steps[chain_[pos]].action];
+    if (!a.isMotion()) return a.label;
+    const bool cycle = pos >= cycleAt_;
+    const size_t begin = cycle ? cycleAt_ : 0, end = cycle ? chain_.size() : cycleAt_;
+    std::vector<size_t> moves;
+    for (size_t p = begin; p < end; ++p)
+      if (m_.plan.actions[m_.plan.steps[chain_[p]].action].isMotion()) moves.push_back(p);
+    if (moves.size() < 2) return a.label;
+    const size_t k = size_t(std::find(moves.begin(), moves.end(), pos) - moves.begin());
+    std::string from = "start";
+    if (k > 0 || cycle) {
+      const size_t prev = k > 0 ? moves[k - 1] : moves.back();
+      from = termText(m_.plan.actions[m_.plan.steps[chain_[prev]].action].motionTerm);
     }
-    Attractor noSlip = reachFixpoint(noSlips, safe, safeTarget);
-    if (blockers.empty() && noSlip.cells.containsAll(starts))
-      return target + " cannot be reached from " + from +
-             " inside the safe set: every way crosses a slippery cell that may slide out of it";
-    if (blockers.empty()) {
-      for (const auto& item : spec_.items)
-        if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse ||
-            item.kind == ConjunctKind::NextResponse)
-          blockers.push_back(item.kind == ConjunctKind::NextResponse ? "a cell where " + item.text + " fails"
-                                                                      : forbiddenName(item));
+    return a.label + " (" + (cycle ? "cycle leg " : "leg ") + std::to_string(k + 1) + " of " +
+           std::to_string(moves.size()) + ": " + from + " → " + termText(a.motionTerm) + ")";
+  }
+
+  // Why the mission cannot be won from `cells` at chain position `pos`
+  // (some of them are outside winsFrom(pos)). `depth` bounds how far a lost
+  // end is followed into the next legs.
+  std::string whyStepFails(size_t pos, const CellSet& cells, int depth) {
+    for (size_t k = 0; k <= chain_.size(); ++k) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) break;
+      const CellBits& safe = safeFor(step.after, a.emits);
+      for (CellIndex c : cells)
+        if (!safe.test(c))
+          return a.label + " at " + cellName(grid_, c) + " would leave the robot " + whyUnsafe(c, step.after, a.emits);
+      auto next = nextInChain(pos);
+      assert(next && "a chain of safe non-moving steps cannot fail");
+      if (!next) return "the mission cannot be completed";
+      pos = *next;
     }
-    std::string list;
-    for (size_t i = 0; i < blockers.size(); ++i)
-      list += (i ? (i + 1 == blockers.size() ? " or " : ", ") : "") + blockers[i];
-    return target + " cannot be reached from " + from + " inside the safe set: every way passes " +
-           list + " or an obstacle";
+    const PlanStep& step = m_.plan.steps[chain_[pos]];
+    const GroundAction& a = m_.plan.actions[step.action];
+    const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+    const auto whole = unrestricted_.find(step.action);
+    const Attractor& u = whole != unrestricted_.end() ? whole->second : attr;
+    std::vector<CellIndex> unreachable, lost;
+    for (CellIndex c : cells)
+      if (!attr.cells.test(c)) (u.cells.test(c) ? lost : unreachable).push_back(c);
+    std::vector<std::string> parts;
+    if (!unreachable.empty())
+      parts.push_back(whyUnreachable(a, CellSet(unreachable), *within_.at(step.action).set, u, step.before));
+    if (!lost.empty()) {
+      // Reachable, but only towards ends the rest of the mission cannot go on from.
+      std::vector<CellIndex> badEnds;
+      for (CellIndex c : *a.motionTarget)
+        if (u.layerOf(c) == 0 && attr.layerOf(c) != 0) badEnds.push_back(c);
+      const CellSet ends(std::move(badEnds));
+      std::string text = termText(a.motionTerm) + " can be reached from " + cellListText(grid_, CellSet(lost)) +
+                         ", but not surely at a cell from which the mission can go on (not from " +
+                         cellListText(grid_, ends);
+      const auto next = nextInChain(pos);
+      if (next && depth < 2 && !ends.empty()) text += ": " + whyStepFails(*next, ends, depth + 1);
+      parts.push_back(text + ")");
+    }
+    std::string out = stepName(pos) + ": ";
+    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+    return out;
   }
 
   // The result, with the start's safe set moved out of the cache.
@@ -289,28 +389,68 @@ class Solver {
     return false;
   }
 
-  // One pass over `steps` from `current`; false (with the reason) when a
-  // leg cannot be won.
-  bool walk(StepRange steps, CellSet& current, CellBits* visited) {
-    for (size_t i = steps.begin; i < steps.end; ++i) {
-      const PlanStep& step = m_.plan.steps[i];
+  // One pass over chain positions [begin, end) from `current`; false (with
+  // the reason) when a step cannot be won.
+  bool walk(size_t begin, size_t end, CellSet& current, CellBits* visited) {
+    for (size_t pos = begin; pos < end; ++pos) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
       if (a.isMotion()) {
         const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-        if (!attr.cells.containsAll(current))
-          return fail(a.label + ": " + whyUnreachable(a, current, safeFor(step.before)));
+        if (!attr.cells.containsAll(current)) return fail(whyStepFails(pos, current, 0));
         current = legEnds(g_, attr, current, visited);
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
         for (CellIndex c : current)
-          if (!safe.test(c))
-            return fail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
-                        whyUnsafe(c, step.after, a.emits));
+          if (!safe.test(c)) return fail(whyStepFails(pos, current, 0));
         if (visited) for (CellIndex c : current) visited->set(c);
       }
     }
     return true;
   }
+
+  // The steps in the order they run: the first pass, then the cycle,
+  // which repeats (cycleAt_ == chain_.size(): none).
+  std::optional<size_t> nextInChain(size_t pos) const {
+    if (pos + 1 < chain_.size()) return pos + 1;
+    if (cycleAt_ < chain_.size()) return cycleAt_;
+    return std::nullopt;
+  }
+  // Whether the rest of the mission, from chain position `pos` on, can be
+  // won from c as far as the current attractors say: the non-moving steps
+  // up to the next move must keep c safe, and c must be in that move's
+  // attractor.
+  bool winsFrom(size_t pos, CellIndex c) {
+    for (size_t k = 0; k < chain_.size(); ++k) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) return res_.attractors[res_.attractorOf.at(step.action)].cells.test(c);
+      if (!safeFor(step.after, a.emits).test(c)) return false;
+      auto next = nextInChain(pos);
+      if (!next) return true;
+      pos = *next;
+    }
+    return true;   // a cycle that never moves: its actions keep c safe
+  }
+  // The same for every cell at once: the cells from which the mission can
+  // be won (within `safe0`, the start's safe set).
+  CellBits regionAt(size_t pos, const CellBits& safe0) {
+    CellBits out = safe0;
+    for (size_t k = 0; k < chain_.size(); ++k) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) {
+        out &= res_.attractors[res_.attractorOf.at(step.action)].cells;
+        return out;
+      }
+      out &= safeFor(step.after, a.emits);
+      auto next = nextInChain(pos);
+      if (!next) break;
+      pos = *next;
+    }
+    return out;
+  }
+  bool restrictEnds(const SearchControl& control);
 
   const WinningRequest& req_;
   const Game& g_;
@@ -328,9 +468,73 @@ class Solver {
     friend auto operator<=>(const SafeKey&, const SafeKey&) = default;
   };
   std::map<SafeKey, CellBits> safe_cache_;
+  std::vector<size_t> chain_;   // into m_.plan.steps
+  size_t cycleAt_ = 0;
+  // Each move's safe set: the intersection of those of the predictions it
+  // runs under, a copy only where they differ.
+  struct Within {
+    const CellBits* set = nullptr;
+    std::optional<CellBits> own;
+  };
+  std::map<uint32_t, Within> within_;
+  std::map<uint32_t, Attractor> unrestricted_;   // a restricted move's attractor before
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
+
+// The exact game for the mission's legs (docs/semantics.md, "Exact legs").
+// A leg ends the first time the robot enters its target (the fallback's
+// condition at(R, T) succeeds there), so it must end only at target cells
+// from which the rest of the mission can still be won: each move's
+// attractor is re-solved towards those cells, inside its safe set minus
+// the other cells of its target, until no end is lost. The ends only
+// shrink and are finitely many, so this stops; on the cycle it is the
+// greatest fixpoint of the chained attractors, the generalized Büchi game
+// with its targets visited in the tree's order, which is as strong as any
+// order (a play that visits every target infinitely often visits them in
+// any fixed order infinitely often). A move used by two steps keeps the
+// ends both allow (sound; docs/semantics.md says where that is not complete).
+bool Solver::restrictEnds(const SearchControl& control) {
+  for (const auto& goal : m_.goals)
+    for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) chain_.push_back(i);
+  cycleAt_ = chain_.size();
+  for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) chain_.push_back(i);
+  std::map<uint32_t, CellSet> ends;   // motion action -> the target cells it may end in
+  for (const auto& [action, idx] : res_.attractorOf) {
+    std::vector<CellIndex> layer0;
+    for (CellIndex c : *m_.plan.actions[action].motionTarget)
+      if (res_.attractors[idx].layerOf(c) == 0) layer0.push_back(c);
+    ends.emplace(action, CellSet(std::move(layer0)));
+  }
+  for (;;) {
+    std::vector<uint32_t> lost;
+    for (size_t pos = 0; pos < chain_.size(); ++pos) {
+      const uint32_t action = m_.plan.steps[chain_[pos]].action;
+      if (!m_.plan.actions[action].isMotion()) continue;
+      const auto next = nextInChain(pos);
+      if (!next) continue;   // the mission's last move: any end will do
+      CellSet& mine = ends.at(action);
+      std::vector<CellIndex> kept;
+      for (CellIndex c : mine)
+        if (winsFrom(*next, c)) kept.push_back(c);
+      if (kept.size() == mine.size()) continue;
+      mine = CellSet(std::move(kept));
+      if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+    }
+    if (lost.empty()) return true;
+    for (uint32_t action : lost) {
+      const CellSet& mine = ends.at(action);
+      CellBits inside = *within_.at(action).set;
+      for (CellIndex c : *m_.plan.actions[action].motionTarget)
+        if (!mine.contains(c)) inside.reset(c);
+      Attractor a = reachFixpoint(g_, inside, mine, &control);
+      if (a.cancelled) return false;
+      Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
+      if (res_.restricted.insert(action).second) unrestricted_.emplace(action, std::move(slot));
+      slot = std::move(a);
+    }
+  }
+}
 
 WinningResult Solver::run() {
   res_.realizable = true;
@@ -352,11 +556,7 @@ WinningResult Solver::run() {
   // Each motion action gets one attractor, inside the intersection of the
   // safe sets of every prediction it runs under (a reaction's: all of them).
   // Most actions run under one prediction: a copy only where they differ.
-  struct Within {
-    const CellBits* set = nullptr;
-    std::optional<CellBits> own;
-  };
-  std::map<uint32_t, Within> within;
+  auto& within = within_;
   auto intersect = [](const CellBits*& set, std::optional<CellBits>& own, const CellBits& with) {
     if (set == &with) return;
     if (!own) {
@@ -441,7 +641,11 @@ WinningResult Solver::run() {
     res_.attractors.push_back(std::move(solved[i]));
     res_.attractorLabels.push_back(m_.plan.actions[jobs[i].first].label);
   }
-  within.clear();
+  {
+    SearchControl control;
+    control.cancel = req_.cancel;
+    if (!restrictEnds(control)) return cancelled();
+  }
   // W: the union of the attractors, made once they are all there (the
   // search's scratch is gone by then).
   if (res_.attractors.empty()) {
@@ -450,6 +654,7 @@ WinningResult Solver::run() {
     res_.winning = res_.attractors.front().cells;
     for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
   }
+  res_.region = regionAt(0, safe0);
   res_.reachMs += msSince(t0);
   if (start_refused_) return finish();
 
@@ -459,16 +664,15 @@ WinningResult Solver::run() {
   CellSet current = req_.startCells;
   CellBits visited(n);
   for (CellIndex c : current) visited.set(c);
-  for (const auto& goal : m_.goals)
-    if (!walk(goal.steps, current, &visited)) return finish();
-  if (m_.cycleSteps.end > m_.cycleSteps.begin) {
+  if (!walk(0, cycleAt_, current, &visited)) return finish();
+  if (cycleAt_ < chain_.size()) {
     // A G F mission gives way at the end of any cycle: where a cycle can end.
     // `seen` only grows, inside the finitely many cells: this stops (no
     // cap that could stop it short of the fixpoint).
     CellSet seen = current;
     for (;;) {
       CellSet next = seen;
-      if (!walk(m_.cycleSteps, next, &visited)) return finish();
+      if (!walk(cycleAt_, chain_.size(), next, &visited)) return finish();
       CellSet grown = seen.unite(next);
       if (grown == seen) break;
       seen = std::move(grown);

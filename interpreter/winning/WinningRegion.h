@@ -10,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ struct WinningResult {
   std::vector<Attractor> attractors;          // one per motion action used
   std::map<uint32_t, size_t> attractorOf;     // motion action number -> attractors index
   std::vector<std::string> attractorLabels;   // "MoveTo(T)"
+  // The cells from which the whole mission can be won (the exact game of
+  // its legs; docs/semantics.md): realizable needs the start inside.
+  CellBits region;
+  // Moves whose attractor ends only at part of their target: the target
+  // cells from which the rest of the mission cannot be won are left out
+  // (and avoided on the way).
+  std::set<uint32_t> restricted;
   CellSet endCells;                           // where the robot may be when the mission gives way
   // Next-step responses, for the executor's shield: where each answer may
   // put the robot (s ∩ the safe set).

@@ -31,8 +31,8 @@ TEST(Unrealizable, TwoZonesTogether) {
   expectUnrealizable(runMission("world 3 by 3\nregion RZ1 = (1,2)\nregion RZ2 = (2,2)..(3,2)\nregion goal = (2,3)\n"
                                 "robot R at (2,1)\n",
                                 "G !RZ1 & G !RZ2 & F goal"),
-                     "MoveTo(goal): goal cannot be reached from (2,1) inside the safe set: every way passes RZ1 or "
-                     "RZ2 or an obstacle");
+                     "MoveTo(goal): goal cannot be reached from (2,1): every way is cut by RZ1 at (1,2) and RZ2 at "
+                     "(2,2), (3,2)");
 }
 
 // A corridor (row 2; row 1 is a wall) above a zone (3,3): the zone alone
