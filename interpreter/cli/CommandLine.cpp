@@ -59,7 +59,7 @@ class Scanner {
       else cl.timing = true;
       return;
     }
-    if (name != "--trace" && name != "--seed" && name != "--render") {
+    if (name != "--trace" && name != "--seed" && name != "--render" && name != "--slides") {
       r.error = "unknown option '" + name + "'";
       return;
     }
@@ -71,6 +71,9 @@ class Scanner {
     if (name == "--trace") {
       if (value->empty()) r.error = "option '--trace' needs a file name";
       cl.tracePath = *value;
+    } else if (name == "--slides") {
+      if (*value == "random" || *value == "worst") cl.worstSlides = *value == "worst";
+      else r.error = "invalid slide choice '" + *value + "': expected random or worst";
     } else if (name == "--seed") {
       if (auto seed = parseSeed(*value)) cl.seed = *seed;
       else r.error = "invalid seed '" + *value + "': expected an unsigned 64-bit integer";
@@ -151,6 +154,8 @@ Scripts:
 Options:
   --trace FILE.jsonl       write the event trace to FILE.jsonl
   --seed N                 seed of the environment's choices (default 1)
+  --slides random|worst    slides drawn from the seed (default), or each the
+                           one the robot's strategy likes least
   --timing                 print how long synthesis, winning sets and
                            execution took
   --render auto|osmesa|egl off-screen renderer for snapshots (default auto)

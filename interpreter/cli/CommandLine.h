@@ -26,6 +26,7 @@ struct CommandLine {
   bool stayInteractive = false;    // -i: the prompt after the scripts
   std::string tracePath;           // --trace ("" = none)
   uint64_t seed = 1;               // --seed
+  bool worstSlides = false;        // --slides worst
   bool timing = false;             // --timing
   std::string renderBackend = "auto";  // --render
   bool help = false;               // --help: print usageText(), exit 0

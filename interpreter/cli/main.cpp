@@ -25,6 +25,7 @@ namespace {
 cli::RunnerStart startSession(const cli::CommandLine& cl, bool interactive) {
   interp::SessionOptions options;
   options.seed = cl.seed;
+  options.worstSlides = cl.worstSlides;
   options.timing = cl.timing;
   options.tracePath = cl.tracePath;
   options.colour = cli::useColour(STDERR_FILENO);

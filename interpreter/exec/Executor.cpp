@@ -539,6 +539,21 @@ void Executor::startMove(int dir) {
     std::vector<CellIndex> outcomes;
     game_->forEachSuccessor(from, [&](CellIndex n) { outcomes.push_back(n); });
     to = outcomes[rng_() % outcomes.size()];
+    if (worst_slides_) {
+      const Attractor* attr = nullptr;
+      if (current_motion_ >= 0) {
+        auto it = active_->winning.attractorOf.find(uint32_t(current_motion_));
+        if (it != active_->winning.attractorOf.end()) attr = &active_->winning.attractors[it->second];
+      }
+      uint32_t worst = 0;
+      for (CellIndex n : outcomes) {
+        const uint32_t l = attr ? attr->layerOf(n) : 0;
+        if (l > worst || (l == worst && n == outcomes.front())) {
+          worst = l;
+          to = n;
+        }
+      }
+    }
   }
   trace_.move(time(), {robotName(), gridCell(from), gridCell(to), gridCell(intended)});
   moving_ = true;

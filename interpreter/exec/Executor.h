@@ -48,6 +48,10 @@ class Executor final : private bt::Host, private WorldView {
   Executor(const Model& model, Symbols& symbols, TraceWriter& trace, std::ostream& out, uint64_t seed);
   ~Executor() override;
 
+  // Slides chosen by the environment to hurt: the outcome in the highest
+  // Γ layer of the current move's attractor (outside it before any),
+  // instead of drawn from the seed. The property tests' adversary.
+  void setWorstSlides(bool on) { worst_slides_ = on; }
   // The world changed (built, or an obstacle added): later moves use it.
   void setWorld(const world::GridWorld* world, const Game* game);
   // The robot was declared: it stands at the centre of its cell.
@@ -147,6 +151,7 @@ class Executor final : private bt::Host, private WorldView {
   TraceWriter& trace_;
   std::ostream& out_;
   std::mt19937_64 rng_;
+  bool worst_slides_ = false;
   const world::GridWorld* world_ = nullptr;
   const Game* game_ = nullptr;
 

@@ -36,6 +36,7 @@ SessionState::SessionState(SessionOptions options, std::ostream& out, std::ostre
     : options_(std::move(options)), out_(out), err_(err), limits_(options_.limits) {
   if (!options_.tracePath.empty()) startupError = trace_.open(options_.tracePath);
   exec_ = std::make_unique<Executor>(model_, symbols_, trace_, out_, options_.seed);
+  exec_->setWorstSlides(options_.worstSlides);
   exec_->beforeStart = [this](MissionRecord& m) { return checkStart(m); };
 }
 
@@ -236,6 +237,12 @@ std::variant<std::vector<CellIndex>, lang::Diagnostic> SessionState::cellsOf(
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
+}
+
+const MissionRecord* SessionState::mission(const std::string& name) const {
+  for (const auto& m : missions_)
+    if (m->name == name) return m.get();
+  return nullptr;
 }
 
 MissionRecord* SessionState::findMission(const std::string& name) {

@@ -31,6 +31,7 @@ struct Limits {
 
 struct SessionOptions {
   uint64_t seed = 1;               // --seed: the environment's choices (slippery cells)
+  bool worstSlides = false;        // --slides worst: each slide the one the strategy likes least
   bool timing = false;             // --timing: print how long each phase took
   std::string tracePath;           // --trace FILE.jsonl ("" = no trace)
   bool colour = false;             // diagnostics in colour (a terminal, no NO_COLOR)

@@ -56,6 +56,8 @@ class SessionState {
   // `formula` parsed, classified and resolved as the `mission` statement
   // does it; not planned and not queued. The diagnostic on failure.
   std::variant<MissionSpec, lang::Diagnostic> resolveFormula(const std::string& formula);
+  // A declared mission (refused ones included), or nullptr.
+  const MissionRecord* mission(const std::string& name) const;
 
  private:
   RunStatus runStatements(const std::vector<lang::Statement>& stmts, const lang::SourceBuffer& source);

@@ -654,7 +654,7 @@ WinningResult Solver::run() {
     res_.winning = res_.attractors.front().cells;
     for (size_t i = 1; i < res_.attractors.size(); ++i) res_.winning |= res_.attractors[i].cells;
   }
-  res_.region = regionAt(0, safe0);
+  res_.region = regionAt(cycleAt_ < chain_.size() ? cycleAt_ : 0, safe0);
   res_.reachMs += msSince(t0);
   if (start_refused_) return finish();
 

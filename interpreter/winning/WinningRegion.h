@@ -45,8 +45,10 @@ struct WinningResult {
   std::vector<Attractor> attractors;          // one per motion action used
   std::map<uint32_t, size_t> attractorOf;     // motion action number -> attractors index
   std::vector<std::string> attractorLabels;   // "MoveTo(T)"
-  // The cells from which the whole mission can be won (the exact game of
-  // its legs; docs/semantics.md): realizable needs the start inside.
+  // The cells from which the mission's legs can be won for ever (the exact
+  // game; docs/semantics.md): those of its G F cycle, or without one, of
+  // the whole pass. A leg the plan skipped because the prediction says it
+  // holds there (the robot starts on a target) is not in the game.
   CellBits region;
   // Moves whose attractor ends only at part of their target: the target
   // cells from which the rest of the mission cannot be won are left out

@@ -72,6 +72,13 @@ TEST(CommandLine, ValueOptionsBothSpellings) {
   EXPECT_EQ(parseOk({"--render", "auto"}).renderBackend, "auto");
 }
 
+TEST(CommandLine, SlidesRandomOrWorst) {
+  EXPECT_FALSE(parseOk({"x.bts"}).worstSlides);
+  EXPECT_TRUE(parseOk({"--slides", "worst"}).worstSlides);
+  EXPECT_FALSE(parseOk({"--slides=worst", "--slides=random"}).worstSlides);
+  EXPECT_EQ(parseError({"--slides", "best"}), "invalid slide choice 'best': expected random or worst");
+}
+
 TEST(CommandLine, OptionsMayFollowFilesAndTheLastValueWins) {
   CommandLine cl = parseOk({"x.bts", "--seed", "3", "--timing", "--seed", "9", "--trace", "a",
                             "--trace", "b"});

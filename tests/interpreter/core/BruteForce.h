@@ -41,6 +41,12 @@ class BruteGame {
     uint32_t depth = 0;
   };
   Reach reach(const Cells& within, const Cells& target) const;
+  // The generalized Büchi game (Emerson–Lei): the cells from which the
+  // robot can stay in `safe` for ever and visit every one of `targets`
+  // infinitely often, whatever the slides:
+  //   νZ. ∩_j μY. safe ∩ free ∩ ((T_j ∩ CPre(Z)) ∪ CPre(Y)),
+  // each fixpoint iterated from its definition over the whole grid.
+  Cells buchi(const Cells& safe, const std::vector<Cells>& targets) const;
 
  private:
   std::vector<bool> free_;

@@ -13,6 +13,7 @@ add_executable(core_tests
   UnrealizableTest.cpp
   ExecutionTest.cpp
   MissionPropertyTest.cpp
+  ExactGameTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE

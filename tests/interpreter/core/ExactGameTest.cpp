@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Issue 15: btsynth's G F missions against the exact generalized Büchi game
+// of a plain solver (BruteForce.h: Emerson–Lei, iterated from its
+// definition), on many random small worlds — 4 and 8 moves, obstacles,
+// ice, one or two zones, two to four targets of one or two cells. The
+// verdict and the winning region must be equal in every world, and every
+// mission called realizable must be won against an environment that
+// picks every slide to hurt (--slides worst) and against seeded slides,
+// as the trace checker confirms. Then the claims of the reasons (Cut.h)
+// are re-checked against brute-force fixpoints.
+//
+// BTSYNTH_EXACT_WORLDS=N runs N worlds (default 2000: the suite's short
+// mode; docs/testing.md reports a long run).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+#include <sstream>
+
+#include "BruteForce.h"
+#include "CoreTestUtil.h"
+#include "interpreter/session/SessionState.h"
+#include "interpreter/winning/Cut.h"
+
+namespace btsynth::interp::test {
+namespace {
+
+uint32_t worldCount() {
+  if (const char* n = std::getenv("BTSYNTH_EXACT_WORLDS")) return uint32_t(std::strtoul(n, nullptr, 10));
+  return 2000;
+}
+
+std::string cellText(int32_t cols, uint32_t c) {
+  return "(" + std::to_string(c / uint32_t(cols) + 1) + "," + std::to_string(c % uint32_t(cols) + 1) + ")";
+}
+
+struct Scene {
+  std::string declarations;   // up to the mission
+  std::string mission;        // its formula
+  std::vector<std::vector<uint32_t>> zones, targets;
+  uint32_t start = 0;
+};
+
+Scene randomScene(uint32_t seed) {
+  std::mt19937 rng(seed);
+  Scene s;
+  const int32_t rows = int32_t(2 + rng() % 6), cols = int32_t(2 + rng() % 6);
+  const uint32_t n = uint32_t(rows * cols);
+  const bool eight = rng() % 2;
+  std::ostringstream t;
+  t << "world " << rows << " by " << cols << (eight ? " moves 8" : "") << "\n";
+  std::vector<char> kind(n, '.');
+  const unsigned blocked = rng() % 20, icy = rng() % 35;
+  for (uint32_t c = 0; c < n; ++c) {
+    const unsigned roll = rng() % 100;
+    kind[c] = roll < blocked ? '#' : roll < blocked + icy ? '~' : '.';
+  }
+  std::vector<uint32_t> open;
+  for (uint32_t c = 0; c < n; ++c)
+    if (kind[c] != '#') open.push_back(c);
+  if (open.empty()) { kind[0] = '.'; open.push_back(0); }
+  std::string obstacles, slippery;
+  for (uint32_t c = 0; c < n; ++c) {
+    if (kind[c] == '#') obstacles += " " + cellText(cols, c);
+    if (kind[c] == '~') slippery += " " + cellText(cols, c);
+  }
+  if (!obstacles.empty()) t << "obstacle" << obstacles << "\n";
+  if (!slippery.empty()) t << "slippery" << slippery << "\n";
+  auto someCells = [&](unsigned most) {
+    std::vector<uint32_t> cells;
+    for (unsigned k = 1 + rng() % most; k-- > 0;) cells.push_back(uint32_t(rng() % n));
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
+  };
+  auto region = [&](const std::string& name, const std::vector<uint32_t>& cells) {
+    t << "region " << name << " =";
+    for (uint32_t c : cells) t << " " << cellText(cols, c);
+    t << "\n";
+  };
+  for (unsigned z = 0, k = 1 + rng() % 2; z < k; ++z) {
+    s.zones.push_back(someCells(3));
+    region("Z" + std::to_string(z + 1), s.zones.back());
+    s.mission += "G !Z" + std::to_string(z + 1) + " & ";
+  }
+  for (unsigned p = 0, k = 2 + rng() % 3; p < k; ++p) {
+    s.targets.push_back(someCells(2));
+    region("P" + std::to_string(p + 1), s.targets.back());
+    s.mission += (p ? " & " : "") + std::string("GF P") + std::to_string(p + 1);
+  }
+  s.start = open[rng() % open.size()];
+  t << "robot R at " << cellText(cols, s.start) << "\n";
+  t << "action MoveTo(p)  pre -  eff at(R, p)\n";
+  s.declarations = t.str();
+  return s;
+}
+
+// The brute-force verdict and region of a scene, on the world its
+// declarations built.
+struct Expected {
+  Cells region;
+  bool realizable = false;
+};
+
+Expected solve(const Scene& s, const world::GridWorld& w) {
+  BruteGame b(w);
+  Cells safe(b.size(), true);
+  for (const auto& z : s.zones)
+    for (uint32_t c : z) safe[c] = false;
+  std::vector<Cells> targets;
+  for (const auto& p : s.targets) {
+    Cells t(b.size(), false);
+    for (uint32_t c : p) t[c] = true;
+    targets.push_back(std::move(t));
+  }
+  Expected e;
+  e.region = b.buchi(safe, targets);
+  e.realizable = e.region[s.start];
+  return e;
+}
+
+bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out) {
+  auto r = runSession(script + "run 3 cycles\ncheck m\n", std::move(o));
+  out = r.out + r.err;
+  if (r.status != RunStatus::Ok) return false;
+  bool verdict = false;
+  for (const auto& l : r.lines()) {
+    if (l.rfind("  FAIL", 0) == 0) return false;
+    verdict = verdict || l.rfind("m: satisfied so far", 0) == 0;
+  }
+  return verdict;
+}
+
+TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
+  size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0;
+  const uint32_t count = worldCount();
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    const Scene s = randomScene(seed);
+    const std::string script = s.declarations + "mission m: " + s.mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    std::ostringstream out, err;
+    SessionState state(SessionOptions{}, out, err);
+    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", script)), RunStatus::Ok) << err.str() << out.str();
+    const MissionRecord* m = state.mission("m");
+    ASSERT_NE(m, nullptr);
+    const Expected e = solve(s, *state.world());
+    ASSERT_EQ(m->winning.realizable, e.realizable) << out.str();
+    // The region is the cycle's when the cycle moves to every target (it
+    // skips a move the prediction says is done: the robot ends a cycle on
+    // a target that another covers).
+    size_t moves = 0;
+    for (size_t i = m->synth.cycleSteps.begin; i < m->synth.cycleSteps.end; ++i)
+      moves += m->synth.plan.actions[m->synth.plan.steps[i].action].isMotion();
+    if (moves == s.targets.size()) {
+      Cells got(e.region.size(), false);
+      m->winning.region.forEach([&](CellIndex c) { got[c] = true; });
+      ASSERT_EQ(got, e.region) << out.str();
+      ++compared;
+    }
+    if (!e.realizable) {
+      ++unrealizable;
+      continue;
+    }
+    ++realizable;
+    restricted += !m->winning.restricted.empty();
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    ASSERT_TRUE(runsSatisfy(script, worst, runOut)) << runOut;
+    SessionOptions seeded;
+    seeded.seed = seed;
+    ASSERT_TRUE(runsSatisfy(script, seeded, runOut)) << runOut;
+  }
+  // Both verdicts, and the restricted ends, must be common enough for the
+  // comparison to mean something.
+  EXPECT_GE(realizable, count / 10);
+  EXPECT_GE(unrealizable, count / 10);
+  EXPECT_GE(restricted, count / 100);
+  EXPECT_GE(compared, count / 2);
+  std::printf("exact game: %u worlds, %zu realizable (%zu with restricted ends), %zu unrealizable, %zu regions compared\n",
+              count, realizable, restricted, unrealizable, compared);
+}
+
+// The issue's example: on the Q leg (2,3) has two layer-0 neighbours, and
+// the legs-in-order method picked the icy (1,3), from which the next leg
+// can slide into Z. The exact game ends the Q leg at (1,2) only.
+TEST(ExactGame, TheIcyEndOfALegIsAvoided) {
+  auto r = runSession(
+      "world 4 by 3 moves 8\nslippery (1,3)\nregion P = (3,3)\nregion Q = (1,2) (1,3)\nregion Z = (2,2)\n"
+      "robot R at (4,1)\naction MoveTo(p) pre - eff at(R, p)\nmission m: G !Z & G F P & G F Q\n"
+      "run 3 cycles\ncheck m\n");
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.err << r.out;
+  EXPECT_TRUE(r.hasLine("  winning set: 10 of 12 free cells; realizable from (4,1)")) << r.out;
+  EXPECT_EQ(r.linesStarting("MoveTo(Q) succeeds at (1,3)").size(), 0u) << r.out;
+  EXPECT_EQ(r.out.find("  FAIL"), std::string::npos) << r.out;
+}
+
+// ---- The reasons' claims ---------------------------------------------------
+
+// The cells the robot walks to from `s` inside `safe`, slides ignored.
+Cells walkRegion(const BruteGame& b, const Cells& safe, uint32_t s) {
+  Cells seen(b.size(), false);
+  std::vector<uint32_t> work{s};
+  seen[s] = true;
+  while (!work.empty()) {
+    const uint32_t c = work.back();
+    work.pop_back();
+    for (uint32_t n : b.successors(c))
+      if (safe[n] && b.isFree(n) && !seen[n]) {
+        seen[n] = true;
+        work.push_back(n);
+      }
+  }
+  return seen;
+}
+
+// For random worlds, zones and targets: every start cell outside the
+// attractor is walled or sliding (never both); a walled one's region
+// meets no target and every cut cell is free, outside the safe set and
+// next to that region; a sliding one's region meets the target; every
+// slide starts at ice outside the attractor and ends outside it.
+TEST(ExactGame, EveryClaimOfACutIsTrue) {
+  size_t walled = 0, sliding = 0, slides = 0;
+  const uint32_t count = worldCount() * 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    const Scene s = randomScene(seed + 1000000);
+    std::ostringstream out, err;
+    SessionState state(SessionOptions{}, out, err);
+    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", s.declarations)), RunStatus::Ok) << err.str();
+    const world::GridWorld& w = *state.world();
+    const Game& g = *state.game();
+    BruteGame b(w);
+    Cells safe(b.size(), true), target(b.size(), false);
+    for (const auto& z : s.zones)
+      for (uint32_t c : z) safe[c] = false;
+    for (uint32_t c : s.targets[0]) target[c] = true;
+    CellBits within(b.size());
+    for (uint32_t c = 0; c < b.size(); ++c)
+      if (safe[c] && b.isFree(c)) within.set(c);
+    const Attractor a = reachFixpoint(g, within, CellSet(s.targets[0]));
+    const BruteGame::Reach u = b.reach(safe, target);
+    std::vector<CellIndex> from;
+    for (uint32_t c = 0; c < b.size(); ++c)
+      if (within.test(c) && !u.cells[c]) from.push_back(c);
+    if (from.empty()) continue;
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + s.declarations);
+    CutRequest request{&g, &within, &a, CellSet(from)};
+    const CutResult cut = cutOf(request);
+    ASSERT_EQ(cut.walled.size() + cut.sliding.size(), from.size());
+    ASSERT_TRUE(cut.walled.intersect(cut.sliding).empty());
+    Cells walledRegion(b.size(), false);
+    for (CellIndex c : cut.walled) {
+      const Cells region = walkRegion(b, safe, c);
+      for (uint32_t x = 0; x < b.size(); ++x) {
+        ASSERT_FALSE(region[x] && target[x]) << "walled from " << c << " but reaches " << x;
+        walledRegion[x] = walledRegion[x] || region[x];
+      }
+      ++walled;
+    }
+    for (CellIndex x : cut.cut) {
+      ASSERT_TRUE(b.isFree(x) && !safe[x]) << x;
+      bool beside = false;
+      for (uint32_t y = 0; y < b.size(); ++y)
+        if (walledRegion[y])
+          for (uint32_t n : b.successors(y)) beside = beside || n == x;
+      // A move into x may be blocked while the cells touch: x is then next
+      // to the region in the grid, which the successors do not show.
+      if (!beside) {
+        for (int d = 0; d < g.directions() && !beside; ++d)
+          for (uint32_t y = 0; y < b.size() && !beside; ++y)
+            if (walledRegion[y] && w.neighbour(y, world::Dir(d)) == std::optional<CellIndex>(x)) beside = true;
+      }
+      ASSERT_TRUE(beside) << x;
+    }
+    for (CellIndex c : cut.sliding) {
+      const Cells region = walkRegion(b, safe, c);
+      bool meets = false;
+      for (uint32_t x = 0; x < b.size(); ++x) meets = meets || (region[x] && target[x]);
+      ASSERT_TRUE(meets) << c;
+      ++sliding;
+    }
+    if (!cut.sliding.empty()) ASSERT_FALSE(cut.slides.empty());
+    for (const Slide& sl : cut.slides) {
+      ASSERT_TRUE(w.isSlippery(sl.from)) << sl.from;
+      ASSERT_FALSE(u.cells[sl.from]) << sl.from;
+      ASSERT_FALSE(u.cells[sl.to]) << sl.to;
+      const auto& succ = b.successors(sl.from);
+      ASSERT_NE(std::find(succ.begin(), succ.end(), sl.to), succ.end()) << sl.from << " to " << sl.to;
+      ++slides;
+    }
+  }
+  EXPECT_GE(walled, 50u);
+  EXPECT_GE(sliding, 20u);
+  EXPECT_GE(slides, 20u);
+}
+
+}  // namespace
+}  // namespace btsynth::interp::test
