@@ -298,6 +298,15 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   const int level = next_level_++;
   std::vector<size_t> order(pres.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (hints_) {
+    if (auto it = hints_->find(owner); it != hints_->end()) {
+      auto rank = [&](size_t i) {
+        const std::string text = pres[i].text();
+        return size_t(std::find(it->second.begin(), it->second.end(), text) - it->second.begin());
+      };
+      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank(a) < rank(b); });
+    }
+  }
   const size_t maxAttempts = pres.size() * pres.size() + 1;
   std::string lastConflict, firstFailure;
   for (size_t attempt = 0;; ++attempt) {

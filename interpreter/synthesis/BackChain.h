@@ -82,6 +82,12 @@ class BackChainer {
   // says already holds is still guarded by its move: Fallback(at(R, p),
   // MoveTo(p)) rather than a bare condition that a detour would falsify.
   void keepPlaces(bool on) { keep_places_ = on; }
+  // Orders to try first: for the preconditions of an action (or the
+  // literals of a conjunctive goal), by its label, the texts of its
+  // literals in the order wanted. MissionSynthesis passes the order a later
+  // G F cycle found, so that the first pass plans the same sequence.
+  using OrderHints = std::map<std::string, std::vector<std::string>>;
+  void preferOrders(const OrderHints* hints) { hints_ = hints; }
   // `control` outlives the chainer; after a cancel every expand fails.
   void setControl(const SynthesisControl* control) { control_ = control; }
   bool interrupted() const { return interrupted_; }
@@ -125,6 +131,7 @@ class BackChainer {
   std::vector<std::string> goal_stack_;
   int next_level_ = 0;
   bool keep_places_ = false;
+  const OrderHints* hints_ = nullptr;
   const SynthesisControl* control_ = nullptr;
   bool interrupted_ = false;
   uint64_t orders_tried_ = 0;

@@ -38,6 +38,29 @@ bt::NodeId layOut(const PlanNode& n, bt::Tree& t) {
   return t.addControl(n.kind, kids, n.label);
 }
 
+// The order of each sequence's preconditions in a planned sub-tree, by its
+// owner (BackChainer::preferOrders): a sequence ending in an action is
+// that action's preconditions; one under a goal's fallback without an
+// action is the goal's literals.
+std::string literalOf(const PlanNode& n) {
+  if (n.kind == bt::NodeKind::Condition) return n.label;
+  if (n.kind == bt::NodeKind::ReactiveFallback && !n.kids.empty() && n.kids[0].kind == bt::NodeKind::Condition)
+    return n.kids[0].label;
+  return "";
+}
+
+void collectOrders(const PlanNode& n, BackChainer::OrderHints& out, const std::string& goal = "") {
+  if (n.kind == bt::NodeKind::ReactiveSequence && !n.kids.empty()) {
+    const bool action = n.kids.back().kind == bt::NodeKind::Action;
+    const std::string owner = action ? n.kids.back().label : goal;
+    std::vector<std::string> lits;
+    for (size_t i = 0; i + (action ? 1 : 0) < n.kids.size(); ++i) lits.push_back(literalOf(n.kids[i]));
+    if (!owner.empty() && lits.size() > 1) out[owner] = std::move(lits);
+  }
+  const std::string here = n.kind == bt::NodeKind::ReactiveFallback ? literalOf(n) : "";
+  for (const auto& k : n.kids) collectOrders(k, out, here);
+}
+
 struct Pass {
   std::vector<PlanNode> nodes;
   std::vector<StepRange> ranges;
@@ -48,9 +71,10 @@ struct Pass {
 
 Pass planPass(const std::vector<size_t>& order, const MissionSpec& spec, const Model& model,
               const Resolver& resolver, Plan& plan, PlanState& st, bool keepPlaces,
-              const SynthesisControl* control) {
+              const SynthesisControl* control, const BackChainer::OrderHints* hints) {
   Pass p;
   BackChainer chainer(model, resolver, plan);
+  chainer.preferOrders(hints);
   chainer.keepPlaces(keepPlaces);
   chainer.setControl(control);
   for (size_t k = 0; k < order.size(); ++k) {
@@ -92,75 +116,100 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     }
   }
 
-  // First pass: F goals, then G F goals (Algorithm 2, lines 4-12). A goal
-  // that cannot be planned after the ones before it moves one place
-  // earlier within its group (IncreasePriority, lines 13-16) until an order
-  // works or every order has been tried.
-  std::vector<size_t> order = fs;
-  order.insert(order.end(), gfs.begin(), gfs.end());
+  // The whole first pass and the cycles, planned again (at most
+  // kMaxHintRounds times) when a cycle orders some preconditions otherwise.
+  BackChainer::OrderHints hints;
+  constexpr int kMaxHintRounds = 4;
+  std::vector<size_t> order;
   Pass pass;
   PlanState st;
-  const size_t maxAttempts = order.size() * order.size() + 1;
-  for (size_t attempt = 0;; ++attempt) {
-    m.plan.steps.clear();
-    st = start;
-    pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty(), control);
-    if (pass.error.empty()) break;
-    if (pass.interrupted) return interrupted();
-    size_t k = pass.failedAt;
-    const bool recurring = spec.items[order[k]].kind == ConjunctKind::Recur;
-    size_t groupBegin = recurring ? fs.size() : 0;
-    if (k == groupBegin || attempt + 1 >= maxAttempts) {
-      m.error = spec.items[order[k]].text + ": " + pass.error;
-      return m;
+  std::vector<PlanNode> gfNodes;
+  for (int hintRound = 0;; ++hintRound) {
+    bool retry = false;
+    m.plan = Plan();
+    m.plan.factAtoms = factAtoms;
+    m.cycleSteps = {};
+    // First pass: F goals, then G F goals (Algorithm 2, lines 4-12). A goal
+    // that cannot be planned after the ones before it moves one place
+    // earlier within its group (IncreasePriority, lines 13-16) until an order
+    // works or every order has been tried.
+    order = fs;
+    order.insert(order.end(), gfs.begin(), gfs.end());
+    const size_t maxAttempts = order.size() * order.size() + 1;
+    for (size_t attempt = 0;; ++attempt) {
+      m.plan.steps.clear();
+      st = start;
+      pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty(), control, &hints);
+      if (pass.error.empty()) break;
+      if (pass.interrupted) return interrupted();
+      size_t k = pass.failedAt;
+      const bool recurring = spec.items[order[k]].kind == ConjunctKind::Recur;
+      size_t groupBegin = recurring ? fs.size() : 0;
+      if (k == groupBegin || attempt + 1 >= maxAttempts) {
+        m.error = spec.items[order[k]].text + ": " + pass.error;
+        return m;
+      }
+      std::swap(order[k], order[k - 1]);
     }
-    std::swap(order[k], order[k - 1]);
-  }
-  m.endState = st;
+    m.endState = st;
 
-  // Second pass over the G F goals from where a cycle ends: the same tree
-  // must serve every cycle.
-  std::vector<PlanNode> gfNodes(pass.nodes.begin() + static_cast<long>(fs.size()), pass.nodes.end());
-  if (!gfs.empty()) {
-    std::vector<size_t> gfOrder(order.begin() + static_cast<long>(fs.size()), order.end());
-    // Plan cycle after cycle until a cycle starts from a state already
-    // planned from and merging changed nothing: from then on every cycle
-    // repeats one already in the tree. Plan states are finite, so this
-    // settles; kMaxCycleRounds only turns a pathological bank into a
-    // refusal (never a tree that was not shown to serve every cycle).
-    constexpr int kMaxCycleRounds = 1000;
-    PlanState cyc = st;
-    std::vector<PlanState> cycleStarts;
-    for (int round = 0;; ++round) {
-      if (round == kMaxCycleRounds) {
-        m.error = spec.items[gfOrder.front()].text + ": the G F goals' cycles do not settle within " +
-                  std::to_string(kMaxCycleRounds) + " passes";
-        return m;
-      }
-      const bool seenStart = std::find(cycleStarts.begin(), cycleStarts.end(), cyc) != cycleStarts.end();
-      cycleStarts.push_back(cyc);
-      size_t begin = m.plan.steps.size();
-      Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty(), control);
-      if (again.interrupted) return interrupted();
-      if (!again.error.empty()) {
-        m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;
-        return m;
-      }
-      m.cycleSteps = {begin, m.plan.steps.size()};
-      bool same = true;
-      for (size_t k = 0; k < gfNodes.size(); ++k) {
-        auto merged = merge(gfNodes[k], again.nodes[k]);
-        if (!merged) {
-          m.error = spec.items[gfOrder[k]].text +
-                    ": the G F goals do not bring the world back to the same state, so one tree "
-                    "cannot serve every cycle";
+    // Second pass over the G F goals from where a cycle ends: the same tree
+    // must serve every cycle.
+    gfNodes.assign(pass.nodes.begin() + static_cast<long>(fs.size()), pass.nodes.end());
+    if (!gfs.empty()) {
+      std::vector<size_t> gfOrder(order.begin() + static_cast<long>(fs.size()), order.end());
+      // Plan cycle after cycle until a cycle starts from a state already
+      // planned from and merging changed nothing: from then on every cycle
+      // repeats one already in the tree. Plan states are finite, so this
+      // settles; kMaxCycleRounds only turns a pathological bank into a
+      // refusal (never a tree that was not shown to serve every cycle).
+      constexpr int kMaxCycleRounds = 1000;
+      PlanState cyc = st;
+      std::vector<PlanState> cycleStarts;
+      for (int round = 0;; ++round) {
+        if (round == kMaxCycleRounds) {
+          m.error = spec.items[gfOrder.front()].text + ": the G F goals' cycles do not settle within " +
+                    std::to_string(kMaxCycleRounds) + " passes";
           return m;
         }
-        same = same && merged->size() == gfNodes[k].size();
-        gfNodes[k] = std::move(*merged);
+        const bool seenStart = std::find(cycleStarts.begin(), cycleStarts.end(), cyc) != cycleStarts.end();
+        cycleStarts.push_back(cyc);
+        size_t begin = m.plan.steps.size();
+        Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty(), control, &hints);
+        if (again.interrupted) return interrupted();
+        if (!again.error.empty()) {
+          m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;
+          return m;
+        }
+        m.cycleSteps = {begin, m.plan.steps.size()};
+        bool same = true;
+        for (size_t k = 0; k < gfNodes.size(); ++k) {
+          auto merged = merge(gfNodes[k], again.nodes[k]);
+          if (!merged) {
+            // The cycle may have planned the preconditions in another order
+            // (from the end of a cycle a condition the first pass found true
+            // needs planning, and planning it undoes another): plan again
+            // from the start preferring the cycle's orders, once per new order.
+            BackChainer::OrderHints found = hints;
+            for (const auto& node : again.nodes) collectOrders(node, found);
+            if (found != hints && hintRound < kMaxHintRounds) {
+              hints = std::move(found);
+              retry = true;
+              break;
+            }
+            m.error = spec.items[gfOrder[k]].text +
+                      ": the G F goals do not bring the world back to the same state, so one tree "
+                      "cannot serve every cycle";
+            return m;
+          }
+          same = same && merged->size() == gfNodes[k].size();
+          gfNodes[k] = std::move(*merged);
+        }
+        if (retry || (same && seenStart)) break;
       }
-      if (same && seenStart) break;
     }
+    if (retry) continue;
+    break;
   }
 
   // Reactions are planned from the mission's start: their trigger can come

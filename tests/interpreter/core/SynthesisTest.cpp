@@ -240,15 +240,13 @@ TEST(Synthesis, RecurringGoalThatCannotRepeat) {
             "action makes film(R) true");
 }
 
-// DISABLED: a known limitation of the cycle merge (reported, not fixed).
-// The first pass finds film(R) true and plans [at(R, p1), film(R)]; from
-// the end of a cycle film(R) is false, reloading needs the dock, which
-// undoes at(R, p1), so the cycle plans [film(R), at(R, p1)]. The two trees
-// differ only in that order, and the cycle's order serves both (film(R)
-// holds in the first pass, so its fallback is skipped), but merge()
-// compares children position by position and refuses: "the G F goals do
-// not bring the world back to the same state", which is not so.
-TEST(Synthesis, DISABLED_RecurringGoalWhoseCycleReordersPreconditions) {
+// Issue 15 (was disabled): the first pass finds film(R) true and plans
+// [at(R, p1), film(R)]; from the end of a cycle film(R) is false, reloading
+// needs the dock, which undoes at(R, p1), so the cycle plans [film(R),
+// at(R, p1)]. The merge refused the two orders; now the whole mission is
+// planned again preferring the cycle's order, which serves both (film(R)
+// holds in the first pass, so its fallback is skipped).
+TEST(Synthesis, RecurringGoalWhoseCycleReordersPreconditions) {
   auto r = runSession(
       "world 3 by 3\nregion p1 = (1,3)\nregion dock = (3,1)\nrobot R at (3,3)\nfact film(R)\n"
       "action MoveTo(p)     pre -                  eff at(R, p)\n"
