@@ -58,6 +58,10 @@ void SessionState::showWinning(const MissionRecord& m) {
   const auto& w = m.winning;
   out_ << "winning set of " << m.name << ": " << w.winning.count() << " cells, "
        << (w.realizable ? "realizable" : "unrealizable: " + w.reason) << '\n';
+  if (w.why.size() > 1) {
+    out_ << "why, step by step from the start:\n";
+    for (size_t i = 0; i < w.why.size(); ++i) out_ << "  " << i + 1 << ". " << w.why[i] << '\n';
+  }
   if (g.rows > kMaxMapSide || g.cols > kMaxMapSide) {
     out_ << "(the grid is larger than " << kMaxMapSide << " by " << kMaxMapSide
          << "; 'snapshot \"w.png\" with winning " << m.name << "' draws it)\n";
@@ -73,17 +77,36 @@ void SessionState::showWinning(const MissionRecord& m) {
     }
   };
   // The start is marked, in W (R) or not (r), refused missions included.
-  map("W (. in W, x outside, # obstacle; R the start in W, r outside):", [&](CellIndex c) -> std::string {
-    if (!world_->isFree(c)) return "#";
-    if (m.startCells.contains(c)) return w.winning.test(c) ? "R" : "r";
-    return w.winning.test(c) ? "." : "x";
-  });
-  for (size_t i = 0; i < w.attractors.size(); ++i) {
-    const Attractor& a = w.attractors[i];
-    map("Γ layers of " + w.attractorLabels[i] + " (0 = target, # obstacle, x outside):", [&](CellIndex c) -> std::string {
+  // The safe set is drawn too: where W is empty (a refused mission) it is
+  // the map of where the robot may be at all.
+  const bool safeKnown = w.safe.size() == world_->cellCount();
+  map("W (. in W, - safe but outside W, x outside, # obstacle; R the start in W, r outside):",
+      [&](CellIndex c) -> std::string {
+        if (!world_->isFree(c)) return "#";
+        if (m.startCells.contains(c)) return w.winning.test(c) ? "R" : "r";
+        if (w.winning.test(c)) return ".";
+        return safeKnown && w.safe.test(c) ? "-" : "x";
+      });
+  auto layers = [&](const std::string& title, const Attractor& a) {
+    map(title, [&](CellIndex c) -> std::string {
       if (!world_->isFree(c)) return "#";
       return a.layerOf(c) == kNoLayer ? "x" : std::to_string(a.layerOf(c));
     });
+  };
+  for (size_t i = 0; i < w.attractors.size(); ++i) {
+    // A move restricted by the exact game (docs/semantics.md) is shown as
+    // solved, then towards its whole target: where it alone could go.
+    uint32_t action = 0;
+    for (const auto& [act, idx] : w.attractorOf)
+      if (idx == i) action = act;
+    const auto whole = w.unrestricted.find(action);
+    if (whole == w.unrestricted.end()) {
+      layers("Γ layers of " + w.attractorLabels[i] + " (0 = target, # obstacle, x outside):", w.attractors[i]);
+      continue;
+    }
+    layers("Γ layers of " + w.attractorLabels[i] + ", ending only where the mission can go on (0 = target, # obstacle, x outside):",
+           w.attractors[i]);
+    layers("Γ layers of " + w.attractorLabels[i] + " alone, to any cell of its target:", whole->second);
   }
 }
 

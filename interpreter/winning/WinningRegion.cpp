@@ -316,49 +316,75 @@ class Solver {
   }
 
   // Why the mission cannot be won from `cells` at chain position `pos`
-  // (some of them are outside winsFrom(pos)). `depth` bounds how far a lost
-  // end is followed into the next legs.
-  std::string whyStepFails(size_t pos, const CellSet& cells, int depth) {
-    for (size_t k = 0; k <= chain_.size(); ++k) {
-      const PlanStep& step = m_.plan.steps[chain_[pos]];
-      const GroundAction& a = m_.plan.actions[step.action];
-      if (a.isMotion()) break;
-      const CellBits& safe = safeFor(step.after, a.emits);
-      for (CellIndex c : cells)
-        if (!safe.test(c))
-          return a.label + " at " + cellName(grid_, c) + " would leave the robot " + whyUnsafe(c, step.after, a.emits);
-      auto next = nextInChain(pos);
-      assert(next && "a chain of safe non-moving steps cannot fail");
-      if (!next) return "the mission cannot be completed";
-      pos = *next;
-    }
-    const PlanStep& step = m_.plan.steps[chain_[pos]];
-    const GroundAction& a = m_.plan.actions[step.action];
-    const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-    const auto whole = unrestricted_.find(step.action);
-    const Attractor& u = whole != unrestricted_.end() ? whole->second : attr;
-    std::vector<CellIndex> unreachable, lost;
-    for (CellIndex c : cells)
-      if (!attr.cells.test(c)) (u.cells.test(c) ? lost : unreachable).push_back(c);
-    std::vector<std::string> parts;
-    if (!unreachable.empty())
-      parts.push_back(whyUnreachable(a, CellSet(unreachable), *within_.at(step.action).set, u, step.before));
-    if (!lost.empty()) {
-      // Reachable, but only towards ends the rest of the mission cannot go on from.
-      std::vector<CellIndex> badEnds;
-      for (CellIndex c : *a.motionTarget)
-        if (u.layerOf(c) == 0 && attr.layerOf(c) != 0) badEnds.push_back(c);
-      const CellSet ends(std::move(badEnds));
-      std::string text = termText(a.motionTerm) + " can be reached from " + cellListText(grid_, CellSet(lost)) +
-                         ", but not surely at a cell from which the mission can go on (not from " +
-                         cellListText(grid_, ends);
+  // (some of them are outside winsFrom(pos)): one line per step, from the
+  // one that fails there to the one that causes it. A leg that can reach
+  // its target only at cells the mission cannot go on from is followed
+  // into the next step from those cells, each step once.
+  std::vector<std::string> whyStepFails(size_t pos, const CellSet& cells) {
+    std::vector<std::string> lines;
+    std::vector<size_t> seen;
+    CellSet from = cells;
+    for (;;) {
+      std::string text;
+      std::optional<CellSet> onFrom;   // a lost leg: the ends to follow
+      for (size_t k = 0; k <= chain_.size(); ++k) {
+        const PlanStep& step = m_.plan.steps[chain_[pos]];
+        const GroundAction& a = m_.plan.actions[step.action];
+        if (a.isMotion()) break;
+        const CellBits& safe = safeFor(step.after, a.emits);
+        for (CellIndex c : from)
+          if (!safe.test(c) && text.empty())
+            text = a.label + " at " + cellName(grid_, c) + " would leave the robot " + whyUnsafe(c, step.after, a.emits);
+        if (!text.empty()) break;
+        auto next = nextInChain(pos);
+        assert(next && "a chain of safe non-moving steps cannot fail");
+        if (!next) { text = "the mission cannot be completed"; break; }
+        pos = *next;
+      }
+      if (text.empty()) {
+        const PlanStep& step = m_.plan.steps[chain_[pos]];
+        const GroundAction& a = m_.plan.actions[step.action];
+        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+        const auto whole = res_.unrestricted.find(step.action);
+        const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
+        std::vector<CellIndex> unreachable, lost;
+        for (CellIndex c : from)
+          if (!attr.cells.test(c)) (u.cells.test(c) ? lost : unreachable).push_back(c);
+        std::vector<std::string> parts;
+        if (!unreachable.empty())
+          parts.push_back(whyUnreachable(a, CellSet(unreachable), *within_.at(step.action).set, u, step.before));
+        if (!lost.empty()) {
+          // Reachable, but only towards ends the rest of the mission cannot go on from.
+          std::vector<CellIndex> badEnds;
+          for (CellIndex c : *a.motionTarget)
+            if (u.layerOf(c) == 0 && attr.layerOf(c) != 0) badEnds.push_back(c);
+          CellSet ends(std::move(badEnds));
+          parts.push_back(termText(a.motionTerm) + " can be reached from " + cellListText(grid_, CellSet(lost)) +
+                          ", but only where the mission cannot go on: not from " + cellListText(grid_, ends));
+          if (unreachable.empty() && !ends.empty()) onFrom = std::move(ends);
+        }
+        text = stepName(pos) + ": ";
+        for (size_t i = 0; i < parts.size(); ++i) text += (i ? "; " : "") + parts[i];
+      }
+      lines.push_back(std::move(text));
+      seen.push_back(pos);
       const auto next = nextInChain(pos);
-      if (next && depth < 2 && !ends.empty()) text += ": " + whyStepFails(*next, ends, depth + 1);
-      parts.push_back(text + ")");
+      if (!onFrom || !next || std::find(seen.begin(), seen.end(), *next) != seen.end()) return lines;
+      pos = *next;
+      from = std::move(*onFrom);
     }
-    std::string out = stepName(pos) + ": ";
-    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
-    return out;
+  }
+
+  // A step's failure as the mission's reason: the cause first (the last
+  // line), and when legs before it lead there, the step that fails from
+  // the start; the whole chain is in WinningResult::why.
+  bool failStep(size_t pos, const CellSet& current) {
+    res_.why = whyStepFails(pos, current);
+    std::string reason = res_.why.back();
+    if (res_.why.size() > 1)
+      reason += "; the legs before it cannot avoid ending there (" + std::to_string(res_.why.size()) +
+                " steps: show winning)";
+    return fail(std::move(reason));
   }
 
   // The result, with the start's safe set moved out of the cache.
@@ -397,12 +423,12 @@ class Solver {
       const GroundAction& a = m_.plan.actions[step.action];
       if (a.isMotion()) {
         const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-        if (!attr.cells.containsAll(current)) return fail(whyStepFails(pos, current, 0));
+        if (!attr.cells.containsAll(current)) return failStep(pos, current);
         current = legEnds(g_, attr, current, visited);
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
         for (CellIndex c : current)
-          if (!safe.test(c)) return fail(whyStepFails(pos, current, 0));
+          if (!safe.test(c)) return failStep(pos, current);
         if (visited) for (CellIndex c : current) visited->set(c);
       }
     }
@@ -477,7 +503,6 @@ class Solver {
     std::optional<CellBits> own;
   };
   std::map<uint32_t, Within> within_;
-  std::map<uint32_t, Attractor> unrestricted_;   // a restricted move's attractor before
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
@@ -530,7 +555,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
       Attractor a = reachFixpoint(g_, inside, mine, &control);
       if (a.cancelled) return false;
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
-      if (res_.restricted.insert(action).second) unrestricted_.emplace(action, std::move(slot));
+      if (res_.restricted.insert(action).second) res_.unrestricted.emplace(action, std::move(slot));
       slot = std::move(a);
     }
   }

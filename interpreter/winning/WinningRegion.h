@@ -40,6 +40,9 @@ struct WinningResult {
   bool cancelled = false;                     // by request.cancel: nothing else holds
   bool realizable = false;
   std::string reason;                         // when not realizable
+  // A refusal that follows several legs: one line per step, from the one
+  // that fails at the start to the one that causes it (`show winning`).
+  std::vector<std::string> why;
   CellBits winning;                           // W: the union of the attractors (or the safe set)
   CellBits safe;                              // the safe set at the mission's start
   std::vector<Attractor> attractors;          // one per motion action used
@@ -54,6 +57,7 @@ struct WinningResult {
   // cells from which the rest of the mission cannot be won are left out
   // (and avoided on the way).
   std::set<uint32_t> restricted;
+  std::map<uint32_t, Attractor> unrestricted;   // their attractors towards the whole target (`show winning`)
   CellSet endCells;                           // where the robot may be when the mission gives way
   // Next-step responses, for the executor's shield: where each answer may
   // put the robot (s ∩ the safe set).
