@@ -126,6 +126,19 @@ void BM_GetWinningRegion(benchmark::State& state) {
   state.counters["escapes"] = double(escapes);
 }
 
+// The paper's legs in order only (WinningRequest::exact = false): the
+// baseline of the exact game's cost (docs/semantics.md, "Exact legs").
+void BM_GetWinningRegionLegs(benchmark::State& state) {
+  Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
+  WinningRequest req = p.s.scenario->request(p.s.mission);
+  req.exact = false;
+  for (auto _ : state) {
+    WinningResult r = getWinningRegion(req);
+    benchmark::DoNotOptimize(r.realizable);
+  }
+  setScenarioCounters(state, p);
+}
+
 // The same, as the first call in a process pays it: every freed page
 // goes back to the kernel before each call (malloc_trim), so the call
 // faults its memory in afresh (20–25 µs a page on the project's machine).
@@ -278,6 +291,7 @@ void registerAll() {
       medianOf5(reg("Synthesis", BM_Synthesis)->Unit(benchmark::kMicrosecond));
       medianOf5(reg("GetWinningRegion", BM_GetWinningRegion));
       medianOf5(reg("GetWinningRegionCold", BM_GetWinningRegionCold));
+      medianOf5(reg("GetWinningRegionLegs", BM_GetWinningRegionLegs));
       medianOf5(reg("Reach", BM_Reach));
       if (n <= 4000 || hugeRun()) medianOf5(reg("Worklist", BM_Worklist));
       if (n <= kLiteralMaxN) {
@@ -346,6 +360,16 @@ void summary(const Medians& m) {
                   cell(paper ? paper->synth : 0, synT).c_str(), cell(paper ? paper->safety : 0, safT).c_str(),
                   cell(paper ? paper->reach : 0, reaT).c_str(), gwrT.c_str(), coldT.c_str(), exT.c_str(),
                   litT.c_str(), ratio.c_str());
+    }
+    std::printf("\n| n×n | GetWinningRegion, exact game | the paper's legs only | exact / legs |\n");
+    std::printf("| --- | --- | --- | --- |\n");
+    for (int32_t n : sizes()) {
+      const Median* exact = get("GetWinningRegion", n, v);
+      const Median* legs = get("GetWinningRegionLegs", n, v);
+      char ratio[32] = "-";
+      if (exact && legs) std::snprintf(ratio, sizeof ratio, "%.2f×", exact->cpuSeconds / legs->cpuSeconds);
+      std::printf("| %d×%d | %s | %s | %s |\n", n, n, exact ? cpuWallText(*exact).c_str() : "-",
+                  legs ? cpuWallText(*legs).c_str() : "-", ratio);
     }
     std::printf("\n| n×n | product attractors | previous worklist | ratio | peak above abstraction |\n");
     std::printf("| --- | --- | --- | --- | --- |\n");

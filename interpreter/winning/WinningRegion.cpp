@@ -524,6 +524,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
     for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) chain_.push_back(i);
   cycleAt_ = chain_.size();
   for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) chain_.push_back(i);
+  if (!req_.exact) return true;
   std::map<uint32_t, CellSet> ends;   // motion action -> the target cells it may end in
   for (const auto& [action, idx] : res_.attractorOf) {
     std::vector<CellIndex> layer0;

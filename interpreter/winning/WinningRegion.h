@@ -29,6 +29,9 @@ struct WinningRequest {
   const SynthesizedMission* mission = nullptr;
   CellSet startCells;          // where the robot will be when the mission starts
   PlanState startState;
+  // The exact game of the legs (docs/semantics.md). false: the paper's
+  // legs in order only, sound but incomplete: bench/winning's baseline.
+  bool exact = true;
   // Optional: stops the computation (the result says `cancelled`), and
   // hears how far it got: attractor `index` of `count`, its share of its
   // safe set reached so far.
