@@ -173,6 +173,7 @@ void Executor::startNextMission() {
   trace_.start(time(), {active_->name});
   say(active_->name + " starts");
   active_->witnessed.assign(active_->classified.conjuncts.size(), 0);
+  active_->triggered.assign(active_->classified.conjuncts.size(), 0);
   latches_.assign(active_->synth.reactions.size(), {});
   buildEngine();
 }
@@ -254,8 +255,31 @@ void Executor::settle() {
   }
 }
 
+const WinningResult& Executor::phase() const {
+  const WinningResult& w = active_->winning;
+  if (!w.afterTrigger) return w;
+  const size_t conjunct = active_->spec.items[w.triggerItem].conjunct;
+  return conjunct < active_->triggered.size() && active_->triggered[conjunct] ? *w.afterTrigger : w;
+}
+
+const Attractor* Executor::strategyFor(uint32_t action) const {
+  const WinningResult& w = phase();
+  auto it = w.attractorOf.find(action);
+  return it == w.attractorOf.end() ? nullptr : &w.attractors[it->second];
+}
+
+void Executor::notePersist() {
+  if (!active_) return;
+  MissionRecord& m = *active_;
+  for (const auto& item : m.spec.items)
+    if (item.kind == lang::ConjunctKind::PersistResponse && item.conjunct < m.triggered.size() &&
+        !m.triggered[item.conjunct] && item.trigger.eval(*this))
+      m.triggered[item.conjunct] = 1;
+}
+
 void Executor::noteWitnessed() {
   if (!active_) return;
+  notePersist();
   MissionRecord& m = *active_;
   for (const auto& item : m.spec.items)
     if (item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() &&
@@ -327,6 +351,7 @@ void Executor::tickOnce() {
       l.previous = q[r];
     }
     const bool atRest = !moving_;
+    notePersist();   // q now: the strategy of the right phase decides this tick
     bt::Status s = engine_->tick();
     if (active_ && engine_) {
       const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
@@ -424,9 +449,8 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
       say(a.label + " succeeds at " + cellText(robot_cell_));
       return bt::Status::Success;
     }
-    const auto& w = active_->winning;
-    auto it = w.attractorOf.find(id);
-    int dir = it == w.attractorOf.end() ? -1 : strategyMove(*game_, w.attractors[it->second], robot_cell_);
+    const Attractor* attr = strategyFor(id);
+    int dir = attr ? strategyMove(*game_, *attr, robot_cell_) : -1;
     if (dir < 0) {
       run.started = false;
       trace_.error(time(), {robotName() + " is outside the winning set of " + a.label});
@@ -490,7 +514,7 @@ bool Executor::shieldAllows(CellIndex from, int dir) const {
   size_t k = 0;
   for (const auto& item : items) {
     if (item.kind != lang::ConjunctKind::NextResponse) continue;
-    const CellBits& answer = active_->winning.responseAnswers[k++];
+    const CellBits& answer = phase().responseAnswers[k++];
     if (!item.trigger.eval(*this)) continue;
     if (game_->isSlippery(from)) {
       bool all = true;
@@ -509,11 +533,7 @@ void Executor::startMove(int dir) {
     // strategy likes best, or stay if staying answers it.
     int best = -1;
     uint32_t bestLayer = kNoLayer;
-    const Attractor* attr = nullptr;
-    if (current_motion_ >= 0) {
-      auto it = active_->winning.attractorOf.find(uint32_t(current_motion_));
-      if (it != active_->winning.attractorOf.end()) attr = &active_->winning.attractors[it->second];
-    }
+    const Attractor* attr = current_motion_ >= 0 ? strategyFor(uint32_t(current_motion_)) : nullptr;
     const uint8_t mask = game_->moveMask(robot_cell_);
     for (int d = 0; d < game_->directions(); ++d) {
       if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
@@ -540,11 +560,7 @@ void Executor::startMove(int dir) {
     game_->forEachSuccessor(from, [&](CellIndex n) { outcomes.push_back(n); });
     to = outcomes[rng_() % outcomes.size()];
     if (worst_slides_) {
-      const Attractor* attr = nullptr;
-      if (current_motion_ >= 0) {
-        auto it = active_->winning.attractorOf.find(uint32_t(current_motion_));
-        if (it != active_->winning.attractorOf.end()) attr = &active_->winning.attractors[it->second];
-      }
+      const Attractor* attr = current_motion_ >= 0 ? strategyFor(uint32_t(current_motion_)) : nullptr;
       uint32_t worst = 0;
       for (CellIndex n : outcomes) {
         const uint32_t l = attr ? attr->layerOf(n) : 0;
@@ -568,7 +584,7 @@ bool Executor::stayingAnswersResponses() const {
   size_t k = 0;
   for (const auto& item : active_->spec.items) {
     if (item.kind != lang::ConjunctKind::NextResponse) continue;
-    const CellBits& answer = active_->winning.responseAnswers[k++];
+    const CellBits& answer = phase().responseAnswers[k++];
     if (item.trigger.eval(*this) && !answer.test(robot_cell_)) return false;
   }
   return true;

@@ -134,6 +134,11 @@ class Executor final : private bt::Host, private WorldView {
   void buildEngine();
   void haltAll();
   void noteWitnessed();
+  // G (q -> G s) solved in two phases: note a q that holds now
+  // (MissionRecord::triggered); the phase the strategy comes from.
+  void notePersist();
+  const WinningResult& phase() const;
+  const Attractor* strategyFor(uint32_t action) const;
   void say(const std::string& line);
   std::string robotName() const;
   std::string cellText(CellIndex c) const;

@@ -47,6 +47,10 @@ struct MissionRecord : MissionPlan {
   // Per conjunct of `classified`: an F conjunct whose body held at an
   // observation since the mission started (a re-plan drops it).
   std::vector<uint8_t> witnessed;
+  // Per conjunct: a G (q -> G s) whose q has held at an observation since
+  // the mission started: s is kept from then on (the second phase of its
+  // strategy; a re-plan keeps it as G s).
+  std::vector<uint8_t> triggered;
   std::unique_ptr<PendingPlan> pending;   // a re-plan not yet swapped in
   uint64_t replans = 0;
   uint64_t startTick = 0, endTick = 0;

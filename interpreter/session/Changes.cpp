@@ -116,8 +116,12 @@ std::unique_ptr<PendingPlan> SessionState::planFromNow(MissionRecord& m, const s
   // has witnessed nothing). G F cycles restart from here
   // (the count is kept); reactions keep what they owe (Executor::settle).
   for (const auto& item : std::get<MissionSpec>(spec).items)
-    if (!(item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() && m.witnessed[item.conjunct]))
+    if (!(item.kind == lang::ConjunctKind::Reach && item.conjunct < m.witnessed.size() && m.witnessed[item.conjunct])) {
       p->spec.items.push_back(item);
+      // A G (q -> G s) whose q has held keeps s from here on.
+      p->spec.items.back().triggered = item.kind == lang::ConjunctKind::PersistResponse &&
+                                       item.conjunct < m.triggered.size() && m.triggered[item.conjunct];
+    }
   const PlanState start = exec_->currentPrediction(symbols_.objects.size());
   Planned planned = planMission(m.name, p->spec, start, start.robot);
   if (planned.cancelled) return nullptr;
@@ -200,8 +204,12 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     const CellIndex here = exec_->robotCell(), arriving = exec_->restCell();
     if (auto* now = std::get_if<MissionSpec>(&spec))
       for (const auto& item : now->items) {
-        const bool safety =
-            item.kind == lang::ConjunctKind::Safety || item.kind == lang::ConjunctKind::PersistResponse;
+        // G (q -> G s) binds only once q has held (or holds here).
+        const bool persistBinds =
+            item.kind == lang::ConjunctKind::PersistResponse &&
+            ((item.conjunct < running->triggered.size() && running->triggered[item.conjunct]) ||
+             exec_->holdsAt(item.trigger, here) || exec_->holdsAt(item.trigger, arriving));
+        const bool safety = item.kind == lang::ConjunctKind::Safety || persistBinds;
         bool broken = safety && (!exec_->holdsAt(item.body, here) || !exec_->holdsAt(item.body, arriving));
         if (item.kind == lang::ConjunctKind::NextResponse && exec_->moving())
           broken = exec_->holdsAt(item.trigger, here) && !exec_->holdsAt(item.body, arriving);

@@ -25,6 +25,7 @@ struct MissionSpec {
     StateFormula body;         // s
     std::string text;          // the conjunct in Spot form
     size_t conjunct = 0;       // its index among the classified mission's conjuncts
+    bool triggered = false;    // G (q -> G s) whose q has held in this run: G s from now on
   };
   std::vector<Item> items;
 };

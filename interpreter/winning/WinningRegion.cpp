@@ -148,8 +148,11 @@ namespace {
 
 class Solver {
  public:
-  explicit Solver(const WinningRequest& r)
-      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid) {}
+  // `after` and `skip`: this solves the first phase of the exact game of
+  // G (q -> G s) (docs/semantics.md): item `skip`'s s is not kept until q
+  // holds, and `after` is the solution from then on (s kept, G s).
+  explicit Solver(const WinningRequest& r, const WinningResult* after = nullptr, int skip = -1)
+      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid), after_(after), skip_(skip) {}
 
   WinningResult run();
   // After run() threw: whether the start had been refused, and why.
@@ -159,7 +162,17 @@ class Solver {
  private:
   // The safe set for one prediction: the G conjuncts (and G (q -> G s),
   // checked as G s), then the next-step responses' fixpoint inside it.
-  const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}) {
+  // `all`: with the skipped item's s too (the second phase's set).
+  const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}, bool all = false) {
+    return cached(st, events, skip_ >= 0 && all ? Set::All : Set::Safe);
+  }
+  // Phase one: where the skipped item's trigger q may hold (some inputs),
+  // or must (all inputs).
+  const CellBits& triggerCells(const PlanState& st, const std::vector<uint32_t>& events, bool must) {
+    return cached(st, events, must ? Set::TriggerMust : Set::TriggerMay);
+  }
+  enum class Set { Safe, All, TriggerMay, TriggerMust };
+  const CellBits& cached(const PlanState& st, const std::vector<uint32_t>& events, Set what) {
     // The key holds only what the formulas read: predictions that differ
     // in facts, objects or events no G conjunct mentions share one set
     // (each costs passes over the whole grid).
@@ -179,14 +192,23 @@ class Solver {
     if (objects)
       for (const auto& o : st.objects) key.objects.emplace_back(o.present, std::vector<CellIndex>(o.cells.begin(), o.cells.end()));
     if (readsEvents) key.events = events;
+    key.what = int(what);
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
     const CellBits free = freeCells(g_);   // one copy, shared by every conjunct below
+    if (what == Set::TriggerMay || what == Set::TriggerMust) {
+      CellBits q = cellsWhereIn(g_, free, spec_.items[size_t(skip_)].trigger, st, what == Set::TriggerMust, events);
+      res_.safetyMs += msSince(t0);
+      return safe_cache_.emplace(key, std::move(q)).first->second;
+    }
     CellBits good = free;
-    for (const auto& item : spec_.items)
+    for (size_t i = 0; i < spec_.items.size(); ++i) {
+      const auto& item = spec_.items[i];
+      if (int(i) == skip_ && what == Set::Safe) continue;   // phase one: s not kept yet
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
         good &= cellsWhereIn(g_, free, item.body, st, true, events);
+    }
     CellBits x = safetyFixpoint(g_, good, &free);
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::NextResponse) continue;
@@ -234,6 +256,8 @@ class Solver {
         if (!good[i]) good[i] = cellsWhere(g_, item.body, st, true, events);
         if (!good[i]->test(c)) who = ownerName(item);
       }
+      if (who.empty() && skip_ >= 0 && triggerCells(st, events, false).test(c))
+        who = "cells where " + spec_.items[size_t(skip_)].text + " may be triggered and s then cannot be kept";
       if (who.empty()) {
         // Not a G conjunct: the next-step responses' fixpoint took it out
         // (or, for a move that runs under several predictions, another's).
@@ -336,6 +360,15 @@ class Solver {
           if (!safe.test(c) && text.empty())
             text = a.label + " at " + cellName(grid_, c) + " would leave the robot " + whyUnsafe(c, step.after, a.emits);
         if (!text.empty()) break;
+        if (skip_ >= 0) {
+          const auto& item = spec_.items[size_t(skip_)];
+          for (CellIndex c : from)
+            if ((triggerCells(step.before, {}, false).test(c) || triggerCells(step.after, a.emits, false).test(c)) &&
+                !winsFrom(pos, c, true) && text.empty())
+              text = a.label + " at " + cellName(grid_, c) + ": " + item.text +
+                     " may be triggered there, and from there s cannot be kept to the end";
+          if (!text.empty()) break;
+        }
         auto next = nextInChain(pos);
         assert(next && "a chain of safe non-moving steps cannot fail");
         if (!next) { text = "the mission cannot be completed"; break; }
@@ -446,12 +479,24 @@ class Solver {
   // won from c as far as the current attractors say: the non-moving steps
   // up to the next move must keep c safe, and c must be in that move's
   // attractor.
-  bool winsFrom(size_t pos, CellIndex c) {
+  // `second`: in the second phase of G (q -> G s) (after_'s attractors).
+  bool winsFrom(size_t pos, CellIndex c, bool second = false) {
     for (size_t k = 0; k < chain_.size(); ++k) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
-      if (a.isMotion()) return res_.attractors[res_.attractorOf.at(step.action)].cells.test(c);
-      if (!safeFor(step.after, a.emits).test(c)) return false;
+      if (a.isMotion()) {
+        const WinningResult& w = second ? *after_ : res_;
+        return w.attractors[w.attractorOf.at(step.action)].cells.test(c);
+      }
+      if (!second && skip_ >= 0) {
+        // q may come before or with this action: from here on s must be
+        // kept, which the second phase must win.
+        if ((triggerCells(step.before, {}, false).test(c) || triggerCells(step.after, a.emits, false).test(c)) &&
+            !winsFrom(pos, c, true))
+          return false;
+        if (triggerCells(step.after, a.emits, true).test(c)) return true;   // it surely comes: the second phase goes on
+      }
+      if (!safeFor(step.after, a.emits, second).test(c)) return false;
       auto next = nextInChain(pos);
       if (!next) return true;
       pos = *next;
@@ -478,6 +523,65 @@ class Solver {
   }
   bool restrictEnds(const SearchControl& control);
 
+  // Phase one of G (q -> G s): the cells from which the second phase wins
+  // the rest of the mission from chain position `pos` on.
+  CellBits secondRegion(size_t pos) {
+    CellBits out = freeCells(g_);
+    for (size_t k = 0; k < chain_.size(); ++k) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) {
+        out &= after_->attractors[after_->attractorOf.at(step.action)].cells;
+        return out;
+      }
+      out &= safeFor(step.after, a.emits, true);
+      auto next = nextInChain(pos);
+      if (!next) break;
+      pos = *next;
+    }
+    return out;
+  }
+  // Phase one: a move may not enter a cell where q may hold unless the
+  // second phase wins from there, and where q surely holds it may stop
+  // (an exit: the second phase takes over).
+  void limitFirstPhase() {
+    for (size_t pos = 0; pos < chain_.size(); ++pos) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      if (!m_.plan.actions[step.action].isMotion()) continue;
+      const CellBits second = secondRegion(pos);
+      CellBits lost = triggerCells(step.before, {}, false);
+      lost.subtract(second);
+      Within& w = within_.at(step.action);
+      if (!w.own) {
+        w.own = *w.set;
+        w.set = &*w.own;
+      }
+      w.own->subtract(lost);
+      CellBits sure = triggerCells(step.before, {}, true);
+      sure &= second;
+      const CellSet cells = sure.toCellSet();
+      auto [it, added] = exits_.try_emplace(step.action, cells);
+      if (!added) it->second = it->second.intersect(cells);
+    }
+    for (auto& [action, cells] : exits_) {
+      std::vector<CellIndex> inside;
+      for (CellIndex c : cells)
+        if (within_.at(action).set->test(c)) inside.push_back(c);
+      cells = CellSet(std::move(inside));
+    }
+  }
+  // What a move's attractor is solved towards: its target (or the ends
+  // left of it), and in phase one its exits.
+  CellSet seedsOf(uint32_t action, const CellSet& ends) const {
+    auto it = exits_.find(action);
+    return it == exits_.end() ? ends : ends.unite(it->second);
+  }
+  bool isExit(uint32_t action, CellIndex c) const {
+    auto it = exits_.find(action);
+    return it != exits_.end() && it->second.contains(c);
+  }
+  bool walkFirstPhase(CellBits& visited);
+
   const WinningRequest& req_;
   const Game& g_;
   const MissionSpec& spec_;
@@ -491,6 +595,7 @@ class Solver {
     std::vector<uint32_t> facts;
     std::vector<std::pair<bool, std::vector<CellIndex>>> objects;   // present, cells; by object id
     std::vector<uint32_t> events;
+    int what = 0;   // Set
     friend auto operator<=>(const SafeKey&, const SafeKey&) = default;
   };
   std::map<SafeKey, CellBits> safe_cache_;
@@ -503,6 +608,9 @@ class Solver {
     std::optional<CellBits> own;
   };
   std::map<uint32_t, Within> within_;
+  const WinningResult* after_ = nullptr;   // the second phase, when this solves the first
+  int skip_ = -1;                          // the G (q -> G s) item whose s waits for q
+  std::map<uint32_t, CellSet> exits_;      // phase one: per move, where q surely holds and phase two wins
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
@@ -520,10 +628,6 @@ class Solver {
 // any fixed order infinitely often). A move used by two steps keeps the
 // ends both allow (sound; docs/semantics.md says where that is not complete).
 bool Solver::restrictEnds(const SearchControl& control) {
-  for (const auto& goal : m_.goals)
-    for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) chain_.push_back(i);
-  cycleAt_ = chain_.size();
-  for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) chain_.push_back(i);
   if (!req_.exact) return true;
   std::map<uint32_t, CellSet> ends;   // motion action -> the target cells it may end in
   for (const auto& [action, idx] : res_.attractorOf) {
@@ -542,7 +646,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
       CellSet& mine = ends.at(action);
       std::vector<CellIndex> kept;
       for (CellIndex c : mine)
-        if (winsFrom(*next, c)) kept.push_back(c);
+        if (isExit(action, c) || winsFrom(*next, c)) kept.push_back(c);
       if (kept.size() == mine.size()) continue;
       mine = CellSet(std::move(kept));
       if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
@@ -552,8 +656,8 @@ bool Solver::restrictEnds(const SearchControl& control) {
       const CellSet& mine = ends.at(action);
       CellBits inside = *within_.at(action).set;
       for (CellIndex c : *m_.plan.actions[action].motionTarget)
-        if (!mine.contains(c)) inside.reset(c);
-      Attractor a = reachFixpoint(g_, inside, mine, &control);
+        if (!mine.contains(c) && !isExit(action, c)) inside.reset(c);
+      Attractor a = reachFixpoint(g_, inside, seedsOf(action, mine), &control);
       if (a.cancelled) return false;
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
       if (res_.restricted.insert(action).second) res_.unrestricted.emplace(action, std::move(slot));
@@ -562,9 +666,101 @@ bool Solver::restrictEnds(const SearchControl& control) {
   }
 }
 
+// Phase one's legs (docs/semantics.md, "G (q -> G s), exactly"): the robot
+// is in phase one (cur0) or, wherever q may have held, in phase two (cur1,
+// after_'s strategy). As walk() and the cycle loop after it, with both.
+bool Solver::walkFirstPhase(CellBits& visited) {
+  const size_t n = g_.cellCount();
+  const auto& item = spec_.items[size_t(skip_)];
+  CellSet cur0, cur1;
+  {
+    const CellBits& may = triggerCells(req_.startState, {}, false);
+    const CellBits& must = triggerCells(req_.startState, {}, true);
+    std::vector<CellIndex> keep, second;
+    for (CellIndex c : req_.startCells) {
+      if (may.test(c)) second.push_back(c);
+      if (!must.test(c)) keep.push_back(c);
+    }
+    cur0 = CellSet(std::move(keep));
+    cur1 = CellSet(std::move(second));
+  }
+  for (CellIndex c : cur1)
+    if (chain_.empty() ? !safeFor(req_.startState, {}, true).test(c) : !winsFrom(0, c, true))
+      return fail("the robot starts in " + cellName(grid_, c) + ", where " + item.text +
+                  " may be triggered, and from there s cannot be kept to the end");
+  auto pass = [&](size_t begin, size_t end, CellSet& c0, CellSet& c1) {
+    for (size_t pos = begin; pos < end; ++pos) {
+      const PlanStep& step = m_.plan.steps[chain_[pos]];
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.isMotion()) {
+        const Attractor& a0 = res_.attractors[res_.attractorOf.at(step.action)];
+        const Attractor& a1 = after_->attractors[after_->attractorOf.at(step.action)];
+        if (!a0.cells.containsAll(c0)) return failStep(pos, c0);
+        assert(a1.cells.containsAll(c1) && "phase two is entered only where it wins");
+        if (!a1.cells.containsAll(c1)) return fail(stepName(pos) + ": the second phase of " + item.text + " cannot go on");
+        CellBits leg(n);
+        const CellSet e0 = legEnds(g_, a0, c0, &leg);
+        const CellBits& may = triggerCells(step.before, {}, false);
+        const CellBits& must = triggerCells(step.before, {}, true);
+        std::vector<CellIndex> flips, stay;
+        leg.forEach([&](CellIndex c) { if (may.test(c)) flips.push_back(c); });
+        for (CellIndex c : e0)
+          if (!must.test(c)) stay.push_back(c);
+        visited |= leg;
+        c1 = legEnds(g_, a1, c1.unite(CellSet(std::move(flips))), &visited);
+        c0 = CellSet(std::move(stay));
+      } else {
+        const CellBits& s0 = safeFor(step.after, a.emits);
+        const CellBits& s1 = safeFor(step.after, a.emits, true);
+        const CellBits& mayBefore = triggerCells(step.before, {}, false);
+        const CellBits& mayAfter = triggerCells(step.after, a.emits, false);
+        const CellBits& mustAfter = triggerCells(step.after, a.emits, true);
+        std::vector<CellIndex> keep, second;
+        for (CellIndex c : c0) {
+          if (mayBefore.test(c) || mayAfter.test(c)) {
+            if (!winsFrom(pos, c, true)) return failStep(pos, c0);
+            second.push_back(c);
+          }
+          if (mustAfter.test(c)) continue;
+          if (!s0.test(c)) return failStep(pos, c0);
+          keep.push_back(c);
+        }
+        c1 = c1.unite(CellSet(std::move(second)));
+        for (CellIndex c : c1)
+          if (!s1.test(c)) return fail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
+                                       whyUnsafe(c, step.after, a.emits));
+        c0 = CellSet(std::move(keep));
+        for (CellIndex c : c0) visited.set(c);
+        for (CellIndex c : c1) visited.set(c);
+      }
+    }
+    return true;
+  };
+  if (!pass(0, cycleAt_, cur0, cur1)) return false;
+  if (cycleAt_ < chain_.size()) {
+    CellSet seen0 = cur0, seen1 = cur1;
+    for (;;) {
+      CellSet n0 = seen0, n1 = seen1;
+      if (!pass(cycleAt_, chain_.size(), n0, n1)) return false;
+      CellSet g0 = seen0.unite(n0), g1 = seen1.unite(n1);
+      if (g0 == seen0 && g1 == seen1) break;
+      seen0 = std::move(g0);
+      seen1 = std::move(g1);
+    }
+    cur0 = std::move(seen0);
+    cur1 = std::move(seen1);
+  }
+  res_.endCells = cur0.unite(cur1);
+  return true;
+}
+
 WinningResult Solver::run() {
   res_.realizable = true;
   const size_t n = g_.cellCount();
+  for (const auto& goal : m_.goals)
+    for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) chain_.push_back(i);
+  cycleAt_ = chain_.size();
+  for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) chain_.push_back(i);
   // The safe sets live in safe_cache_ and are shared by reference: on a
   // 10^8-cell grid each is 12.5 MB. The start's moves into res_.safe at the end.
   const CellBits& safe0 = safeFor(req_.startState);
@@ -613,6 +809,7 @@ WinningResult Solver::run() {
       if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, *everySafe);
   // Moves that only a reaction's detour makes necessary can run any time.
   for (uint32_t action : m_.plan.standby) use(action, *everySafe);
+  if (skip_ >= 0) limitFirstPhase();
 
   auto t0 = Clock::now();
   // The attractors are independent: on a large grid two run at once (the
@@ -635,7 +832,7 @@ WinningResult Solver::run() {
       solved[i].cancelled = true;
       return;
     }
-    solved[i] = reachFixpoint(g_, *jobs[i].second, *a.motionTarget, &control);
+    solved[i] = reachFixpoint(g_, *jobs[i].second, seedsOf(jobs[i].first, *a.motionTarget), &control);
   };
   constexpr size_t kParallelCells = size_t(1) << 16;
   if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
@@ -690,6 +887,11 @@ WinningResult Solver::run() {
   CellSet current = req_.startCells;
   CellBits visited(n);
   for (CellIndex c : current) visited.set(c);
+  if (skip_ >= 0) {
+    // Phase one has no reactions (getWinningRegion): its walk is its own.
+    walkFirstPhase(visited);
+    return finish();
+  }
   if (!walk(0, cycleAt_, current, &visited)) return finish();
   if (cycleAt_ < chain_.size()) {
     // A G F mission gives way at the end of any cycle: where a cycle can end.
@@ -783,8 +985,10 @@ WinningResult Solver::run() {
 
 }  // namespace
 
-WinningResult getWinningRegion(const WinningRequest& request) {
-  Solver solver(request);
+namespace {
+
+WinningResult solveOnce(const WinningRequest& request, const WinningResult* after, int skip) {
+  Solver solver(request, after, skip);
   try {
     return solver.run();
   } catch (const InputSearchTooLarge& e) {
@@ -799,6 +1003,39 @@ WinningResult getWinningRegion(const WinningRequest& request) {
     r.winning = CellBits(request.game->cellCount());
     return r;
   }
+}
+
+// The G (q -> G s) conjunct solved exactly in two phases, or -1: exactly
+// one, not yet triggered, in a mission with no reactions and no next-step
+// responses (those keep it as G s: sound, conservative; docs/semantics.md).
+int twoPhaseItem(const MissionSpec& spec) {
+  int found = -1;
+  for (size_t i = 0; i < spec.items.size(); ++i) {
+    const auto& item = spec.items[i];
+    if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return -1;
+    if (item.kind != ConjunctKind::PersistResponse || item.triggered) continue;
+    if (found >= 0) return -1;
+    found = int(i);
+  }
+  return found;
+}
+
+}  // namespace
+
+WinningResult getWinningRegion(const WinningRequest& request) {
+  // G (q -> G s) kept as G s from the start: when that wins, s is simply
+  // always kept (one strategy, no memory).
+  WinningResult always = solveOnce(request, nullptr, -1);
+  const int item = request.exact ? twoPhaseItem(*request.spec) : -1;
+  if (always.realizable || always.cancelled || item < 0) return always;
+  // Otherwise the exact game: s is kept only once q has held, and until
+  // then the robot may go where s fails, as long as wherever q may come
+  // the second phase (`always`'s strategy) wins from there.
+  WinningResult first = solveOnce(request, &always, item);
+  if (first.cancelled || !first.realizable) return first;
+  first.triggerItem = size_t(item);
+  first.afterTrigger = std::make_shared<const WinningResult>(std::move(always));
+  return first;
 }
 
 }  // namespace btsynth::interp

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -66,6 +67,11 @@ struct WinningResult {
   // put the robot (s ∩ the safe set).
   std::vector<CellBits> responseAnswers;
   double safetyMs = 0, reachMs = 0;           // for --timing
+  // G (q -> G s) solved exactly (docs/semantics.md): this is the first
+  // phase, and once spec item `triggerItem`'s q has held the executor
+  // follows `afterTrigger` (s kept from then on). Null: one phase.
+  std::shared_ptr<const WinningResult> afterTrigger;
+  size_t triggerItem = 0;
 };
 
 WinningResult getWinningRegion(const WinningRequest& request);

@@ -119,14 +119,14 @@ Expected solve(const Scene& s, const world::GridWorld& w) {
   return e;
 }
 
-bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out) {
-  auto r = runSession(script + "run 3 cycles\ncheck m\n", std::move(o));
+bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, bool cycles = true) {
+  auto r = runSession(script + (cycles ? "run 3 cycles\n" : "run\n") + "check m\n", std::move(o));
   out = r.out + r.err;
   if (r.status != RunStatus::Ok) return false;
   bool verdict = false;
   for (const auto& l : r.lines()) {
     if (l.rfind("  FAIL", 0) == 0) return false;
-    verdict = verdict || l.rfind("m: satisfied so far", 0) == 0;
+    verdict = verdict || l.rfind(cycles ? "m: satisfied so far" : "m: satisfied (", 0) == 0;
   }
   return verdict;
 }
@@ -193,6 +193,139 @@ TEST(ExactGame, TheIcyEndOfALegIsAvoided) {
   EXPECT_TRUE(r.hasLine("  winning set: 10 of 12 free cells; realizable from (4,1)")) << r.out;
   EXPECT_EQ(r.linesStarting("MoveTo(Q) succeeds at (1,3)").size(), 0u) << r.out;
   EXPECT_EQ(r.out.find("  FAIL"), std::string::npos) << r.out;
+}
+
+// ---- G (q -> G s), exactly --------------------------------------------------
+
+// The product of the grid with one bit "q has held": a state is 2c + b.
+// The robot picks an action of c (stay or a move), the environment an
+// outcome c', and the bit becomes b | q(c'). Safe: free, outside Z, and
+// outside Y once the bit is set.
+struct BitGame {
+  const BruteGame& b;
+  Cells q, y, z;
+  bool safe(uint32_t st) const {
+    const uint32_t c = st / 2;
+    return b.isFree(c) && !z[c] && (!(st & 1) || !y[c]);
+  }
+  uint32_t states() const { return uint32_t(b.size() * 2); }
+  Cells cpre(const Cells& x) const {
+    Cells out(states(), false);
+    for (uint32_t st = 0; st < states(); ++st)
+      for (const auto& a : b.actions(st / 2)) {
+        bool all = true;
+        for (uint32_t n : a) all = all && x[2 * n + ((st & 1) | uint32_t(q[n]))];
+        if (all) { out[st] = true; break; }
+      }
+    return out;
+  }
+  Cells buchi(const std::vector<Cells>& targets) const {
+    Cells zz(states());
+    for (uint32_t st = 0; st < states(); ++st) zz[st] = safe(st);
+    for (;;) {
+      const Cells cz = cpre(zz);
+      Cells next(states(), true);
+      for (const Cells& t : targets) {
+        Cells yy(states(), false);
+        for (;;) {
+          const Cells cy = cpre(yy);
+          Cells grown(states());
+          for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && ((t[st / 2] && cz[st]) || cy[st]);
+          if (grown == yy) break;
+          yy = std::move(grown);
+        }
+        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && yy[st];
+      }
+      if (next == zz) return zz;
+      zz = std::move(next);
+    }
+  }
+  Cells reach(const Cells& target) const {
+    Cells yy(states(), false);
+    for (;;) {
+      const Cells cy = cpre(yy);
+      Cells grown(states());
+      for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && (target[st / 2] || cy[st]);
+      if (grown == yy) return yy;
+      yy = std::move(grown);
+    }
+  }
+};
+
+// Random worlds with G !Z1 & G (Q -> G !Y) and either F P1 or G F P1 & G F
+// P2: btsynth's verdict equals the product game's, and every realizable
+// mission is won against the worst slides, as the checker confirms.
+TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
+  size_t realizable = 0, unrealizable = 0, twoPhase = 0;
+  const uint32_t count = worldCount();
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 2000000);
+    std::mt19937 rng(seed);
+    const uint32_t n = [&] {
+      std::ostringstream out, err;
+      SessionState probe(SessionOptions{}, out, err);
+      probe.runSource(lang::SourceBuffer("t.bts", s.declarations));
+      return uint32_t(probe.world()->cellCount());
+    }();
+    auto cells = [&](unsigned most) {
+      std::vector<uint32_t> v;
+      for (unsigned k = 1 + rng() % most; k-- > 0;) v.push_back(uint32_t(rng() % n));
+      return v;
+    };
+    const std::vector<uint32_t> q = cells(3), y = cells(4);
+    const bool recurring = rng() % 2;
+    const auto at = s.declarations.find("robot R at");
+    std::string extra = "region Q =";
+    const int32_t cols = [&] {
+      std::istringstream in(s.declarations);
+      std::string w;
+      int32_t r = 0, c = 0;
+      in >> w >> r >> w >> c;
+      return c;
+    }();
+    for (uint32_t c : q) extra += " " + cellText(cols, c);
+    extra += "\nregion Y =";
+    for (uint32_t c : y) extra += " " + cellText(cols, c);
+    extra += "\n";
+    const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
+    const std::string mission = std::string("G !Z1 & G (Q -> G !Y) & ") + (recurring ? "GF P1 & GF P2" : "F P1");
+    const std::string script = decl + "mission m: " + mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    std::ostringstream out, err;
+    SessionState state(SessionOptions{}, out, err);
+    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", script)), RunStatus::Ok) << err.str() << out.str();
+    const MissionRecord* m = state.mission("m");
+    ASSERT_NE(m, nullptr);
+    BruteGame b(*state.world());
+    BitGame g{b, Cells(n, false), Cells(n, false), Cells(n, false)};
+    for (uint32_t c : q) g.q[c] = true;
+    for (uint32_t c : y) g.y[c] = true;
+    for (uint32_t c : s.zones[0]) g.z[c] = true;
+    std::vector<Cells> targets;
+    for (size_t k = 0; k < (recurring ? 2u : 1u); ++k) {
+      Cells t(n, false);
+      for (uint32_t c : s.targets[k]) t[c] = true;
+      targets.push_back(std::move(t));
+    }
+    const Cells win = recurring ? g.buchi(targets) : g.reach(targets[0]);
+    const bool expect = win[2 * s.start + uint32_t(g.q[s.start])];
+    ASSERT_EQ(m->winning.realizable, expect) << out.str();
+    if (!expect) {
+      ++unrealizable;
+      continue;
+    }
+    ++realizable;
+    twoPhase += m->winning.afterTrigger != nullptr;
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    ASSERT_TRUE(runsSatisfy(script, worst, runOut, recurring)) << runOut;
+  }
+  EXPECT_GE(realizable, count / 20);
+  EXPECT_GE(unrealizable, count / 10);
+  EXPECT_GE(twoPhase, count / 200);
+  std::printf("G (q -> G s): %u worlds, %zu realizable (%zu needing two phases), %zu unrealizable\n", count,
+              realizable, twoPhase, unrealizable);
 }
 
 // ---- The reasons' claims ---------------------------------------------------
