@@ -180,11 +180,22 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
         winning ? legToShow(*winning, winning == exec_->active(), exec_->currentMotion(), exec_->restCell())
                 : std::nullopt;
     if (shownLeg) {
-      const Attractor& a = winning->winning.attractors[*shownLeg];
+      const WinningResult& w = winning->winning;
+      const Attractor* a = &w.attractors[*shownLeg];
+      std::string label = w.attractorLabels[*shownLeg];
+      // A refused mission's move restricted by the exact game may have no
+      // cell left: the snapshot then draws what the move alone could do.
+      if (!w.realizable)
+        for (const auto& [action, idx] : w.attractorOf)
+          if (idx == *shownLeg)
+            if (auto whole = w.unrestricted.find(action); whole != w.unrestricted.end()) {
+              a = &whole->second;
+              label += " alone";
+            }
       sc.winningLayer.assign(world_->cellCount(), -1);
       for (CellIndex c = 0; c < world_->cellCount(); ++c)
-        if (a.layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a.layerOf(c), INT32_MAX));
-      sc.winningName = winning->name + " " + winning->winning.attractorLabels[*shownLeg];
+        if (a->layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a->layerOf(c), INT32_MAX));
+      sc.winningName = winning->name + " " + label;
     }
     sc.title = "t = " + SimTime::ofTicks(exec_->now()).text();
     return sc;

@@ -8,7 +8,7 @@
 // change of the session caused it (a `failed` line with after_change).
 //
 // Short mode (the suite): 300 sessions. Long mode:
-//   BTSYNTH_SESSIONS=100000 build/tests/interpreter/session/session_tests \
+//   BTSYNTH_SESSIONS=100000 build/tests/interpreter/session/session_tests
 //     --gtest_filter='SessionProperty.*'
 #include <gtest/gtest.h>
 
@@ -81,6 +81,11 @@ class ScriptMaker {
         "G !Z1 & F at(O1, T1)",
         "F flash(R)",
         "G (i1 -> G !Z2) & F T1",
+        // Issue 15: G (q -> G s) with a place for q, solved in two phases
+        // (s may fail until the robot has been in T2; online changes and
+        // re-plans must keep the latch).
+        "G (T2 -> G !Z1) & F T2 & F T1",
+        "G (T3 -> G !Z2) & G F T3 & G F T1",
         "F T1 & F went(R)",
         "G !ready(R) & F T2",
     };
@@ -150,8 +155,9 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
     for (const auto& e : parsed.events) {
       if (std::holds_alternative<check::ReplanEvent>(e.body)) ++replans;
       // The executor's own alarms (asserts in a release build) are bugs too.
-      if (const auto* err = std::get_if<check::ErrorEvent>(&e.body))
+      if (const auto* err = std::get_if<check::ErrorEvent>(&e.body)) {
         ASSERT_EQ(err->message.find("(a bug)"), std::string::npos) << "seed " << seed << ": " << err->message;
+      }
     }
   }
   fs::remove(trace);
