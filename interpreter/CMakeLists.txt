@@ -68,6 +68,7 @@ add_library(btsynth_session STATIC
   session/Files.cpp
   session/Commands.cpp
   session/Show.cpp
+  session/Counter.cpp
   session/Snapshot.cpp)
 target_link_libraries(btsynth_session
   PUBLIC btsynth_exec

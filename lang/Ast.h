@@ -168,12 +168,12 @@ struct SetStmt {              // [at T s] set NAME true|false
   bool value = false;
   std::optional<double> atSeconds;
 };
-struct ShowStmt {             // show world | bt N | winning N | facts | missions
-  enum class What { World, Bt, Winning, Facts, Missions } what = What::World;
+struct ShowStmt {             // show world | bt N | winning N | counter N | facts | missions
+  enum class What { World, Bt, Winning, Counter, Facts, Missions } what = What::World;
   std::optional<Name> name;
 };
-struct ExportStmt {           // export bt NAME "FILE" | export world "FILE"
-  enum class What { Bt, World } what = What::Bt;
+struct ExportStmt {           // export bt NAME "FILE" | export counter NAME "FILE" | export world "FILE"
+  enum class What { Bt, Counter, World } what = What::Bt;
   std::optional<Name> name;
   std::string path;
   SourceRange pathRange;

@@ -286,32 +286,39 @@ at T s set NAME true|false
 
   See also: input, run.
 )~"},
-    Topic{"show", true, "print the world, a behavior tree, a winning set, facts, missions",
+    Topic{"show", true, "print the world, a behavior tree, a winning set, a counter-strategy, facts, missions",
           R"~(show world
 show bt MISSION
 show winning MISSION
+show counter MISSION
 show facts
 show missions
 
   Prints part of the session: the grid with obstacles, regions and the robot;
-  a mission's behavior tree; the cells of its winning set; the facts that hold
-  now; the missions with their status.
+  a mission's behavior tree; the cells of its winning set; for a mission
+  reported unrealizable, the environment's answer: a run in which the robot
+  does its best and the slides defeat it, and the checker's report on that
+  run; the facts that hold now; the missions with their status.
 
   Examples:
     show world
     show bt phi1
     show winning phi1
+    show counter phi1
     show facts
     show missions
 
   See also: export, snapshot.
 )~"},
-    Topic{"export", true, "write a behavior tree (XML, Graphviz) or the world (JSON)",
+    Topic{"export", true, "write a behavior tree (XML, Graphviz), a counter-run (trace) or the world (JSON)",
           R"~(export bt MISSION "FILE"
+export counter MISSION "FILE.jsonl"
 export world "FILE.json"
 
   Writes a mission's behavior tree to FILE: BehaviorTree.CPP v4 XML when FILE
-  ends in ".xml", a Graphviz graph when it ends in ".dot". `export world`
+  ends in ".xml", a Graphviz graph when it ends in ".dot". `export counter`
+  writes the losing run of an unrealizable mission (see `show counter`) as
+  a trace: a lasso ends in a `loop` line (see `help trace`). `export world`
   writes the grid as JSON: the fields of the trace's world line (see `help
   trace`) plus every obstacle's geometry. Relative paths are relative to the
   current directory.

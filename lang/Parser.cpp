@@ -550,9 +550,9 @@ StatementBody StatementParser::parseAt() {
   return s;
 }
 
-// show ::= 'show' ('world' | 'bt' NAME | 'winning' NAME | 'facts' | 'missions')
+// show ::= 'show' ('world' | 'bt' NAME | 'winning' NAME | 'counter' NAME | 'facts' | 'missions')
 StatementBody StatementParser::parseShow() {
-  static const std::vector<std::string_view> kWhat = {"world", "bt", "winning", "facts",
+  static const std::vector<std::string_view> kWhat = {"world", "bt", "winning", "counter", "facts",
                                                       "missions"};
   if (!cx_.check(TokenKind::Identifier))
     cx_.failHere("expected what to show after 'show': " + quotedList(kWhat));
@@ -564,6 +564,8 @@ StatementBody StatementParser::parseShow() {
     s.what = ShowStmt::What::Bt;
   } else if (t.text == "winning") {
     s.what = ShowStmt::What::Winning;
+  } else if (t.text == "counter") {
+    s.what = ShowStmt::What::Counter;
   } else if (t.text == "facts") {
     s.what = ShowStmt::What::Facts;
   } else if (t.text == "missions") {
@@ -572,26 +574,28 @@ StatementBody StatementParser::parseShow() {
     cx_.failAt(t.range, unknownWord("'show' target", t.text, kWhat));
   }
   cx_.advance();
-  if (s.what == ShowStmt::What::Bt || s.what == ShowStmt::What::Winning)
+  if (s.what == ShowStmt::What::Bt || s.what == ShowStmt::What::Winning || s.what == ShowStmt::What::Counter)
     s.name = expectName("expected a mission name after " + quoted(t.text));
   expectEnd("show");
   return s;
 }
 
-// export ::= 'export' 'bt' NAME STRING | 'export' 'world' STRING
+// export ::= 'export' ('bt' | 'counter') NAME STRING | 'export' 'world' STRING
 StatementBody StatementParser::parseExport() {
   ExportStmt e;
-  if (cx_.acceptWord("bt")) {
-    e.what = ExportStmt::What::Bt;
-    e.name = expectName("expected a mission name after 'bt'");
+  if (cx_.check(TokenKind::Identifier) && (cx_.peek().text == "bt" || cx_.peek().text == "counter")) {
+    const std::string word(cx_.peek().text);
+    cx_.advance();
+    e.what = word == "bt" ? ExportStmt::What::Bt : ExportStmt::What::Counter;
+    e.name = expectName("expected a mission name after '" + word + "'");
     e.path = expectPath("expected a quoted file name after the mission name", e.pathRange);
   } else if (cx_.acceptWord("world")) {
     e.what = ExportStmt::What::World;
     e.path = expectPath("expected a quoted file name after 'world'", e.pathRange);
   } else if (cx_.check(TokenKind::Identifier)) {
-    cx_.failAt(cx_.peek().range, unknownWord("'export' target", cx_.peek().text, {"bt", "world"}));
+    cx_.failAt(cx_.peek().range, unknownWord("'export' target", cx_.peek().text, {"bt", "counter", "world"}));
   } else {
-    cx_.failHere("expected 'bt' or 'world' after 'export'");
+    cx_.failHere("expected 'bt', 'counter' or 'world' after 'export'");
   }
   expectEnd("export");
   return e;

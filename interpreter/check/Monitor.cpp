@@ -77,6 +77,9 @@ class ReachMonitor final : public Monitor {
 
   ConjunctReport finish(const WindowEnd& end) override {
     if (seen_) return report(c_, text_, ConjunctVerdict::Ok, "witnessed at t=" + timeText(*seen_, tick_));
+    if (end.loopFrom)
+      return report(c_, text_, ConjunctVerdict::Fail,
+                    "never witnessed: the run repeats from t=" + timeText(*end.loopFrom, end.tick) + " for ever");
     if (end.done)
       return report(c_, text_, ConjunctVerdict::Fail, "not witnessed before done at t=" + timeText(end.t, end.tick));
     return report(c_, text_, ConjunctVerdict::Open, "not yet witnessed");
@@ -97,11 +100,21 @@ class RecurMonitor final : public Monitor {
   void observe(const Observation& o) override {
     if (!evalState(*c_.body, *o.ctx)) return;
     ++count_;
+    inLoop_ += o.inLoop;
     last_ = o.t;
     tick_ = o.tick;
   }
 
   ConjunctReport finish(const WindowEnd& end) override {
+    if (end.loopFrom) {
+      const std::string from = timeText(*end.loopFrom, end.tick);
+      if (inLoop_ == 0)
+        return report(c_, text_, ConjunctVerdict::Fail,
+                      "not witnessed in the part that repeats for ever (from t=" + from + ")" +
+                          (count_ ? ", only " + times(count_, "time", "times") + " before it" : std::string()));
+      return report(c_, text_, ConjunctVerdict::Ok,
+                    "witnessed " + times(inLoop_, "time", "times") + " in the part that repeats from t=" + from);
+    }
     if (count_ == 1) return report(c_, text_, ConjunctVerdict::Ok, "witnessed once (at t=" + timeText(last_, tick_) + ")");
     if (count_ > 1)
       return report(c_, text_, ConjunctVerdict::Ok,
@@ -116,7 +129,7 @@ class RecurMonitor final : public Monitor {
  private:
   lang::Conjunct c_;
   std::string text_;
-  uint64_t count_ = 0;
+  uint64_t count_ = 0, inLoop_ = 0;
   double last_ = 0;
   double tick_ = kDefaultTick;
 };
@@ -182,9 +195,12 @@ class PersistResponseMonitor final : public Monitor {
   void observe(const Observation& o) override {
     tick_ = o.tick;
     if (!trigger_ && evalState(*c_.trigger, *o.ctx)) trigger_ = o.t;
+    const bool s = evalState(*c_.body, *o.ctx);
+    // In a lasso the repeating part comes again after any trigger.
+    if (o.inLoop && !s && !loopFailure_) loopFailure_ = FirstFailure{o.t, 0, describeState(*c_.body, *o.ctx)};
     if (!trigger_) return;
     ++observations_;
-    if (!first_ && !evalState(*c_.body, *o.ctx)) first_ = FirstFailure{o.t, *trigger_, describeState(*c_.body, *o.ctx)};
+    if (!first_ && !s) first_ = FirstFailure{o.t, *trigger_, describeState(*c_.body, *o.ctx)};
   }
 
   ConjunctReport finish(const WindowEnd& end) override {
@@ -193,6 +209,10 @@ class PersistResponseMonitor final : public Monitor {
       return report(c_, text_, ConjunctVerdict::Fail,
                     "violated at t=" + timeText(first_->t, tick_) + " (triggered at t=" +
                         timeText(first_->trigger, tick_) + "): " + first_->why);
+    if (loopFailure_)
+      return report(c_, text_, ConjunctVerdict::Fail,
+                    "violated when the part that repeats comes again (triggered at t=" + timeText(*trigger_, tick_) +
+                        "; at t=" + timeText(loopFailure_->t, tick_) + " " + loopFailure_->why + ")");
     return report(c_, text_, ConjunctVerdict::Ok,
                   "triggered at t=" + timeText(*trigger_, tick_) + ", held over " +
                       times(observations_, "observation", "observations"));
@@ -203,7 +223,7 @@ class PersistResponseMonitor final : public Monitor {
   std::string text_;
   std::optional<double> trigger_;
   uint64_t observations_ = 0;
-  std::optional<FirstFailure> first_;
+  std::optional<FirstFailure> first_, loopFailure_;
   double tick_ = kDefaultTick;
 };
 
@@ -219,6 +239,7 @@ class ReactionMonitor final : public Monitor {
     bool q = evalState(*c_.trigger, *o.ctx);
     if (q && !previous_) triggers_.push_back(Trigger{o.t, std::nullopt});
     previous_ = q;
+    if (o.inLoop && evalState(*c_.body, *o.ctx)) answeredInLoop_ = true;
     if (unanswered_ < triggers_.size() && evalState(*c_.body, *o.ctx)) {
       for (size_t i = unanswered_; i < triggers_.size(); ++i) triggers_[i].answer = o.t;
       unanswered_ = triggers_.size();
@@ -245,6 +266,11 @@ class ReactionMonitor final : public Monitor {
         detail += " (" + std::to_string(hiddenPending) + (end.done ? " never answered)" : " pending)");
     }
     ConjunctVerdict v = pending == 0 ? ConjunctVerdict::Ok : end.done ? ConjunctVerdict::Fail : ConjunctVerdict::Open;
+    if (pending > 0 && end.loopFrom) {
+      // The repeating part answers them next time round, if s holds in it.
+      v = answeredInLoop_ ? ConjunctVerdict::Ok : ConjunctVerdict::Fail;
+      if (!answeredInLoop_) detail += "; never answered: the run repeats from t=" + timeText(*end.loopFrom, end.tick) + " for ever";
+    }
     return report(c_, text_, v, detail);
   }
 
@@ -258,6 +284,7 @@ class ReactionMonitor final : public Monitor {
   std::string trigger_text_;
   std::vector<Trigger> triggers_;
   size_t unanswered_ = 0;     // triggers_[unanswered_..] wait for s
+  bool answeredInLoop_ = false;   // s holds somewhere in a lasso's repeating part
   bool previous_ = false;     // q at the previous observation; false before the window
   double tick_ = kDefaultTick;
 };

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "interpreter/check/StateEval.h"
@@ -41,6 +42,7 @@ struct Observation {
   bool atRest = false;
   bool departed = false;    // it started a move in this group
   bool arrived = false;     // it completed a move in this group
+  bool inLoop = false;      // inside the part of a lasso that repeats for ever
 };
 
 struct WindowEnd {
@@ -48,6 +50,9 @@ struct WindowEnd {
   int64_t cycles = 0;       // from that line
   double t = 0;             // the time of the window's last event
   double tick = kDefaultTick;
+  // The window ends in a `loop` line: the run from this time on repeats
+  // for ever, so every conjunct is decided (docs/trace-check.md, "Lassos").
+  std::optional<double> loopFrom;
 };
 
 class Monitor {

@@ -293,6 +293,11 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.integer("ticks", e.ticks, false, 0, kMaxCount);
     return e;
   }
+  if (ev == "loop") {
+    LoopEvent l;
+    f.number("from", l.from, true);
+    return l;
+  }
   if (ev == "action") {
     ActionEvent a;
     f.str("robot", a.robot, false);

@@ -92,6 +92,10 @@ struct StopEvent      { std::string mission, reason; bool cancelled = false; boo
 // interrupted, after `ticks` ticks.
 struct EndEvent       { std::string reason; int64_t ticks = 0;
                         friend bool operator==(const EndEvent&, const EndEvent&) = default; };
+// The run from `from` up to this line repeats for ever: the state here is
+// the state at `from` again (a counter-strategy's losing run, a lasso).
+struct LoopEvent      { double from = 0;
+                        friend bool operator==(const LoopEvent&, const LoopEvent&) = default; };
 // `halted`: a failure because a higher-priority branch took over.
 struct ActionEvent    { std::string robot, action, status; bool halted = false;
                         friend bool operator==(const ActionEvent&, const ActionEvent&) = default; };
@@ -115,7 +119,7 @@ struct OtherEvent     { std::string ev;    // a kind this checker does not know
                         friend bool operator==(const OtherEvent&, const OtherEvent&) = default; };
 
 using EventBody = std::variant<WorldEvent, MissionEvent, WinningEvent, ReplanEvent, StartEvent, DoneEvent,
-                               StopEvent, EndEvent, ActionEvent, CellEvent, MoveEvent, FactEvent,
+                               StopEvent, EndEvent, LoopEvent, ActionEvent, CellEvent, MoveEvent, FactEvent,
                                EmitEvent, InputEvent, CollisionEvent, ErrorEvent, OtherEvent>;
 
 struct TraceEvent {

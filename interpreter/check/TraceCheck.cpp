@@ -138,6 +138,12 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
       break;
     }
     if (auto* e = std::get_if<EndEvent>(&events[j].body)) rep.lastRunEnd = e->reason;
+    if (auto* l = std::get_if<LoopEvent>(&events[j].body)) {
+      // A lasso: the window ends here, and the run from `from` repeats.
+      rep.loopFrom = l->from;
+      close = j + 1;
+      break;
+    }
   }
 
   std::vector<std::unique_ptr<Monitor>> monitors;
@@ -177,13 +183,14 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
     o.departed = r && r->departures > departures && r->move;
     o.arrived = r && r->arrivals > arrivals;
     o.atRest = r && r->cell && (!r->move || r->departedAt >= t - kTimeEpsilon);
+    o.inLoop = rep.loopFrom && t >= *rep.loopFrom - kTimeEpsilon;
     for (auto& m : monitors) m->observe(o);
     ++rep.observations;
   }
   rep.tick = replay.tick();
   rep.end = close > startIndex ? events[close - 1].t : rep.begin;
 
-  WindowEnd end{rep.done, rep.cycles, rep.end, rep.tick};
+  WindowEnd end{rep.done, rep.cycles, rep.end, rep.tick, rep.loopFrom};
   bool failed = false, open = false;
   for (auto& m : monitors) {
     rep.conjuncts.push_back(m->finish(end));
@@ -203,7 +210,8 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
   // ran broke a conjunct or a grid rule; the open conjuncts of a stopped
   // run are not failures (it never claimed them).
   if (failed) rep.verdict = MissionVerdict::Violated;
-  else if (!rep.stopped) rep.verdict = (rep.done && !open) ? MissionVerdict::Satisfied : MissionVerdict::SatisfiedSoFar;
+  else if (!rep.stopped)
+    rep.verdict = ((rep.done || rep.loopFrom) && !open) ? MissionVerdict::Satisfied : MissionVerdict::SatisfiedSoFar;
   return rep;
 }
 
@@ -252,6 +260,7 @@ std::string CheckReport::text() const {
   std::string how;
   if (done) how = recurs ? "done after " + std::to_string(cycles) + (cycles == 1 ? " cycle" : " cycles") : "done";
   else if (stopped) how = verdict == MissionVerdict::Cancelled || stopReason == "cancelled" ? "cancelled" : "failed: " + stopReason;
+  else if (loopFrom) how = "repeating from t=" + timeText(*loopFrom, tick) + " for ever";
   else if (!endedBy.empty()) how = "ended by the start of " + endedBy;
   else if (lastRunEnd == "cap") how = "still running when the run stopped at the tick cap";
   else if (lastRunEnd == "interrupted") how = "still running when the run was interrupted";

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,7 @@ struct CheckReport {
   std::string stopReason;
   bool stopAfterChange = false; // ... which a change of the session caused
   bool recurs = false;          // has a G F conjunct (the summary names cycles)
+  std::optional<double> loopFrom;   // closed by a `loop` line: the run from then on repeats
   uint64_t observations = 0;
 
   std::vector<ConjunctReport> conjuncts;   // in formula order

@@ -201,6 +201,7 @@ StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportSt
   namespace fs = std::filesystem;
   const std::string ext = fs::path(e.path).extension().string();
   std::string text;
+  if (e.what == lang::ExportStmt::What::Counter) return exportCounter(s, e);
   if (e.what == lang::ExportStmt::What::Bt) {
     if (!e.name) return Diagnostic::error(s.range, "which mission? e.g. 'export bt phi1 \"phi1.xml\"'");
     auto named = missionNamed(*e.name);

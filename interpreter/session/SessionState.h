@@ -58,6 +58,9 @@ class SessionState {
   std::variant<MissionSpec, lang::Diagnostic> resolveFormula(const std::string& formula);
   // A declared mission (refused ones included), or nullptr.
   const MissionRecord* mission(const std::string& name) const;
+  // An unrealizable mission's counter-strategy as the trace lines of its
+  // losing run (session/Counter.cpp), or nullopt with why there is none.
+  std::optional<std::vector<std::string>> counterTrace(const MissionRecord& m, std::string& why) const;
 
  private:
   RunStatus runStatements(const std::vector<lang::Statement>& stmts, const lang::SourceBuffer& source);
@@ -102,6 +105,8 @@ class SessionState {
   void showMissions();
   void showBt(const MissionRecord& m);
   void showWinning(const MissionRecord& m);
+  void showCounter(const MissionRecord& m);
+  StmtResult exportCounter(const lang::Statement& s, const lang::ExportStmt& e);
 
   // Helpers.
   StmtResult needWorld(const lang::Statement& s) const;

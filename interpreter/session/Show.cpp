@@ -30,12 +30,13 @@ std::string columnHeader(int32_t cols, int width) {
 
 StmtResult SessionState::doShow(const lang::Statement& s, const lang::ShowStmt& sh) {
   using W = lang::ShowStmt::What;
-  if (sh.what == W::Bt || sh.what == W::Winning) {
+  if (sh.what == W::Bt || sh.what == W::Winning || sh.what == W::Counter) {
     if (!sh.name) return Diagnostic::error(s.range, "which mission? e.g. 'show bt phi1'");
     auto named = missionNamed(*sh.name);
     if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
     MissionRecord* m = std::get<MissionRecord*>(named);
     if (sh.what == W::Bt) showBt(*m);
+    else if (sh.what == W::Counter) showCounter(*m);
     else showWinning(*m);
     return std::nullopt;
   }

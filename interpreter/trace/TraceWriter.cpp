@@ -126,6 +126,13 @@ void TraceWriter::end(SimTime t, const check::EndEvent& e) {
   emitLine(Line(t, "end").with("reason", e.reason).with("ticks", e.ticks));
 }
 
+// loop ::= from
+void TraceWriter::loop(SimTime t, const check::LoopEvent& e) {
+  const auto from = SimTime::ofSeconds(e.from);
+  assert(from && "a loop starts at a time of the trace");
+  emitLine(Line(t, "loop").with("from", from ? from->seconds() : e.from));
+}
+
 // action ::= robot action status [halted]
 void TraceWriter::action(SimTime t, const check::ActionEvent& e) {
   Line l(t, "action");
@@ -178,6 +185,7 @@ void TraceWriter::write(SimTime t, const check::EventBody& body) {
     void operator()(const check::DoneEvent& e) const { w.done(t, e); }
     void operator()(const check::StopEvent& e) const { w.stop(t, e); }
     void operator()(const check::EndEvent& e) const { w.end(t, e); }
+    void operator()(const check::LoopEvent& e) const { w.loop(t, e); }
     void operator()(const check::ActionEvent& e) const { w.action(t, e); }
     void operator()(const check::CellEvent& e) const { w.cell(t, e); }
     void operator()(const check::MoveEvent& e) const { w.move(t, e); }

@@ -41,6 +41,7 @@ class TraceWriter {
   void done(SimTime t, const check::DoneEvent& e);
   void stop(SimTime t, const check::StopEvent& e);         // `failed` or `cancelled`
   void end(SimTime t, const check::EndEvent& e);
+  void loop(SimTime t, const check::LoopEvent& e);       // from: a time of this trace
   void action(SimTime t, const check::ActionEvent& e);
   void cell(SimTime t, const check::CellEvent& e);
   void move(SimTime t, const check::MoveEvent& e);

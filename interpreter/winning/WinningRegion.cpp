@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 #include <thread>
+#include <unordered_map>
 
 #include "interpreter/winning/Cut.h"
 
@@ -412,6 +413,7 @@ class Solver {
   // line), and when legs before it lead there, the step that fails from
   // the start; the whole chain is in WinningResult::why.
   bool failStep(size_t pos, const CellSet& current) {
+    if (pos == 0 && current == req_.startCells) counterPlay(current);
     res_.why = whyStepFails(pos, current);
     std::string reason = res_.why.back();
     if (res_.why.size() > 1)
@@ -582,6 +584,17 @@ class Solver {
   }
   bool walkFirstPhase(CellBits& visited);
 
+  // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
+  static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 0.5 MB a round and move
+  static constexpr size_t kCounterMoves = size_t(1) << 20;
+  bool counterPossible() const {
+    if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty() || !m_.reactions.empty()) return false;
+    for (size_t pos : chain_)
+      if (!m_.plan.actions[m_.plan.steps[pos].action].isMotion()) return false;
+    return true;
+  }
+  void counterPlay(const CellSet& from);
+
   const WinningRequest& req_;
   const Game& g_;
   const MissionSpec& spec_;
@@ -611,6 +624,10 @@ class Solver {
   const WinningResult* after_ = nullptr;   // the second phase, when this solves the first
   int skip_ = -1;                          // the G (q -> G s) item whose s waits for q
   std::map<uint32_t, CellSet> exits_;      // phase one: per move, where q surely holds and phase two wins
+  // Per move, its attractor's cells after each round of restrictEnds that
+  // changed it (round 0: before any): the environment's ranks.
+  std::map<uint32_t, std::vector<std::pair<size_t, CellBits>>> history_;
+  std::map<uint32_t, Attractor> noSlip_;   // counterPlay's robot: each move with slides ignored
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
@@ -636,7 +653,12 @@ bool Solver::restrictEnds(const SearchControl& control) {
       if (res_.attractors[idx].layerOf(c) == 0) layer0.push_back(c);
     ends.emplace(action, CellSet(std::move(layer0)));
   }
-  for (;;) {
+  // The rounds' attractors, for the counter-strategy (counterPlay): kept
+  // as cell sets where the grid is small enough (kCounterCells).
+  const bool keep = counterPossible();
+  if (keep)
+    for (const auto& [action, idx] : res_.attractorOf) history_[action].push_back({0, res_.attractors[idx].cells});
+  for (size_t round = 1;; ++round) {
     std::vector<uint32_t> lost;
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const uint32_t action = m_.plan.steps[chain_[pos]].action;
@@ -662,6 +684,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
       if (res_.restricted.insert(action).second) res_.unrestricted.emplace(action, std::move(slot));
       slot = std::move(a);
+      if (keep) history_[action].push_back({round, slot.cells});
     }
   }
 }
@@ -754,6 +777,108 @@ bool Solver::walkFirstPhase(CellBits& visited) {
   return true;
 }
 
+// The environment's answer (docs/semantics.md, "Counter-strategies"). The
+// robot does its best: the move's strategy where it has one, else the same
+// move with slides ignored, else it stays. The environment picks every
+// slide: one that breaks a G conjunct if it can; otherwise it keeps the
+// robot outside the attractor of the round in which the robot's cell left
+// it (its rank: the round after which restrictEnds no longer counted it).
+// A leg can then end only at a target cell dropped in an earlier round, so
+// the rank falls at each leg's end and the legs end finitely often: the
+// run breaks a conjunct or repeats, from some point on, for ever without
+// ending its leg. Both players depend only on (leg, cell): the run is a
+// lasso.
+void Solver::counterPlay(const CellSet& from) {
+  if (!counterPossible() || history_.empty()) {
+    res_.counterNote = skip_ >= 0 || !m_.reactions.empty()
+                           ? "the counter-strategy is made for missions of moves, G and G F conjuncts only"
+                           : g_.cellCount() > kCounterCells ? "the grid is too large for the counter-strategy (more than " +
+                                                                  std::to_string(kCounterCells) + " cells)"
+                                                            : "the counter-strategy is made for plans of moves only";
+    return;
+  }
+  CellIndex start = *from.begin();
+  for (CellIndex c : from)
+    if (!winsFrom(0, c)) { start = c; break; }
+  CounterPlay play;
+  play.start = start;
+  std::vector<const CellBits*> goodSets;   // the G conjuncts' cells, a conjunct broken outside
+  std::vector<CellBits> goods;
+  for (const auto& item : spec_.items)
+    if (item.kind == ConjunctKind::Safety) goods.push_back(cellsWhere(g_, item.body, req_.startState, true));
+  auto breaks = [&](CellIndex c) {
+    for (const auto& good : goods)
+      if (!good.test(c)) return true;
+    return !g_.isFree(c);
+  };
+  auto rankSet = [&](uint32_t action, CellIndex c) -> const CellBits& {
+    const auto& h = history_.at(action);
+    for (const auto& [round, cells] : h)
+      if (!cells.test(c)) return cells;
+    return h.back().second;   // inside the final attractor: the robot wins from here (not at a lost start)
+  };
+  const size_t n = g_.cellCount();
+  std::unordered_map<uint64_t, size_t> seen;   // (position, cell) -> index of the move made from there
+  size_t pos = 0;
+  CellIndex c = start;
+  for (;;) {
+    // A leg ends as soon as the robot is in its target.
+    for (size_t k = 0; k < chain_.size() && m_.plan.actions[m_.plan.steps[chain_[pos]].action].motionTarget->contains(c); ++k) {
+      auto next = nextInChain(pos);
+      if (!next) {
+        res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
+        return;
+      }
+      pos = *next;
+    }
+    const uint64_t key = uint64_t(pos) * n + c;
+    if (auto it = seen.find(key); it != seen.end()) {
+      play.loopFrom = it->second;
+      break;
+    }
+    if (play.moves.size() >= kCounterMoves) {
+      res_.counterNote = "the counter-strategy's run is longer than " + std::to_string(kCounterMoves) + " moves";
+      return;
+    }
+    seen.emplace(key, play.moves.size());
+    const uint32_t action = m_.plan.steps[chain_[pos]].action;
+    const GroundAction& a = m_.plan.actions[action];
+    const Attractor& attr = res_.attractors[res_.attractorOf.at(action)];
+    const auto whole = res_.unrestricted.find(action);
+    const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
+    int dir = -1;
+    if (attr.layerOf(c) != kNoLayer && attr.layerOf(c) > 0) dir = strategyMove(g_, attr, c);
+    else if (u.layerOf(c) != kNoLayer && u.layerOf(c) > 0) dir = strategyMove(g_, u, c);
+    else {
+      auto it = noSlip_.find(action);
+      if (it == noSlip_.end())
+        it = noSlip_.emplace(action, reachFixpoint(g_.withoutSlips(), *within_.at(action).set, *a.motionTarget)).first;
+      if (it->second.layerOf(c) != kNoLayer && it->second.layerOf(c) > 0) dir = strategyMove(g_.withoutSlips(), it->second, c);
+    }
+    if (dir < 0) {
+      play.moves.push_back({c, c, c, true, action});
+      continue;   // the same state again: the loop closes
+    }
+    const CellIndex intended = g_.step(c, dir);
+    std::vector<CellIndex> outcomes;
+    if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outcomes.push_back(o); });
+    else outcomes.push_back(intended);
+    const CellBits& trap = rankSet(action, c);
+    std::optional<CellIndex> pick;
+    for (CellIndex o : outcomes) if (!pick && breaks(o)) pick = o;
+    for (CellIndex o : outcomes) if (!pick && !trap.test(o) && !a.motionTarget->contains(o)) pick = o;
+    for (CellIndex o : outcomes) if (!pick && !trap.test(o)) pick = o;
+    const CellIndex to = pick ? *pick : (std::find(outcomes.begin(), outcomes.end(), intended) != outcomes.end() ? intended : outcomes.front());
+    play.moves.push_back({c, to, intended, false, action});
+    if (breaks(to)) {
+      play.breaksSafety = true;
+      break;
+    }
+    c = to;
+  }
+  res_.counter = std::move(play);
+}
+
 WinningResult Solver::run() {
   res_.realizable = true;
   const size_t n = g_.cellCount();
@@ -772,6 +897,7 @@ WinningResult Solver::run() {
     if (!safe0.test(c)) {
       fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
       start_refused_ = true;
+      res_.counter = CounterPlay{c, {}, std::nullopt, true};
       break;
     }
   }

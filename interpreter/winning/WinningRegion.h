@@ -10,6 +10,7 @@
 #include <atomic>
 #include <functional>
 #include <map>
+#include <optional>
 #include <memory>
 #include <set>
 #include <string>
@@ -40,6 +41,22 @@ struct WinningRequest {
   std::function<void(const std::string& label, size_t index, size_t count, double share)> progress;
 };
 
+// The environment's answer to a refused mission (issue 15; docs/semantics.md,
+// "Counter-strategies"): a run in which the robot does its best and the
+// environment, choosing every slide, defeats it — a move that ends where a
+// G conjunct fails, or a part that repeats for ever without ending its leg.
+struct CounterMove {
+  CellIndex from = 0, to = 0, intended = 0;   // to != intended: a slide the environment chose
+  bool stay = false;                            // the robot has no way on and stays a tick
+  uint32_t action = 0;                          // the move it is trying
+};
+struct CounterPlay {
+  CellIndex start = 0;
+  std::vector<CounterMove> moves;
+  std::optional<size_t> loopFrom;   // moves[loopFrom..] repeat for ever
+  bool breaksSafety = false;        // the run ends where a G conjunct fails (the start, with no moves)
+};
+
 struct WinningResult {
   bool cancelled = false;                     // by request.cancel: nothing else holds
   bool realizable = false;
@@ -47,6 +64,8 @@ struct WinningResult {
   // A refusal that follows several legs: one line per step, from the one
   // that fails at the start to the one that causes it (`show winning`).
   std::vector<std::string> why;
+  std::optional<CounterPlay> counter;         // when not realizable, if one was made
+  std::string counterNote;                    // ... else why not
   CellBits winning;                           // W: the union of the attractors (or the safe set)
   CellBits safe;                              // the safe set at the mission's start
   std::vector<Attractor> attractors;          // one per motion action used

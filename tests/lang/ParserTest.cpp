@@ -387,9 +387,13 @@ TEST(Parser, Show) {
   EXPECT_EQ(s.what, ShowStmt::What::Winning);
   EXPECT_EQ(s.name->text, "phi2");
   EXPECT_FALSE(single<ShowStmt>("show world").name.has_value());
+  s = single<ShowStmt>("show counter phi3");
+  EXPECT_EQ(s.what, ShowStmt::What::Counter);
+  EXPECT_EQ(s.name->text, "phi3");
 
   EXPECT_EQ(errorOf("show"),
-            "expected what to show after 'show': 'world', 'bt', 'winning', 'facts' or 'missions'");
+            "expected what to show after 'show': 'world', 'bt', 'winning', 'counter', 'facts' or 'missions'");
+  EXPECT_EQ(errorOf("show counter"), "expected a mission name after 'counter'");
   EXPECT_EQ(errorOf("show wrld"), "unknown 'show' target 'wrld'; did you mean 'world'?");
   EXPECT_EQ(errorOf("show bt"), "expected a mission name after 'bt'");
   EXPECT_EQ(errorOf("show winning"), "expected a mission name after 'winning'");
@@ -406,8 +410,13 @@ TEST(Parser, Export) {
   EXPECT_EQ(e.what, ExportStmt::What::World);
   EXPECT_FALSE(e.name.has_value());
   EXPECT_EQ(e.path, "out/w.json");
+  e = single<ExportStmt>("export counter m \"m.jsonl\"");
+  EXPECT_EQ(e.what, ExportStmt::What::Counter);
+  EXPECT_EQ(e.name->text, "m");
+  EXPECT_EQ(e.path, "m.jsonl");
 
-  EXPECT_EQ(errorOf("export"), "expected 'bt' or 'world' after 'export'");
+  EXPECT_EQ(errorOf("export"), "expected 'bt', 'counter' or 'world' after 'export'");
+  EXPECT_EQ(errorOf("export counter"), "expected a mission name after 'counter'");
   EXPECT_EQ(errorOf("export tb phi1 \"x\""), "unknown 'export' target 'tb'; did you mean 'bt'?");
   EXPECT_EQ(errorOf("export bt phi1"), "expected a quoted file name after the mission name");
   EXPECT_EQ(errorOf("export bt phi1 phi1.xml"), "expected a quoted file name after the mission name");

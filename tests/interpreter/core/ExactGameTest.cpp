@@ -19,6 +19,7 @@
 
 #include "BruteForce.h"
 #include "CoreTestUtil.h"
+#include "interpreter/check/TraceCheck.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/Cut.h"
 
@@ -132,7 +133,7 @@ bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, 
 }
 
 TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
-  size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0;
+  size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0, counters = 0, lassos = 0;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
     const Scene s = randomScene(seed);
@@ -159,6 +160,19 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
     }
     if (!e.realizable) {
       ++unrealizable;
+      // The environment's answer replays as a run the checker finds
+      // violated, with every grid rule kept.
+      std::string why;
+      auto lines = state.counterTrace(*m, why);
+      ASSERT_TRUE(lines) << why << "\n" << out.str();
+      const auto parsed = check::parseTraceLines(*lines);
+      const check::CheckReport rep = check::checkMission(parsed.events, "m");
+      std::string text;
+      for (const auto& l : *lines) text += l + "\n";
+      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text;
+      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      counters += 1;
+      lassos += m->winning.counter->loopFrom.has_value();
       continue;
     }
     ++realizable;
@@ -177,8 +191,11 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(restricted, count / 100);
   EXPECT_GE(compared, count / 2);
-  std::printf("exact game: %u worlds, %zu realizable (%zu with restricted ends), %zu unrealizable, %zu regions compared\n",
-              count, realizable, restricted, unrealizable, compared);
+  EXPECT_EQ(counters, unrealizable);
+  EXPECT_GE(lassos, count / 20);
+  std::printf("exact game: %u worlds, %zu realizable (%zu with restricted ends), %zu unrealizable (%zu counter-runs "
+              "violated, %zu of them lassos), %zu regions compared\n",
+              count, realizable, restricted, unrealizable, counters, lassos, compared);
 }
 
 // The example: on the Q leg (2,3) has two layer-0 neighbours, and

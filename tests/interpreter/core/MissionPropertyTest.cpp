@@ -95,6 +95,10 @@ TEST(MissionProperty, ReachVerdictMatchesBruteForceAndRunsSatisfy) {
       ASSERT_EQ(got, expect) << r.out;
       if (!got) {
         ++unrealizable;
+        // Issue 15: the environment's answer replays as a violated run.
+        auto c = runSession(s.text + "mission m: " + mission + "\nshow counter m\n", o);
+        ASSERT_NE(c.out.find("\n  ok   grid: "), std::string::npos) << c.out;
+        ASSERT_NE(c.out.find("\nm: VIOLATED ("), std::string::npos) << c.out;
         break;   // the verdict does not depend on the run's seed
       }
       ++runs;

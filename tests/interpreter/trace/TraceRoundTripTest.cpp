@@ -83,6 +83,10 @@ TEST(TraceRoundTrip, Replan) {
                   R"J({"t":12.3,"ev":"replan","mission":"q","cause":"x","realizable":true,"cells":4,"queued":true})J");
 }
 
+TEST(TraceRoundTrip, Loop) {
+  expectRoundTrip(check::LoopEvent{4.5}, R"J({"t":12.3,"ev":"loop","from":4.5})J");
+}
+
 TEST(TraceRoundTrip, StartAndDone) {
   expectRoundTrip(check::StartEvent{"m"}, R"J({"t":12.3,"ev":"start","mission":"m"})J");
   expectRoundTrip(check::DoneEvent{"m", 2}, R"J({"t":12.3,"ev":"done","mission":"m","cycles":2})J");

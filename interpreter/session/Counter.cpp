@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `show counter NAME` and `export counter NAME "FILE.jsonl"`: the
+// environment's answer to an unrealizable mission (WinningResult::counter,
+// docs/semantics.md "Counter-strategies") as a trace of the losing run, and
+// the independent checker's report on it.
+#include <cmath>
+
+#include "interpreter/check/TraceCheck.h"
+#include "interpreter/session/Files.h"
+#include "interpreter/session/SessionState.h"
+#include "interpreter/trace/TraceWriter.h"
+
+namespace btsynth::interp {
+
+using lang::Diagnostic;
+
+namespace {
+
+// Ticks a move takes, as the executor advances it (Executor::advanceMotion).
+uint64_t moveTicks(const world::GridWorld& w, CellIndex from, CellIndex to, double speed) {
+  const double length = (w.cellCentre(to) - w.cellCentre(from)).norm();
+  const double perTick = speed * SimTime::kTickSeconds;
+  return std::max<uint64_t>(1, uint64_t(std::ceil((length - 1e-9) / perTick)));
+}
+
+}  // namespace
+
+std::optional<std::vector<std::string>> SessionState::counterTrace(const MissionRecord& m, std::string& why) const {
+  const WinningResult& w = m.winning;
+  if (w.realizable) {
+    why = m.name + " is realizable: the environment has no winning answer";
+    return std::nullopt;
+  }
+  if (!w.counter) {
+    why = w.counterNote.empty() ? "no counter-strategy was made for " + m.name + " (it was refused before its winning set)"
+                                : w.counterNote;
+    return std::nullopt;
+  }
+  const CounterPlay& play = *w.counter;
+  TraceWriter t;
+  const std::string robot = model_.robot->name;
+  const double speed = model_.robot->speed;
+  const auto cell = [&](CellIndex c) { return TraceWriter::gridCell(model_.grid.cell(c)); };
+  uint64_t now = 0;
+  auto at = [&] { return SimTime::ofTicks(now); };
+  t.world(at(), traceWorld());
+  t.mission(at(), {.name = m.name, .formula = m.formulaText, .status = "counter", .robot = robot,
+                   .btNodes = int64_t(m.synth.tree.size())});
+  t.start(at(), {m.name});
+  t.cell(at(), {robot, cell(play.start)});
+  std::vector<uint64_t> departed(play.moves.size(), 0);
+  std::optional<uint32_t> trying;
+  for (size_t i = 0; i < play.moves.size(); ++i) {
+    const CounterMove& mv = play.moves[i];
+    departed[i] = now;
+    const GroundAction& a = m.synth.plan.actions[mv.action];
+    if (trying != mv.action) {
+      t.action(at(), {robot, a.label, "start"});
+      trying = mv.action;
+    }
+    if (mv.stay) {
+      ++now;
+      continue;
+    }
+    t.move(at(), {robot, cell(mv.from), cell(mv.to), cell(mv.intended)});
+    now += moveTicks(*world_, mv.from, mv.to, speed);
+    t.cell(at(), {robot, cell(mv.to)});
+    if (a.motionTarget->contains(mv.to)) {
+      t.action(at(), {robot, a.label, "success"});
+      trying.reset();
+    }
+  }
+  if (play.loopFrom) t.loop(at(), {SimTime::ofTicks(departed[*play.loopFrom]).seconds()});
+  else t.end(at(), {"counter", int64_t(now)});
+  return t.lines();
+}
+
+void SessionState::showCounter(const MissionRecord& m) {
+  std::string why;
+  auto lines = counterTrace(m, why);
+  if (!lines) {
+    out_ << "no counter-strategy for " << m.name << ": " << why << '\n';
+    return;
+  }
+  const CounterPlay& play = *m.winning.counter;
+  out_ << "counter-strategy for " << m.name << ": the environment wins from " << cellText(play.start) << '\n';
+  // The moves, slides marked, at most kShown of them.
+  constexpr size_t kShown = 24;
+  for (size_t i = 0; i < play.moves.size() && i < kShown; ++i) {
+    const CounterMove& mv = play.moves[i];
+    const std::string label = m.synth.plan.actions[mv.action].label;
+    if (play.loopFrom && *play.loopFrom == i) out_ << "  from here the run repeats for ever:\n";
+    if (mv.stay) out_ << "  " << label << ": the robot stays in " << cellText(mv.from) << " (no way on)\n";
+    else if (mv.to != mv.intended)
+      out_ << "  " << label << ": " << cellText(mv.from) << " slides to " << cellText(mv.to) << " (sent to "
+           << cellText(mv.intended) << ")\n";
+    else out_ << "  " << label << ": " << cellText(mv.from) << " to " << cellText(mv.to) << '\n';
+  }
+  if (play.moves.size() > kShown)
+    out_ << "  ... and " << play.moves.size() - kShown << " more moves (export counter " << m.name << " writes them all)\n";
+  if (play.breaksSafety)
+    out_ << "  the run ends in " << cellText(play.moves.empty() ? play.start : play.moves.back().to)
+         << ", where a G conjunct fails\n";
+  out_ << "check of that run:\n";
+  auto parsed = check::parseTraceLines(*lines);
+  out_ << check::checkMission(parsed.events, m.name).text();
+}
+
+StmtResult SessionState::exportCounter(const lang::Statement& s, const lang::ExportStmt& e) {
+  auto named = missionNamed(*e.name);
+  if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+  std::string why;
+  auto lines = counterTrace(*std::get<MissionRecord*>(named), why);
+  if (!lines) return Diagnostic::error(e.name->range, "no counter-strategy for " + e.name->text + ": " + why);
+  std::string text;
+  for (const auto& l : *lines) text += l + '\n';
+  if (auto err = writeFile(e.path, text)) return Diagnostic::error(e.pathRange, *err);
+  out_ << "wrote " << e.path << '\n';
+  return std::nullopt;
+}
+
+}  // namespace btsynth::interp
