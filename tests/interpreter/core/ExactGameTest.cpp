@@ -15,6 +15,7 @@
 
 #include <cstdlib>
 #include <random>
+#include <regex>
 #include <sstream>
 
 #include "BruteForce.h"
@@ -132,7 +133,47 @@ bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, 
   return verdict;
 }
 
+// The claims a reason's text makes about single cells, re-checked: "Zk at
+// CELLS" names cells of zone k (the conjunct G !Zk forbids them), and "A may
+// slide to B" names an icy A with B among its successors.
+struct Claims {
+  size_t zones = 0, slides = 0;
+};
+
+void checkClaims(const WinningResult& w, const Scene& s, const world::GridWorld& world, Claims& claims) {
+  std::string text = w.reason;
+  for (const auto& l : w.why) text += "\n" + l;
+  const auto& spec = world.spec();
+  auto cellAt = [&](const std::smatch& m, size_t i) {
+    return spec.index(world::Cell{int32_t(std::stoi(m[i])), int32_t(std::stoi(m[i + 1]))});
+  };
+  static const std::regex zone(R"(Z(\d) at ((?:\(\d+,\d+\)(?:, )?)+))");
+  for (std::sregex_iterator it(text.begin(), text.end(), zone), end; it != end; ++it) {
+    const size_t k = size_t(std::stoi((*it)[1])) - 1;
+    ASSERT_LT(k, s.zones.size()) << text;
+    const std::string cells = (*it)[2];
+    static const std::regex one(R"(\((\d+),(\d+)\))");
+    for (std::sregex_iterator c(cells.begin(), cells.end(), one), e2; c != e2; ++c) {
+      const uint32_t cell = cellAt(*c, 1);
+      ASSERT_NE(std::find(s.zones[k].begin(), s.zones[k].end(), cell), s.zones[k].end())
+          << "Z" << k + 1 << " does not hold " << (*c)[0] << ": " << text;
+      ++claims.zones;
+    }
+  }
+  static const std::regex slide(R"(\((\d+),(\d+)\) may slide to \((\d+),(\d+)\))");
+  for (std::sregex_iterator it(text.begin(), text.end(), slide), end; it != end; ++it) {
+    const uint32_t from = cellAt(*it, 1), to = cellAt(*it, 3);
+    ASSERT_TRUE(world.isSlippery(from)) << text;
+    bool successor = false;
+    for (int d = 0; d < spec.moves; ++d)
+      successor = successor || ((world.moveMask(from) >> d & 1) && world.neighbour(from, world::Dir(d)) == std::optional<CellIndex>(to));
+    ASSERT_TRUE(successor) << text;
+    ++claims.slides;
+  }
+}
+
 TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
+  Claims claims;
   size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0, counters = 0, lassos = 0;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -160,6 +201,8 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
     }
     if (!e.realizable) {
       ++unrealizable;
+      checkClaims(m->winning, s, *state.world(), claims);
+      if (HasFatalFailure()) return;
       // The environment's answer replays as a run the checker finds
       // violated, with every grid rule kept.
       std::string why;
@@ -192,7 +235,10 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
   EXPECT_GE(restricted, count / 100);
   EXPECT_GE(compared, count / 2);
   EXPECT_EQ(counters, unrealizable);
+  EXPECT_GE(claims.zones, count / 10);
+  EXPECT_GE(claims.slides, count / 20);
   EXPECT_GE(lassos, count / 20);
+  std::printf("claims re-checked: %zu zone cells, %zu slides\n", claims.zones, claims.slides);
   std::printf("exact game: %u worlds, %zu realizable (%zu with restricted ends), %zu unrealizable (%zu counter-runs "
               "violated, %zu of them lassos), %zu regions compared\n",
               count, realizable, restricted, unrealizable, counters, lassos, compared);
