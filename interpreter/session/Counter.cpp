@@ -48,6 +48,18 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
                    .btNodes = int64_t(m.synth.tree.size())});
   t.start(at(), {m.name});
   t.cell(at(), {robot, cell(play.start)});
+  // What holds when the mission starts: its facts and where objects lie.
+  const PlanState& st0 = m.startState;
+  for (uint32_t f : st0.facts) t.fact(at(), {symbols_.facts.name(f), true});
+  auto objectAt = [&](size_t o, CellIndex c) {
+    return "at(" + symbols_.objects.name(uint32_t(o)) + ", " + cellText(c) + ")";
+  };
+  std::vector<std::optional<CellIndex>> objects(st0.objects.size());
+  for (size_t o = 0; o < st0.objects.size(); ++o)
+    if (st0.objects[o].present && st0.objects[o].cells.size() == 1) {
+      objects[o] = *st0.objects[o].cells.begin();
+      t.fact(at(), {objectAt(o, *objects[o]), true});
+    }
   std::vector<uint64_t> departed(play.moves.size(), 0);
   std::optional<uint32_t> trying;
   for (size_t i = 0; i < play.moves.size(); ++i) {
@@ -60,6 +72,32 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
     }
     if (mv.stay) {
       ++now;
+      continue;
+    }
+    if (mv.step) {
+      // Another action: it takes its time, then its effects hold (as
+      // Executor::applyEffects writes them).
+      const PlanStep& step = m.synth.plan.steps[*mv.step];
+      now += a.durationTicks;
+      for (uint32_t f : step.before.facts)
+        if (!step.after.facts.count(f)) t.fact(at(), {symbols_.facts.name(f), false});
+      for (uint32_t f : step.after.facts)
+        if (!step.before.facts.count(f)) t.fact(at(), {symbols_.facts.name(f), true});
+      for (const auto& e : a.objectEffects) {
+        if (objects.size() <= e.object) objects.resize(e.object + 1);
+        auto& where = objects[e.object];
+        if (e.place) {
+          if (where) t.fact(at(), {objectAt(e.object, *where), false});
+          where = mv.from;
+          t.fact(at(), {objectAt(e.object, mv.from), true});
+        } else if (where && e.where.contains(*where)) {
+          t.fact(at(), {objectAt(e.object, *where), false});
+          where.reset();
+        }
+      }
+      for (uint32_t e : a.emits) t.emit(at(), {symbols_.events.name(e)});
+      t.action(at(), {robot, a.label, "success"});
+      trying.reset();
       continue;
     }
     t.move(at(), {robot, cell(mv.from), cell(mv.to), cell(mv.intended)});
@@ -90,7 +128,8 @@ void SessionState::showCounter(const MissionRecord& m) {
     const CounterMove& mv = play.moves[i];
     const std::string label = m.synth.plan.actions[mv.action].label;
     if (play.loopFrom && *play.loopFrom == i) out_ << "  from here the run repeats for ever:\n";
-    if (mv.stay) out_ << "  " << label << ": the robot stays in " << cellText(mv.from) << " (no way on)\n";
+    if (mv.step) out_ << "  " << label << " at " << cellText(mv.from) << '\n';
+    else if (mv.stay) out_ << "  " << label << ": the robot stays in " << cellText(mv.from) << " (no way on)\n";
     else if (mv.to != mv.intended)
       out_ << "  " << label << ": " << cellText(mv.from) << " slides to " << cellText(mv.to) << " (sent to "
            << cellText(mv.intended) << ")\n";

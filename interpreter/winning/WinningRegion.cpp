@@ -413,7 +413,9 @@ class Solver {
   // line), and when legs before it lead there, the step that fails from
   // the start; the whole chain is in WinningResult::why.
   bool failStep(size_t pos, const CellSet& current) {
-    if (pos == 0 && current == req_.startCells) counterPlay(current);
+    // The environment's answer is played from the start, whichever step the
+    // walk found failing (all of them fail from there: the exact game).
+    if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
     res_.why = whyStepFails(pos, current);
     std::string reason = res_.why.back();
     if (res_.why.size() > 1)
@@ -587,10 +589,15 @@ class Solver {
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 0.5 MB a round and move
   static constexpr size_t kCounterMoves = size_t(1) << 20;
+  // Missions of moves and other actions with G and G F (and F) conjuncts:
+  // no reactions, next-step responses or G (q -> G s), whose answers the
+  // counter-run would have to time.
   bool counterPossible() const {
     if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty() || !m_.reactions.empty()) return false;
-    for (size_t pos : chain_)
-      if (!m_.plan.actions[m_.plan.steps[pos].action].isMotion()) return false;
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::PersistResponse ||
+          item.kind == ConjunctKind::Reaction)
+        return false;
     return true;
   }
   void counterPlay(const CellSet& from);
@@ -790,11 +797,10 @@ bool Solver::walkFirstPhase(CellBits& visited) {
 // lasso.
 void Solver::counterPlay(const CellSet& from) {
   if (!counterPossible() || history_.empty()) {
-    res_.counterNote = skip_ >= 0 || !m_.reactions.empty()
-                           ? "the counter-strategy is made for missions of moves, G and G F conjuncts only"
-                           : g_.cellCount() > kCounterCells ? "the grid is too large for the counter-strategy (more than " +
-                                                                  std::to_string(kCounterCells) + " cells)"
-                                                            : "the counter-strategy is made for plans of moves only";
+    res_.counterNote = g_.cellCount() > kCounterCells
+                           ? "the grid is too large for the counter-strategy (more than " + std::to_string(kCounterCells) + " cells)"
+                           : "the counter-strategy is made for missions of actions with G, F and G F conjuncts only "
+                             "(no reactions, next-step responses or G (q -> G s))";
     return;
   }
   CellIndex start = *from.begin();
@@ -802,14 +808,20 @@ void Solver::counterPlay(const CellSet& from) {
     if (!winsFrom(0, c)) { start = c; break; }
   CounterPlay play;
   play.start = start;
-  std::vector<const CellBits*> goodSets;   // the G conjuncts' cells, a conjunct broken outside
-  std::vector<CellBits> goods;
-  for (const auto& item : spec_.items)
-    if (item.kind == ConjunctKind::Safety) goods.push_back(cellsWhere(g_, item.body, req_.startState, true));
-  auto breaks = [&](CellIndex c) {
-    for (const auto& good : goods)
-      if (!good.test(c)) return true;
-    return !g_.isFree(c);
+  // Where the G conjuncts hold at a chain position: before a move, after
+  // another action (its new facts and events). A cell outside breaks one.
+  std::map<size_t, CellBits> goods;
+  auto good = [&](size_t pos) -> const CellBits& {
+    auto it = goods.find(pos);
+    if (it != goods.end()) return it->second;
+    const PlanStep& step = m_.plan.steps[chain_[pos]];
+    const GroundAction& a = m_.plan.actions[step.action];
+    const PlanState& st = a.isMotion() ? step.before : step.after;
+    const std::vector<uint32_t> events = a.isMotion() ? std::vector<uint32_t>{} : a.emits;
+    CellBits all = freeCells(g_);
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::Safety) all &= cellsWhere(g_, item.body, st, true, events);
+    return goods.emplace(pos, std::move(all)).first->second;
   };
   auto rankSet = [&](uint32_t action, CellIndex c) -> const CellBits& {
     const auto& h = history_.at(action);
@@ -821,16 +833,20 @@ void Solver::counterPlay(const CellSet& from) {
   std::unordered_map<uint64_t, size_t> seen;   // (position, cell) -> index of the move made from there
   size_t pos = 0;
   CellIndex c = start;
+  auto done = [&] {
+    res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
+  };
   for (;;) {
     // A leg ends as soon as the robot is in its target.
-    for (size_t k = 0; k < chain_.size() && m_.plan.actions[m_.plan.steps[chain_[pos]].action].motionTarget->contains(c); ++k) {
+    bool finished = false;
+    for (size_t k = 0; k < chain_.size(); ++k) {
+      const GroundAction& a = m_.plan.actions[m_.plan.steps[chain_[pos]].action];
+      if (!a.isMotion() || !a.motionTarget->contains(c)) break;
       auto next = nextInChain(pos);
-      if (!next) {
-        res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
-        return;
-      }
+      if (!next) { finished = true; break; }
       pos = *next;
     }
+    if (finished) return done();
     const uint64_t key = uint64_t(pos) * n + c;
     if (auto it = seen.find(key); it != seen.end()) {
       play.loopFrom = it->second;
@@ -843,6 +859,20 @@ void Solver::counterPlay(const CellSet& from) {
     seen.emplace(key, play.moves.size());
     const uint32_t action = m_.plan.steps[chain_[pos]].action;
     const GroundAction& a = m_.plan.actions[action];
+    if (!a.isMotion()) {
+      // Another action: done where the robot is; its effects may break a G conjunct.
+      CounterMove act{c, c, c, false, action};
+      act.step = chain_[pos];
+      play.moves.push_back(act);
+      if (!good(pos).test(c)) {
+        play.breaksSafety = true;
+        break;
+      }
+      auto next = nextInChain(pos);
+      if (!next) return done();
+      pos = *next;
+      continue;
+    }
     const Attractor& attr = res_.attractors[res_.attractorOf.at(action)];
     const auto whole = res_.unrestricted.find(action);
     const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
@@ -864,13 +894,14 @@ void Solver::counterPlay(const CellSet& from) {
     if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outcomes.push_back(o); });
     else outcomes.push_back(intended);
     const CellBits& trap = rankSet(action, c);
+    const CellBits& safe = good(pos);
     std::optional<CellIndex> pick;
-    for (CellIndex o : outcomes) if (!pick && breaks(o)) pick = o;
+    for (CellIndex o : outcomes) if (!pick && !safe.test(o)) pick = o;
     for (CellIndex o : outcomes) if (!pick && !trap.test(o) && !a.motionTarget->contains(o)) pick = o;
     for (CellIndex o : outcomes) if (!pick && !trap.test(o)) pick = o;
     const CellIndex to = pick ? *pick : (std::find(outcomes.begin(), outcomes.end(), intended) != outcomes.end() ? intended : outcomes.front());
     play.moves.push_back({c, to, intended, false, action});
-    if (breaks(to)) {
+    if (!safe.test(to)) {
       play.breaksSafety = true;
       break;
     }
@@ -897,7 +928,12 @@ WinningResult Solver::run() {
     if (!safe0.test(c)) {
       fail("the robot starts in " + cellName(grid_, c) + ", " + whyUnsafe(c, req_.startState, {}));
       start_refused_ = true;
-      res_.counter = CounterPlay{c, {}, std::nullopt, true};
+      // The environment's answer is the start itself, where a G conjunct fails.
+      bool breaks = false;
+      for (const auto& item : spec_.items)
+        breaks = breaks || (item.kind == ConjunctKind::Safety && !cellsWhere(g_, item.body, req_.startState, true).test(c));
+      if (breaks) res_.counter = CounterPlay{c, {}, std::nullopt, true};
+      else res_.counterNote = "the start is refused by a conjunct that the run would not break yet";
       break;
     }
   }

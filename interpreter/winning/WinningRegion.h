@@ -48,7 +48,8 @@ struct WinningRequest {
 struct CounterMove {
   CellIndex from = 0, to = 0, intended = 0;   // to != intended: a slide the environment chose
   bool stay = false;                            // the robot has no way on and stays a tick
-  uint32_t action = 0;                          // the move it is trying
+  uint32_t action = 0;                          // the move it is trying, or the action it does
+  std::optional<size_t> step;                   // another action than a move: its plan step (from = to)
 };
 struct CounterPlay {
   CellIndex start = 0;

@@ -120,7 +120,7 @@ TEST(MissionProperty, ReachVerdictMatchesBruteForceAndRunsSatisfy) {
 // Random patrols: when the session calls G !RZ & G F a & G F b realizable,
 // two cycles under three seeds satisfy it.
 TEST(MissionProperty, RealizablePatrolsSatisfyTheirChecks) {
-  size_t realizable = 0;
+  size_t realizable = 0, refused = 0;
   for (uint32_t seed = 5001; seed <= 5200; ++seed) {
     Scene s = randomScene(seed);
     std::mt19937 rng(seed);
@@ -139,6 +139,12 @@ TEST(MissionProperty, RealizablePatrolsSatisfyTheirChecks) {
       if (r.status == RunStatus::Error) {
         // 'run 2 cycles' refuses only when the mission was not queued.
         ASSERT_NE(r.out.find("  UNREALIZABLE: "), std::string::npos) << r.err << r.out;
+        // Issue 15: the environment's answer, with TakeImage's emits in
+        // the run, replays as a violated run.
+        auto c = runSession(s.text + extra + "mission m: " + mission + "\nshow counter m\n", o);
+        ASSERT_NE(c.out.find("\n  ok   grid: "), std::string::npos) << c.out;
+        ASSERT_NE(c.out.find("\nm: VIOLATED ("), std::string::npos) << c.out;
+        ++refused;
         break;
       }
       if (!counted) { ++realizable; counted = true; }
@@ -152,6 +158,7 @@ TEST(MissionProperty, RealizablePatrolsSatisfyTheirChecks) {
     }
   }
   EXPECT_GE(realizable, 40u);
+  EXPECT_GE(refused, 20u);
 }
 
 
@@ -207,7 +214,7 @@ TEST(MissionProperty, RealizableReactionsAnswerEveryAlarm) {
 // Random deliveries with Table 1's bank (one or two objects, one arm),
 // then a patrol queued behind: when realizable, the runs pass `check`.
 TEST(MissionProperty, RealizableDeliveriesSatisfyTheirChecks) {
-  size_t realizable = 0;
+  size_t realizable = 0, refused = 0;
   for (uint32_t seed = 9001; seed <= 9150; ++seed) {
     Scene s = randomScene(seed);
     std::mt19937 rng(seed);
@@ -241,6 +248,14 @@ TEST(MissionProperty, RealizableDeliveriesSatisfyTheirChecks) {
                     r.err.find("error: no mission named") != std::string::npos ||
                     r.err.find("needs a G F mission") != std::string::npos)
             << r.err << r.out;
+        // Issue 15: a refused delivery's counter-run (Pick and Place in it)
+        // replays as a violated run.
+        auto c = runSession(s.text + extra + "mission d: " + d + "\nshow counter d\n", o);
+        if (c.out.find("  UNREALIZABLE: ") != std::string::npos) {
+          ASSERT_NE(c.out.find("\n  ok   grid: "), std::string::npos) << c.out;
+          ASSERT_NE(c.out.find("\nd: VIOLATED ("), std::string::npos) << c.out;
+          ++refused;
+        }
         break;
       }
       if (runSeed == 1) ++realizable;
@@ -254,6 +269,7 @@ TEST(MissionProperty, RealizableDeliveriesSatisfyTheirChecks) {
     }
   }
   EXPECT_GE(realizable, 30u);
+  EXPECT_GE(refused, 5u);
 }
 
 }  // namespace
