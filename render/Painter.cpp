@@ -39,6 +39,7 @@ constexpr Rgba kRobot{63, 81, 181, 255};
 constexpr Rgba kRobotEdge{26, 35, 126, 255};
 constexpr Rgba kPlanned{216, 27, 96, 255};
 constexpr Rgba kTrajectory{0, 105, 92, 255};
+constexpr Rgba kCounter{230, 81, 0, 255};
 constexpr Rgba kText{33, 33, 33, 255};
 constexpr Rgba kLayerText{93, 64, 55, 255};
 constexpr Rgba kLabelBacking{255, 255, 255, 200};
@@ -156,6 +157,7 @@ enum class LegendKind {
   Robot,
   Planned,
   Trajectory,
+  Counter,
   Winning
 };
 
@@ -479,6 +481,7 @@ void ScenePainter::layout() {
   if (!s_.robots.empty()) entry(LegendKind::Robot, "robot");
   if (robotsHave(&SceneRobot::plannedPath)) entry(LegendKind::Planned, "planned path");
   if (robotsHave(&SceneRobot::trajectory)) entry(LegendKind::Trajectory, "trajectory");
+  if (robotsHave(&SceneRobot::counterPath)) entry(LegendKind::Counter, "environment's answer");
   if (!s_.winningLayer.empty())  // header, ramp, ramp ends, "not in W"
     blocks_.push_back({LegendKind::Winning,
                        s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName,
@@ -693,6 +696,21 @@ void ScenePainter::groundOverlays() {
     polyline(r.plannedPath, planW, kPlanned, true);
     arrowHead(r.plannedPath, planW, kPlanned);
   }
+  // The counter-strategy's losing run, ending in a cross where it breaks a
+  // G conjunct.
+  for (const SceneRobot& r : s_.robots) {
+    if (r.counterPath.empty()) continue;
+    if (r.counterPath.size() >= 2) {
+      polyline(r.counterPath, planW, kCounter, true);
+      arrowHead(r.counterPath, planW, kCounter);
+    }
+    if (r.counterBreaks) {
+      const Point2 e = r.counterPath.back();
+      const double d = s_.cellSize * 0.3;
+      polyline({{e.x - d, e.y - d}, {e.x + d, e.y + d}}, planW * 1.5f, kCounter, false);
+      polyline({{e.x - d, e.y + d}, {e.x + d, e.y - d}}, planW * 1.5f, kCounter, false);
+    }
+  }
 }
 
 void ScenePainter::solids() {
@@ -847,6 +865,10 @@ void ScenePainter::legend() {
         break;
       case LegendKind::Trajectory:
         out_.segment({sx0, cy, 0}, {sx1, cy, 0}, float(ls) * 2.0f, kTrajectory);
+        break;
+      case LegendKind::Counter:
+        out_.segment({sx0, cy, 0}, {sx0 + sw * 0.4f, cy, 0}, float(ls) * 1.5f, kCounter);
+        out_.segment({sx0 + sw * 0.65f, cy, 0}, {sx1, cy, 0}, float(ls) * 1.5f, kCounter);
         break;
       case LegendKind::Winning: {
         out_.text(x, y + ls, e.label, ls, kText);

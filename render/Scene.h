@@ -90,6 +90,11 @@ struct SceneRobot {
   double radius = 0.3;
   std::vector<Point2> plannedPath;
   std::vector<Point2> trajectory;
+  // A refused mission's counter-strategy (snapshot ... with winning NAME):
+  // the losing run from its start, slides included; `counterBreaks`: it
+  // ends where a G conjunct fails (marked), else it repeats for ever.
+  std::vector<Point2> counterPath;
+  bool counterBreaks = false;
 };
 
 // `top` is the plan view; `oblique` is the 3-D view (snapshot ... view 3d) with

@@ -197,6 +197,19 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
         if (a->layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a->layerOf(c), INT32_MAX));
       sc.winningName = winning->name + " " + label;
     }
+    // A refused mission: its counter-strategy's losing run, from its start.
+    if (winning && !winning->winning.realizable && winning->winning.counter && !sc.robots.empty()) {
+      const CounterPlay& play = *winning->winning.counter;
+      auto point = [&](CellIndex c) {
+        auto p = world_->cellCentre(c);
+        return render::Point2{p.x(), p.y()};
+      };
+      auto& path = sc.robots.front().counterPath;
+      path.push_back(point(play.start));
+      for (const CounterMove& mv : play.moves)
+        if (!mv.stay && !mv.step && point(mv.to) != path.back()) path.push_back(point(mv.to));
+      sc.robots.front().counterBreaks = play.breaksSafety;
+    }
     sc.title = "t = " + SimTime::ofTicks(exec_->now()).text();
     return sc;
   };
