@@ -504,6 +504,9 @@ void Executor::applyEffects(const GroundAction& a) {
     events_now_.push_back(e);
     trace_.emit(time(), {symbols_.events.name(e)});
   }
+  // The effects may raise a G (q -> G s)'s q: the next move this very tick
+  // must come from the second phase.
+  notePersist();
 }
 
 // ---- Motion -------------------------------------------------------------------

@@ -51,6 +51,9 @@ struct MissionRecord : MissionPlan {
   // the mission started: s is kept from then on (the second phase of its
   // strategy; a re-plan keeps it as G s).
   std::vector<uint8_t> triggered;
+  // For an unrealizable mission: how many changes the session had made when
+  // it was refused (its counter-strategy is for that world).
+  uint64_t changesAtVerdict = 0;
   std::unique_ptr<PendingPlan> pending;   // a re-plan not yet swapped in
   uint64_t replans = 0;
   uint64_t startTick = 0, endTick = 0;

@@ -149,6 +149,7 @@ StmtResult SessionState::commitSlippery(const lang::Statement& s, std::vector<Ce
 StmtResult SessionState::commitChange(const lang::Statement& s, Change change) {
   auto applied = applyChange(s, std::move(change));
   if (auto* d = std::get_if<Diagnostic>(&applied)) return *d;
+  ++changes_;
   reportChange(std::get<ChangeOutcome>(applied));
   // The executor acts on a re-plan or a stop at the robot's cell centre: at
   // once when it is at rest (and says so after the report above).

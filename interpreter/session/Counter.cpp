@@ -31,6 +31,15 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
     why = m.name + " is realizable: the environment has no winning answer";
     return std::nullopt;
   }
+  if (!model_.robot || !world_) {
+    why = "there is no robot to run it";
+    return std::nullopt;
+  }
+  if (m.changesAtVerdict != changes_) {
+    why = "the session has changed since " + m.name + " was refused; declare it again for the counter-strategy "
+          "on the world as it is now";
+    return std::nullopt;
+  }
   if (!w.counter) {
     why = w.counterNote.empty() ? "no counter-strategy was made for " + m.name + " (it was refused before its winning set)"
                                 : w.counterNote;

@@ -239,6 +239,7 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   } else {
     out_ << "  " << report::kNotQueued << ": it will not run\n";
     record->status = MissionRecord::Status::Unrealizable;
+    record->changesAtVerdict = changes_;
     verdict_failed_ = true;
   }
   missions_.push_back(std::move(record));

@@ -205,6 +205,7 @@ class SessionState {
   std::vector<std::unique_ptr<MissionRecord>> missions_;
   std::vector<world::ObstacleId> obstacle_ids_;   // the world's id of each model_.obstacles entry
   bool verdict_failed_ = false;
+  uint64_t changes_ = 0;            // commitChange calls that took effect (counter-strategies are for one world)
   const lang::SourceBuffer* current_source_ = nullptr;   // of the statement being executed
   std::atomic<bool> cancel_{false};
   int load_depth_ = 0;

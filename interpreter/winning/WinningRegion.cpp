@@ -399,6 +399,8 @@ class Solver {
         }
         text = stepName(pos) + ": ";
         for (size_t i = 0; i < parts.size(); ++i) text += (i ? "; " : "") + parts[i];
+        if (parts.empty())
+          text += "its ends are the ones another step of the same move leaves (one move keeps the ends both allow)";
       }
       lines.push_back(std::move(text));
       seen.push_back(pos);
@@ -796,13 +798,18 @@ bool Solver::walkFirstPhase(CellBits& visited) {
 // ending its leg. Both players depend only on (leg, cell): the run is a
 // lasso.
 void Solver::counterPlay(const CellSet& from) {
-  if (!counterPossible() || history_.empty()) {
+  bool moves = false;
+  for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
+  if (!counterPossible() || (moves && history_.empty())) {
     res_.counterNote = g_.cellCount() > kCounterCells
                            ? "the grid is too large for the counter-strategy (more than " + std::to_string(kCounterCells) + " cells)"
-                           : "the counter-strategy is made for missions of actions with G, F and G F conjuncts only "
-                             "(no reactions, next-step responses or G (q -> G s))";
+                       : !req_.exact ? "the counter-strategy needs the exact game (WinningRequest::exact)"
+                       : chain_.empty() ? "the mission has no step to defeat"
+                                        : "the counter-strategy is made for missions of actions with G, F and G F conjuncts only "
+                                          "(no reactions, next-step responses or G (q -> G s))";
     return;
   }
+  if (from.empty()) return;
   CellIndex start = *from.begin();
   for (CellIndex c : from)
     if (!winsFrom(0, c)) { start = c; break; }
@@ -1163,19 +1170,25 @@ WinningResult solveOnce(const WinningRequest& request, const WinningResult* afte
                    : "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
                          std::to_string(kInputSearchBudget) + " partial valuations searched)";
     r.winning = CellBits(request.game->cellCount());
+    r.undecided = true;
     return r;
   }
 }
 
 // The G (q -> G s) conjunct solved exactly in two phases, or -1: exactly
-// one, not yet triggered, in a mission with no reactions and no next-step
-// responses (those keep it as G s: sound, conservative; docs/semantics.md).
+// one, not yet triggered, whose q reads no input (q then changes only when
+// the robot arrives in a cell or an action's effects hold, at a decision
+// point), in a mission with no reactions and no next-step responses (the
+// others keep it as G s: sound, conservative; docs/semantics.md).
 int twoPhaseItem(const MissionSpec& spec) {
   int found = -1;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
     if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return -1;
     if (item.kind != ConjunctKind::PersistResponse || item.triggered) continue;
+    // An input can raise q while the robot is between cells, after phase
+    // one chose a move it would not make in phase two: such a q stays G s.
+    if (item.trigger.mentions(AtomRef::Kind::Input)) return -1;
     if (found >= 0) return -1;
     found = int(i);
   }
@@ -1189,7 +1202,7 @@ WinningResult getWinningRegion(const WinningRequest& request) {
   // always kept (one strategy, no memory).
   WinningResult always = solveOnce(request, nullptr, -1);
   const int item = request.exact ? twoPhaseItem(*request.spec) : -1;
-  if (always.realizable || always.cancelled || item < 0) return always;
+  if (always.realizable || always.cancelled || always.undecided || item < 0) return always;
   // Otherwise the exact game: s is kept only once q has held, and until
   // then the robot may go where s fails, as long as wherever q may come
   // the second phase (`always`'s strategy) wins from there.

@@ -60,6 +60,7 @@ struct CounterPlay {
 
 struct WinningResult {
   bool cancelled = false;                     // by request.cancel: nothing else holds
+  bool undecided = false;                     // an input search too large: nothing but the reason holds
   bool realizable = false;
   std::string reason;                         // when not realizable
   // A refusal that follows several legs: one line per step, from the one
