@@ -15,7 +15,7 @@ CutResult cutOf(const CutRequest& r) {
   CutResult out;
   CellBits seen(g.cellCount());
   std::vector<CellIndex> walled, cut, sliding;
-  std::vector<Slide> slides;
+  std::vector<Slide> slides, heldBack;
   // Moves are symmetric, so the regions are components: each start's is
   // searched once, and a start inside an earlier one shares its verdict.
   struct Region {
@@ -54,6 +54,10 @@ CutResult cutOf(const CutRequest& r) {
       // region's cells next to the attractor are ice with a bad outcome (a
       // plain cell with a move into the attractor would be in it).
       for (CellIndex c : reg.cells) {
+        if (!a.cells.test(c) && !g.isSlippery(c) && r.limited && r.limited->test(c))
+          g.forEachSuccessor(c, [&](CellIndex n) {
+            if (a.cells.test(n) && !r.allowed->test(n)) heldBack.push_back({c, n});
+          });
         if (a.cells.test(c) || !g.isSlippery(c)) continue;
         bool towards = false;
         std::optional<CellIndex> bad;
@@ -86,7 +90,11 @@ CutResult cutOf(const CutRequest& r) {
       }
     }
   }
-  assert(sliding.empty() || !slides.empty());
+  assert(sliding.empty() || !slides.empty() || !heldBack.empty());
+  std::sort(heldBack.begin(), heldBack.end(), [](const Slide& x, const Slide& y) {
+    return x.from != y.from ? x.from < y.from : x.to < y.to;
+  });
+  out.heldBack = std::move(heldBack);
   std::sort(slides.begin(), slides.end(), [](const Slide& x, const Slide& y) {
     return x.from != y.from ? x.from < y.from : x.to < y.to;
   });

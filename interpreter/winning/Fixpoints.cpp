@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cassert>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace btsynth::interp {
@@ -309,6 +310,69 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& ta
   return search.run();
 }
 
+Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target, const CellBits& limited,
+                               const CellBits& allowed, const SearchControl* control) {
+  const world::TileGrid& tg = g.world().tiles();
+  Attractor a;
+  a.cells = CellBits(g.cellCount());
+  a.layers = LayerMap(tg);
+  auto join = [&](CellIndex c, uint32_t layer) {
+    a.cells.set(c);
+    size_t t;
+    unsigned b;
+    tg.locate(c, t, b);
+    a.layers.setTile(t, uint64_t(1) << b, layer);
+  };
+  std::vector<CellIndex> frontier;
+  for (CellIndex c : target)
+    if (within.test(c) && g.isFree(c) && !a.cells.test(c)) {
+      join(c, 0);
+      frontier.push_back(c);
+    }
+  // A cell may join once some (plain) or every (slippery) successor has;
+  // `waiting` counts a slippery cell's successors not yet in.
+  std::unordered_map<CellIndex, uint32_t> waiting;
+  CellBits queued(g.cellCount());   // in `next` already
+  auto count = [&](CellIndex c) {
+    uint32_t k = 0;
+    g.forEachSuccessor(c, [&](CellIndex) { ++k; });
+    return k;
+  };
+  for (uint32_t layer = 1; !frontier.empty(); ++layer) {
+    if (control && (layer & 63) == 0) {
+      if (control->cancelled()) {
+        a.cancelled = true;
+        return a;
+      }
+      if (control->progress) control->progress(a.cells.count(), within.count());
+    }
+    std::vector<CellIndex> next;
+    for (CellIndex x : frontier)
+      g.forEachPredecessor(x, [&](CellIndex c) {
+        if (a.cells.test(c) || queued.test(c) || !within.test(c) || !g.isFree(c)) return;
+        auto add = [&] {
+          queued.set(c);
+          next.push_back(c);
+        };
+        if (!g.isSlippery(c)) {
+          if (!limited.test(c) || allowed.test(x)) add();
+          return;
+        }
+        auto it = waiting.try_emplace(c, count(c)).first;
+        if (--it->second > 0) return;
+        bool ok = true;
+        if (limited.test(c)) g.forEachSuccessor(c, [&](CellIndex o) { ok = ok && allowed.test(o); });
+        if (ok) add();
+      });
+    std::sort(next.begin(), next.end());
+    for (CellIndex c : next) join(c, layer);
+    if (!next.empty()) a.depth = layer;
+    frontier = std::move(next);
+  }
+  a.layers.finish();
+  return a;
+}
+
 int strategyMove(const Game& g, const Attractor& a, CellIndex c) {
   const uint32_t own = a.layerOf(c);
   if (own == kNoLayer || own == 0) return -1;
@@ -324,7 +388,7 @@ int strategyMove(const Game& g, const Attractor& a, CellIndex c) {
   return best;
 }
 
-CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts, CellBits* visited) {
+CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts, CellBits* visited, bool anyLower) {
   // The cells this leg touches: a hash set while they are few (a path),
   // a bitset of the grid once they are many (slips fan out), so that a
   // leg on a 10^8-cell grid does not clear 12.5 MB.
@@ -356,7 +420,10 @@ CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts, CellBi
     if (a.layerOf(c) == 0) { ends.push_back(c); continue; }
     auto visit = [&](CellIndex n) { if (mark(n)) work.push_back(n); };
     if (g.isSlippery(c)) g.forEachSuccessor(c, visit);
-    else visit(g.step(c, strategyMove(g, a, c)));
+    else if (anyLower) {
+      const uint32_t own = a.layerOf(c);
+      g.forEachSuccessor(c, [&](CellIndex n) { if (a.layerOf(n) < own) visit(n); });
+    } else visit(g.step(c, strategyMove(g, a, c)));
   }
   if (visited) {
     if (big) *visited |= many;

@@ -134,13 +134,25 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
 Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& target,
                         const SearchControl* control = nullptr);
 
+// The same where a next-step response limits the moves (issue 15, found in
+// review): at a cell of `limited` (where q may hold) a move counts only if
+// every outcome is in `allowed` (the answer), the moves the shield lets
+// through (Executor::startMove). So from a limited cell of layer k some
+// allowed move reaches layers < k, and the shield's choice (the allowed
+// move of lowest layer) makes progress. A plain breadth-first search, a
+// cell at a time (the word-parallel one has no per-cell limits).
+Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target, const CellBits& limited,
+                               const CellBits& allowed, const SearchControl* control = nullptr);
+
 // The move the strategy takes from c: the successor with the lowest layer
 // (ties: direction order N E S W NE SE SW NW). -1 in the target or outside.
 int strategyMove(const Game& g, const Attractor& a, CellIndex c);
 
 // Where a leg can end: the target cells reached from `starts` when the robot
 // follows strategyMove and the environment picks any slip outcome.
+// `anyLower`: follow every move to a lower layer, not only the strategy's
+// (where a shield may pick another one).
 CellSet legEnds(const Game& g, const Attractor& a, const CellSet& starts,
-                CellBits* visited = nullptr);
+                CellBits* visited = nullptr, bool anyLower = false);
 
 }  // namespace btsynth::interp

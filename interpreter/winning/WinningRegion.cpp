@@ -293,6 +293,10 @@ class Solver {
       return target + " cannot be reached: every cell of it is outside the safe set (" +
              owners(freeTarget.toCellSet(), st, {}) + ")";
     CutRequest request{&g_, &within, &u, starts};
+    if (limits_) {
+      request.limited = &limits_->first;
+      request.allowed = &limits_->second;
+    }
     const CutResult cut = cutOf(request);
     std::vector<std::string> parts;
     if (!cut.walled.empty()) {
@@ -313,10 +317,24 @@ class Solver {
         list += (i ? ", " : "") + cellName(grid_, cut.slides[i].from) + " may slide to " + cellName(grid_, to);
         if (!within.test(to)) list += " (" + owners(CellSet::single(to), st, {}, false) + ")";
       }
-      parts.push_back(cellListText(grid_, cut.sliding) + ": the ice on the way may slide it off (" + list + ")");
+      if (!cut.slides.empty())
+        parts.push_back(cellListText(grid_, cut.sliding) + ": the ice on the way may slide it off (" + list + ")");
+      if (!cut.heldBack.empty()) {
+        std::string held;
+        for (size_t i = 0; i < cut.heldBack.size(); ++i) {
+          if (i == 3) { held += ", ..."; break; }
+          held += (i ? ", " : "") + cellName(grid_, cut.heldBack[i].from) + " to " + cellName(grid_, cut.heldBack[i].to);
+        }
+        std::string who;
+        for (const Response& r : responses_) who += (who.empty() ? "" : " or ") + r.item->text;
+        parts.push_back(cellListText(grid_, cut.sliding) + ": where " + who +
+                        " may be due, the way on leaves its answer (" + held + ")");
+      }
     }
     if (parts.size() == 1) return target + " cannot be reached from " + parts[0];
-    return target + " cannot be reached: from " + parts[0] + "; from " + parts[1];
+    std::string out = target + " cannot be reached: ";
+    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; from " : "from ") + parts[i];
+    return out;
   }
 
   // A step's name in a message: a move of a mission with several says
@@ -463,16 +481,37 @@ class Solver {
       if (a.isMotion()) {
         const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
         if (!attr.cells.containsAll(current)) return failStep(pos, current);
-        current = legEnds(g_, attr, current, visited);
+        if (responses_.empty()) {
+          current = legEnds(g_, attr, current, visited);
+          continue;
+        }
+        // The shield may take any allowed move to a lower layer.
+        current = legEnds(g_, attr, current, visited, /*anyLower=*/true);
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
         for (CellIndex c : current)
           if (!safe.test(c)) return failStep(pos, current);
+        for (const Response& r : responses_)
+          for (CellIndex c : current)
+            if (cellsWhere(g_, r.item->trigger, step.before, false).test(c) && !r.answer.test(c))
+              return fail(a.label + " at " + cellName(grid_, c) + ": " + r.item->text +
+                          " may be due there, and staying does not answer it (the shield would move the robot "
+                          "away; docs/semantics.md)");
         if (visited) for (CellIndex c : current) visited->set(c);
       }
     }
     return true;
   }
+
+  // Next-step responses: the shield (Executor::startMove) replaces a move
+  // whose outcomes leave the answer where q holds; the attractors are
+  // solved so that an allowed move always makes progress (limits_), and
+  // an action done where q may come must be answered by staying.
+  struct Response {
+    const MissionSpec::Item* item = nullptr;
+    CellBits answer;   // s within the safe sets, as the shield reads it
+  };
+  std::vector<Response> responses_;
 
   // The steps in the order they run: the first pass, then the cycle,
   // which repeats (cycleAt_ == chain_.size(): none).
@@ -528,6 +567,15 @@ class Solver {
     return out;
   }
   bool restrictEnds(const SearchControl& control);
+
+  // A move's attractor: the word-parallel search, or with next-step
+  // responses the one whose moves at trigger cells stay in the answer
+  // (reachFixpointLimited: the shield then never stalls the robot).
+  std::optional<std::pair<CellBits, CellBits>> limits_;   // cells where some q may hold, the answers
+  Attractor attractor(const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
+    if (limits_) return reachFixpointLimited(g_, within, seeds, limits_->first, limits_->second, control);
+    return reachFixpoint(g_, within, seeds, control);
+  }
 
   // Phase one of G (q -> G s): the cells from which the second phase wins
   // the rest of the mission from chain position `pos` on.
@@ -688,7 +736,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
       CellBits inside = *within_.at(action).set;
       for (CellIndex c : *m_.plan.actions[action].motionTarget)
         if (!mine.contains(c) && !isExit(action, c)) inside.reset(c);
-      Attractor a = reachFixpoint(g_, inside, seedsOf(action, mine), &control);
+      Attractor a = attractor(inside, seedsOf(action, mine), &control);
       if (a.cancelled) return false;
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
       if (res_.restricted.insert(action).second) res_.unrestricted.emplace(action, std::move(slot));
@@ -979,6 +1027,26 @@ WinningResult Solver::run() {
   // Moves that only a reaction's detour makes necessary can run any time.
   for (uint32_t action : m_.plan.standby) use(action, *everySafe);
   if (skip_ >= 0) limitFirstPhase();
+  // Next-step responses: the answers the shield reads, and where a q may
+  // hold at any step of the mission (the moves there are limited).
+  for (const auto& item : spec_.items) {
+    if (item.kind != ConjunctKind::NextResponse) continue;
+    CellBits answer = cellsWhere(g_, item.body, req_.startState, true);
+    answer &= *everySafe;
+    responses_.push_back({&item, std::move(answer)});
+  }
+  if (!responses_.empty()) {
+    CellBits limited(n), allowed = freeCells(g_);
+    for (const Response& r : responses_) {
+      allowed &= r.answer;
+      limited |= cellsWhere(g_, r.item->trigger, req_.startState, false);
+      for (size_t pos : chain_) limited |= cellsWhere(g_, r.item->trigger, m_.plan.steps[pos].before, false);
+      for (const auto& re : m_.reactions)
+        for (size_t i = re.steps.begin; i < re.steps.end; ++i)
+          limited |= cellsWhere(g_, r.item->trigger, m_.plan.steps[i].before, false);
+    }
+    limits_.emplace(std::move(limited), std::move(allowed));
+  }
 
   auto t0 = Clock::now();
   // The attractors are independent: on a large grid two run at once (the
@@ -1001,7 +1069,7 @@ WinningResult Solver::run() {
       solved[i].cancelled = true;
       return;
     }
-    solved[i] = reachFixpoint(g_, *jobs[i].second, seedsOf(jobs[i].first, *a.motionTarget), &control);
+    solved[i] = attractor(*jobs[i].second, seedsOf(jobs[i].first, *a.motionTarget), &control);
   };
   constexpr size_t kParallelCells = size_t(1) << 16;
   if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
@@ -1124,12 +1192,7 @@ WinningResult Solver::run() {
   // robot may then be anywhere an answer can leave it.
   if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
 
-  for (const auto& item : spec_.items) {
-    if (item.kind != ConjunctKind::NextResponse) continue;
-    CellBits answer = cellsWhere(g_, item.body, req_.startState, true);
-    answer &= *everySafe;
-    res_.responseAnswers.push_back(std::move(answer));
-  }
+  for (const Response& r : responses_) res_.responseAnswers.push_back(r.answer);
   // A next-step response that is due where the mission gives way still
   // moves the robot on its last tick (Executor::enforceResponses): the next
   // mission may start from any cell that move can reach (found by the

@@ -166,7 +166,7 @@ TEST(Execution, SlipperyWorldsSatisfyTheMissionForEverySeed) {
 // later, so the way to the goal leaves the middle row for the top one.
 TEST(Execution, NextStepResponseIsKept) {
   auto r = runSession(
-      "world 3 by 5\nregion Q = (2,2)..(2,4)\nregion Z = (1,1)..(1,5)\nregion goal = (2,5)\nrobot R at (2,1)\n"
+      "world 3 by 5\nregion Q = (2,1)..(2,4)\nregion Z = (1,1)..(1,5)\nregion goal = (2,5)\nrobot R at (2,1)\n"
       "action MoveTo(p)  pre -  eff at(R, p)\n"
       "mission m: G (Q -> X Z) & F at(R, goal)\nrun\ncheck m\nshow world\n");
   ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
