@@ -117,6 +117,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
   // The window closes with the mission's done line (included) or before the
   // next start line; otherwise it runs to the end of the trace.
   size_t close = events.size();
+  std::optional<size_t> loopLine;
   for (size_t j = startIndex + 1; j < events.size(); ++j) {
     if (auto* d = std::get_if<DoneEvent>(&events[j].body); d && d->mission == start.mission) {
       close = j + 1;
@@ -141,6 +142,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
     if (auto* l = std::get_if<LoopEvent>(&events[j].body)) {
       // A lasso: the window ends here, and the run from `from` repeats.
       rep.loopFrom = l->from;
+      loopLine = j;
       close = j + 1;
       break;
     }
@@ -156,6 +158,13 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
 
   Replay replay;
   EvalContext ctx{&replay, decl->robot, true};
+  struct LoopState {
+    std::optional<GridCell> cell;
+    bool atRest = false;
+    std::set<std::string> facts;
+    double t = 0;
+  };
+  std::optional<LoopState> loopStart, loopEnd;
   bool robotFixed = !ctx.robot.empty();
   for (size_t i = 0; i < close;) {
     double t = events[i].t;
@@ -184,6 +193,10 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
     o.arrived = r && r->arrivals > arrivals;
     o.atRest = r && r->cell && (!r->move || r->departedAt >= t - kTimeEpsilon);
     o.inLoop = rep.loopFrom && t >= *rep.loopFrom - kTimeEpsilon;
+    // A lasso's state where it begins, to compare with the state where it
+    // closes (the loop line's own observation, the last).
+    if (o.inLoop && !loopStart) loopStart = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), t};
+    if (o.inLoop) loopEnd = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), t};
     for (auto& m : monitors) m->observe(o);
     ++rep.observations;
   }
@@ -204,6 +217,18 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
     // (reports, re-plans) do not change.
     rep.gridEvents = gridEventCount(events, close);
     rep.gridViolations = replay.violations();
+    // A loop line must close on the state it says repeats.
+    if (loopLine) {
+      const TraceEvent& l = events[*loopLine];
+      std::string why;
+      if (*rep.loopFrom > l.t + kTimeEpsilon || *rep.loopFrom < rep.begin - kTimeEpsilon)
+        why = "loop: from t=" + timeText(*rep.loopFrom, rep.tick) + " is outside the mission's run";
+      else if (!loopStart || !loopEnd || loopStart->cell != loopEnd->cell || loopStart->atRest != loopEnd->atRest ||
+               loopStart->facts != loopEnd->facts)
+        why = "loop: the state at t=" + timeText(l.t, rep.tick) + " is not the state at t=" +
+              timeText(*rep.loopFrom, rep.tick) + " that it says repeats";
+      if (!why.empty()) rep.gridViolations.push_back({l.line, l.t, why});
+    }
     failed |= !rep.gridViolations.empty();
   }
   // A stopped mission keeps its Failed / Cancelled verdict unless what it

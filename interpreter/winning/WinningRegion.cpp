@@ -637,7 +637,7 @@ class Solver {
   bool walkFirstPhase(CellBits& visited);
 
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
-  static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 0.5 MB a round and move
+  static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
   static constexpr size_t kCounterMoves = size_t(1) << 20;
   // Missions of moves and other actions with G and G F (and F) conjuncts:
   // no reactions, next-step responses or G (q -> G s), whose answers the
@@ -683,7 +683,11 @@ class Solver {
   std::map<uint32_t, CellSet> exits_;      // phase one: per move, where q surely holds and phase two wins
   // Per move, its attractor's cells after each round of restrictEnds that
   // changed it (round 0: before any): the environment's ranks.
-  std::map<uint32_t, std::vector<std::pair<size_t, CellBits>>> history_;
+  // Per move and cell, the round of restrictEnds after which the cell was
+  // no longer in the move's attractor (0: never in it; kInside: still in
+  // the final one). 4 bytes a cell, whatever the number of rounds.
+  static constexpr uint32_t kInside = std::numeric_limits<uint32_t>::max();
+  std::map<uint32_t, std::vector<uint32_t>> rank_;
   std::map<uint32_t, Attractor> noSlip_;   // counterPlay's robot: each move with slides ignored
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
@@ -714,7 +718,11 @@ bool Solver::restrictEnds(const SearchControl& control) {
   // as cell sets where the grid is small enough (kCounterCells).
   const bool keep = counterPossible();
   if (keep)
-    for (const auto& [action, idx] : res_.attractorOf) history_[action].push_back({0, res_.attractors[idx].cells});
+    for (const auto& [action, idx] : res_.attractorOf) {
+      std::vector<uint32_t>& rank = rank_[action];
+      rank.assign(g_.cellCount(), 0);
+      res_.attractors[idx].cells.forEach([&](CellIndex c) { rank[c] = kInside; });
+    }
   for (size_t round = 1;; ++round) {
     std::vector<uint32_t> lost;
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
@@ -739,9 +747,14 @@ bool Solver::restrictEnds(const SearchControl& control) {
       Attractor a = attractor(inside, seedsOf(action, mine), &control);
       if (a.cancelled) return false;
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
+      if (keep) {
+        std::vector<uint32_t>& rank = rank_.at(action);
+        slot.cells.forEach([&](CellIndex c) {
+          if (!a.cells.test(c)) rank[c] = uint32_t(round);
+        });
+      }
       if (res_.restricted.insert(action).second) res_.unrestricted.emplace(action, std::move(slot));
       slot = std::move(a);
-      if (keep) history_[action].push_back({round, slot.cells});
     }
   }
 }
@@ -848,7 +861,7 @@ bool Solver::walkFirstPhase(CellBits& visited) {
 void Solver::counterPlay(const CellSet& from) {
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
-  if (!counterPossible() || (moves && history_.empty())) {
+  if (!counterPossible() || (moves && rank_.empty())) {
     res_.counterNote = g_.cellCount() > kCounterCells
                            ? "the grid is too large for the counter-strategy (more than " + std::to_string(kCounterCells) + " cells)"
                        : !req_.exact ? "the counter-strategy needs the exact game (WinningRequest::exact)"
@@ -878,14 +891,18 @@ void Solver::counterPlay(const CellSet& from) {
       if (item.kind == ConjunctKind::Safety) all &= cellsWhere(g_, item.body, st, true, events);
     return goods.emplace(pos, std::move(all)).first->second;
   };
-  auto rankSet = [&](uint32_t action, CellIndex c) -> const CellBits& {
-    const auto& h = history_.at(action);
-    for (const auto& [round, cells] : h)
-      if (!cells.test(c)) return cells;
-    return h.back().second;   // inside the final attractor: the robot wins from here (not at a lost start)
+  // Outside the attractor of the round in which c left the move's one: a
+  // cell whose rank is at most c's (c inside the final attractor: the
+  // robot wins from it, which a lost start never is).
+  auto outsideRank = [&](uint32_t action, CellIndex c, CellIndex o) {
+    const std::vector<uint32_t>& rank = rank_.at(action);
+    return rank[o] <= rank[c] && rank[c] != kInside;
   };
   const size_t n = g_.cellCount();
-  std::unordered_map<uint64_t, size_t> seen;   // (position, cell) -> index of the move made from there
+  // (position, cell, where the run's actions left objects) -> index of the
+  // move made from there: a state seen again closes the lasso.
+  std::map<std::vector<uint64_t>, size_t> seen;
+  std::map<uint32_t, uint64_t> placed;   // object -> 1 + the cell a Place left it in, 0 once picked
   size_t pos = 0;
   CellIndex c = start;
   auto done = [&] {
@@ -902,7 +919,11 @@ void Solver::counterPlay(const CellSet& from) {
       pos = *next;
     }
     if (finished) return done();
-    const uint64_t key = uint64_t(pos) * n + c;
+    std::vector<uint64_t> key{uint64_t(pos) * n + c};
+    for (const auto& [object, where] : placed) {
+      key.push_back(object);
+      key.push_back(where);
+    }
     if (auto it = seen.find(key); it != seen.end()) {
       play.loopFrom = it->second;
       break;
@@ -919,6 +940,7 @@ void Solver::counterPlay(const CellSet& from) {
       CounterMove act{c, c, c, false, action};
       act.step = chain_[pos];
       play.moves.push_back(act);
+      for (const auto& e : a.objectEffects) placed[e.object] = e.place ? 1 + uint64_t(c) : 0;
       if (!good(pos).test(c)) {
         play.breaksSafety = true;
         break;
@@ -948,12 +970,11 @@ void Solver::counterPlay(const CellSet& from) {
     std::vector<CellIndex> outcomes;
     if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outcomes.push_back(o); });
     else outcomes.push_back(intended);
-    const CellBits& trap = rankSet(action, c);
     const CellBits& safe = good(pos);
     std::optional<CellIndex> pick;
     for (CellIndex o : outcomes) if (!pick && !safe.test(o)) pick = o;
-    for (CellIndex o : outcomes) if (!pick && !trap.test(o) && !a.motionTarget->contains(o)) pick = o;
-    for (CellIndex o : outcomes) if (!pick && !trap.test(o)) pick = o;
+    for (CellIndex o : outcomes) if (!pick && outsideRank(action, c, o) && !a.motionTarget->contains(o)) pick = o;
+    for (CellIndex o : outcomes) if (!pick && outsideRank(action, c, o)) pick = o;
     const CellIndex to = pick ? *pick : (std::find(outcomes.begin(), outcomes.end(), intended) != outcomes.end() ? intended : outcomes.front());
     play.moves.push_back({c, to, intended, false, action});
     if (!safe.test(to)) {

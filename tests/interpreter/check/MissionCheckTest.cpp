@@ -521,3 +521,53 @@ TEST(TraceCheck, AStartWithoutAMissionFailsTheTrace) {
 
 }  // namespace
 }  // namespace btsynth::check
+
+namespace btsynth::check {
+namespace {
+
+// ---- Lassos (issue 15: a counter-strategy's losing run) ----------------------
+
+// (3,3) -> (3,4) -> (3,3), then the run from t=0 repeats for ever.
+const std::string kBackAndForth =
+    R"J({"t":0,"ev":"move","robot":"R","from":[3,3],"to":[3,4],"intended":[3,4]})J" "\n"
+    R"J({"t":1,"ev":"cell","robot":"R","cell":[3,4]})J" "\n"
+    R"J({"t":1,"ev":"move","robot":"R","from":[3,4],"to":[3,3],"intended":[3,3]})J" "\n"
+    R"J({"t":2,"ev":"cell","robot":"R","cell":[3,3]})J" "\n"
+    R"J({"t":2,"ev":"loop","from":0})J" "\n";
+
+TEST(MissionCheck, LassoDecidesReachAndRecurrence) {
+  // goal (3,4) is visited inside the repeating part: G F holds, and F too.
+  EXPECT_EQ(reportOf(run("G F goal & F goal", kBackAndForth), "m"),
+            "  ok   grid: 6 events follow the grid rules\n"
+            "  ok   G F goal: witnessed 1 time in the part that repeats from t=0.0\n"
+            "  ok   F goal: witnessed at t=1.0\n"
+            "m: satisfied (t=0.0..2.0, repeating from t=0.0 for ever)\n");
+  // RZ (1,3) is never visited: F fails, for ever.
+  CheckReport r = checkMission(eventsOf(run("F RZ", kBackAndForth)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Violated);
+  EXPECT_EQ(r.conjuncts.at(0).line(), "  FAIL F RZ: never witnessed: the run repeats from t=0.0 for ever");
+}
+
+TEST(MissionCheck, LassoGfOnlyBeforeTheLoopFails) {
+  // goal is visited at t=1, but the part that repeats (from t=2) stays in (3,3).
+  const std::string body = kToGoal +
+      R"J({"t":1,"ev":"move","robot":"R","from":[3,4],"to":[3,3],"intended":[3,3]})J" "\n"
+      R"J({"t":2,"ev":"cell","robot":"R","cell":[3,3]})J" "\n"
+      R"J({"t":2.1,"ev":"loop","from":2})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("G F goal", body)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Violated);
+  EXPECT_EQ(r.conjuncts.at(0).line(),
+            "  FAIL G F goal: not witnessed in the part that repeats for ever (from t=2.0), only 1 time before it");
+}
+
+TEST(MissionCheck, ALoopThatDoesNotCloseIsAGridViolation) {
+  // The run ends in (3,4) but says the state of t=0 (in (3,3)) repeats.
+  const std::string body = kToGoal + R"J({"t":1,"ev":"loop","from":0})J" "\n";
+  CheckReport r = checkMission(eventsOf(run("G F goal", body)), "m");
+  EXPECT_EQ(r.verdict, MissionVerdict::Violated);
+  ASSERT_EQ(r.gridViolations.size(), 1u);
+  EXPECT_EQ(r.gridViolations[0].message, "loop: the state at t=1.0 is not the state at t=0.0 that it says repeats");
+}
+
+}  // namespace
+}  // namespace btsynth::check
