@@ -174,7 +174,7 @@ void checkClaims(const WinningResult& w, const Scene& s, const world::GridWorld&
 
 TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
   Claims claims;
-  size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0, counters = 0, lassos = 0;
+  size_t realizable = 0, unrealizable = 0, restricted = 0, compared = 0, counters = 0, lassos = 0, legsRefused = 0;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
     const Scene s = randomScene(seed);
@@ -220,6 +220,19 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
     }
     ++realizable;
     restricted += !m->winning.restricted.empty();
+    {
+      // The paper's legs in order only (WinningRequest::exact = false):
+      // how many of the games won it refused (the 6.6 %).
+      WinningRequest legs;
+      legs.game = state.game();
+      legs.model = &state.model();
+      legs.spec = &m->spec;
+      legs.mission = &m->synth;
+      legs.startCells = m->startCells;
+      legs.startState = m->startState;
+      legs.exact = false;
+      legsRefused += !getWinningRegion(legs).realizable;
+    }
     std::string runOut;
     SessionOptions worst;
     worst.worstSlides = true;
@@ -239,6 +252,7 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
   EXPECT_GE(claims.slides, count / 20);
   EXPECT_GE(lassos, count / 20);
   std::printf("claims re-checked: %zu zone cells, %zu slides\n", claims.zones, claims.slides);
+  std::printf("the paper's legs method refused %zu of the %zu games won\n", legsRefused, realizable);
   std::printf("exact game: %u worlds, %zu realizable (%zu with restricted ends), %zu unrealizable (%zu counter-runs "
               "violated, %zu of them lassos), %zu regions compared\n",
               count, realizable, restricted, unrealizable, counters, lassos, compared);
