@@ -350,10 +350,19 @@ void Executor::tickOnce() {
       else if (q[r]) l.owed = true;
       l.previous = q[r];
     }
+    // A change has been made and its plan waits for the robot's arrival at
+    // a cell centre (settle): until then the tree in force was planned for
+    // the world before the change (a redefined region's old cells) and
+    // decides nothing — no condition completes a goal or answers a
+    // reaction, nothing is noted as witnessed. Triggers are latched above
+    // and carried into the new plan. (Found by the session property test:
+    // a reaction "answered" in a region's old cells, the checker judging
+    // the new ones.) The robot only finishes its move.
+    const bool stale = active_->pending && moving_;
     const bool atRest = !moving_;
-    notePersist();   // q now: the strategy of the right phase decides this tick
-    bt::Status s = engine_->tick();
-    if (active_ && engine_) {
+    if (!stale) notePersist();   // q now: the strategy of the right phase decides this tick
+    bt::Status s = stale ? bt::Status::Running : engine_->tick();
+    if (active_ && engine_ && !stale) {
       const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
@@ -366,7 +375,7 @@ void Executor::tickOnce() {
       }
     }
     if (active_ && atRest) enforceResponses(moving_);
-    noteWitnessed();
+    if (!stale) noteWitnessed();
     if (s != bt::Status::Running && active_) finishPass(s);
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
