@@ -496,18 +496,7 @@ void Executor::halt(uint32_t id) {
 }
 
 void Executor::applyEffects(const GroundAction& a) {
-  for (const auto& e : a.objectEffects) {
-    if (objects_.size() <= e.object) objects_.resize(e.object + 1);
-    auto& where = objects_[e.object];
-    if (e.place) {
-      if (where) traceObjectAt(e.object, *where, false);
-      where = robot_cell_;
-      traceObjectAt(e.object, robot_cell_, true);
-    } else if (where && e.where.contains(*where)) {
-      traceObjectAt(e.object, *where, false);
-      where.reset();
-    }
-  }
+  for (const ObjectChange& c : applyObjectEffects(a, robot_cell_, objects_)) traceObjectAt(c.object, c.cell, c.there);
   for (auto [fact, value] : a.factEffects) setFact(fact, value);
   for (uint32_t e : a.emits) {
     events_now_.push_back(e);

@@ -4,6 +4,7 @@
 // docs/semantics.md "Counter-strategies") as a trace of the losing run, and
 // the independent checker's report on it.
 #include <cmath>
+#include <limits>
 
 #include "interpreter/check/TraceCheck.h"
 #include "interpreter/session/Files.h"
@@ -70,7 +71,8 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
       t.fact(at(), {objectAt(o, *objects[o]), true});
     }
   std::vector<uint64_t> departed(play.moves.size(), 0);
-  std::optional<uint32_t> trying;
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  uint32_t trying = kNone;   // the action whose start was written last
   for (size_t i = 0; i < play.moves.size(); ++i) {
     const CounterMove& mv = play.moves[i];
     departed[i] = now;
@@ -92,21 +94,11 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
         if (!step.after.facts.count(f)) t.fact(at(), {symbols_.facts.name(f), false});
       for (uint32_t f : step.after.facts)
         if (!step.before.facts.count(f)) t.fact(at(), {symbols_.facts.name(f), true});
-      for (const auto& e : a.objectEffects) {
-        if (objects.size() <= e.object) objects.resize(e.object + 1);
-        auto& where = objects[e.object];
-        if (e.place) {
-          if (where) t.fact(at(), {objectAt(e.object, *where), false});
-          where = mv.from;
-          t.fact(at(), {objectAt(e.object, mv.from), true});
-        } else if (where && e.where.contains(*where)) {
-          t.fact(at(), {objectAt(e.object, *where), false});
-          where.reset();
-        }
-      }
+      for (const ObjectChange& c : applyObjectEffects(a, mv.from, objects))
+        t.fact(at(), {objectAt(c.object, c.cell), c.there});
       for (uint32_t e : a.emits) t.emit(at(), {symbols_.events.name(e)});
       t.action(at(), {robot, a.label, "success"});
-      trying.reset();
+      trying = kNone;
       continue;
     }
     t.move(at(), {robot, cell(mv.from), cell(mv.to), cell(mv.intended)});
@@ -114,7 +106,7 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
     t.cell(at(), {robot, cell(mv.to)});
     if (a.motionTarget->contains(mv.to)) {
       t.action(at(), {robot, a.label, "success"});
-      trying.reset();
+      trying = kNone;
     }
   }
   if (play.loopFrom) t.loop(at(), {SimTime::ofTicks(departed[*play.loopFrom]).seconds()});

@@ -49,4 +49,22 @@ void applyEffects(const GroundAction& a, PlanState& s) {
   }
 }
 
+std::vector<ObjectChange> applyObjectEffects(const GroundAction& a, CellIndex robot,
+                                             std::vector<std::optional<CellIndex>>& where) {
+  std::vector<ObjectChange> out;
+  for (const auto& e : a.objectEffects) {
+    if (where.size() <= e.object) where.resize(e.object + 1);
+    auto& at = where[e.object];
+    if (e.place) {
+      if (at) out.push_back({e.object, *at, false});
+      at = robot;
+      out.push_back({e.object, robot, true});
+    } else if (at && e.where.contains(*at)) {
+      out.push_back({e.object, *at, false});
+      at.reset();
+    }
+  }
+  return out;
+}
+
 }  // namespace btsynth::interp

@@ -59,6 +59,18 @@ struct PlanState {
 // Evaluates a literal against a prediction: a location atom holds only when
 // every cell the robot (or object) may be in satisfies it.
 bool holdsIn(const Literal& l, const PlanState& s);
+
+// What an action's object effects do to where objects lie (by object id,
+// nullopt: held or gone) when the robot is in `robot`: `where` is updated
+// and each change is reported in order, for the trace's at(o, cell) facts.
+// The executor and the counter-strategy's run (session/Counter.cpp) share it.
+struct ObjectChange {
+  uint32_t object = 0;
+  CellIndex cell = 0;
+  bool there = false;   // the object now lies in `cell` (false: it left it)
+};
+std::vector<ObjectChange> applyObjectEffects(const GroundAction& a, CellIndex robot,
+                                             std::vector<std::optional<CellIndex>>& where);
 void applyEffects(const GroundAction& a, PlanState& s);
 
 }  // namespace btsynth::interp

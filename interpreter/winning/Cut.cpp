@@ -70,34 +70,26 @@ CutResult cutOf(const CutRequest& r) {
     }
     regions.push_back(std::move(reg));
   }
-  // The cut: what borders the walled regions.
-  if (!walled.empty()) {
-    CellBits inRegion(g.cellCount());
-    std::vector<CellIndex> work(walled.begin(), walled.end());
-    for (CellIndex s : walled) inRegion.set(s);
-    while (!work.empty()) {
-      const CellIndex c = work.back();
-      work.pop_back();
+  // The cut: what borders the walled regions (already searched above).
+  for (const Region& reg : regions) {
+    if (reg.meets) continue;
+    for (CellIndex c : reg.cells) {
       const uint8_t mask = g.moveMask(c);
       for (int d = 0; d < g.directions(); ++d) {
         const auto n = w.neighbour(c, world::Dir(d));
         if (!n) continue;
-        if (!(mask & (1u << d)) || !g.isFree(*n)) { out.obstacles = true; continue; }
-        if (!within.test(*n)) { cut.push_back(*n); continue; }
-        if (inRegion.test(*n)) continue;
-        inRegion.set(*n);
-        work.push_back(*n);
+        if (!(mask & (1u << d)) || !g.isFree(*n)) out.obstacles = true;
+        else if (!within.test(*n)) cut.push_back(*n);
       }
     }
   }
   assert(sliding.empty() || !slides.empty() || !heldBack.empty());
-  std::sort(heldBack.begin(), heldBack.end(), [](const Slide& x, const Slide& y) {
+  const auto bySlide = [](const Slide& x, const Slide& y) {
     return x.from != y.from ? x.from < y.from : x.to < y.to;
-  });
+  };
+  std::sort(heldBack.begin(), heldBack.end(), bySlide);
+  std::sort(slides.begin(), slides.end(), bySlide);
   out.heldBack = std::move(heldBack);
-  std::sort(slides.begin(), slides.end(), [](const Slide& x, const Slide& y) {
-    return x.from != y.from ? x.from < y.from : x.to < y.to;
-  });
   out.walled = CellSet(std::move(walled));
   out.cut = CellSet(std::move(cut));
   out.sliding = CellSet(std::move(sliding));

@@ -34,12 +34,12 @@ std::string cellListText(const world::GridSpec& g, const CellSet& s) {
   return out;
 }
 
-// What a conjunct `G !X` forbids, for messages: "RZ1" rather than "G !RZ1".
-std::string forbiddenName(const MissionSpec::Item& item) {
-  const StateFormula& f = item.body;
-  auto lits = f.asConjunctionOfLiterals();
+// Who forbids a cell, for messages: the zone "RZ1" when the conjunct is
+// G !RZ1, else the conjunct itself.
+std::string ownerName(const MissionSpec::Item& item) {
+  auto lits = item.body.asConjunctionOfLiterals();
   if (lits && lits->size() == 1 && (*lits)[0].negated) return (*lits)[0].atom->text;
-  return "a cell that " + item.text + " forbids";
+  return item.text;
 }
 
 // Is there a valuation of the inputs under which `f` is `want`? `known`
@@ -243,12 +243,6 @@ class Solver {
     std::vector<std::optional<CellBits>> good(spec_.items.size());
     bool responses = false;
     for (const auto& item : spec_.items) responses = responses || item.kind == ConjunctKind::NextResponse;
-    // A zone by its name ("RZ1") when the conjunct is G !RZ1, else the conjunct.
-    auto ownerName = [](const MissionSpec::Item& item) {
-      auto lits = item.body.asConjunctionOfLiterals();
-      if (lits && lits->size() == 1 && (*lits)[0].negated) return (*lits)[0].atom->text;
-      return item.text;
-    };
     for (CellIndex c : cells) {
       std::string who;
       for (size_t i = 0; i < spec_.items.size() && who.empty(); ++i) {
@@ -548,18 +542,19 @@ class Solver {
     }
     return true;   // a cycle that never moves: its actions keep c safe
   }
-  // The same for every cell at once: the cells from which the mission can
-  // be won (within `safe0`, the start's safe set).
-  CellBits regionAt(size_t pos, const CellBits& safe0) {
-    CellBits out = safe0;
+  // The same for every cell at once: the cells of `within` from which the
+  // mission can be won (`second`: in the second phase of G (q -> G s)).
+  CellBits regionAt(size_t pos, const CellBits& within, bool second = false) {
+    CellBits out = within;
+    const WinningResult& w = second ? *after_ : res_;
     for (size_t k = 0; k < chain_.size(); ++k) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
       if (a.isMotion()) {
-        out &= res_.attractors[res_.attractorOf.at(step.action)].cells;
+        out &= w.attractors[w.attractorOf.at(step.action)].cells;
         return out;
       }
-      out &= safeFor(step.after, a.emits);
+      out &= safeFor(step.after, a.emits, second);
       auto next = nextInChain(pos);
       if (!next) break;
       pos = *next;
@@ -577,24 +572,6 @@ class Solver {
     return reachFixpoint(g_, within, seeds, control);
   }
 
-  // Phase one of G (q -> G s): the cells from which the second phase wins
-  // the rest of the mission from chain position `pos` on.
-  CellBits secondRegion(size_t pos) {
-    CellBits out = freeCells(g_);
-    for (size_t k = 0; k < chain_.size(); ++k) {
-      const PlanStep& step = m_.plan.steps[chain_[pos]];
-      const GroundAction& a = m_.plan.actions[step.action];
-      if (a.isMotion()) {
-        out &= after_->attractors[after_->attractorOf.at(step.action)].cells;
-        return out;
-      }
-      out &= safeFor(step.after, a.emits, true);
-      auto next = nextInChain(pos);
-      if (!next) break;
-      pos = *next;
-    }
-    return out;
-  }
   // Phase one: a move may not enter a cell where q may hold unless the
   // second phase wins from there, and where q surely holds it may stop
   // (an exit: the second phase takes over).
@@ -602,7 +579,8 @@ class Solver {
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       if (!m_.plan.actions[step.action].isMotion()) continue;
-      const CellBits second = secondRegion(pos);
+      // The cells from which the second phase wins the rest from here.
+      const CellBits second = regionAt(pos, freeCells(g_), true);
       CellBits lost = triggerCells(step.before, {}, false);
       lost.subtract(second);
       Within& w = within_.at(step.action);

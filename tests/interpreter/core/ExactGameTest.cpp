@@ -37,6 +37,7 @@ std::string cellText(int32_t cols, uint32_t c) {
 }
 
 struct Scene {
+  int32_t rows = 0, cols = 0;
   std::string declarations;   // up to the mission
   std::string mission;        // its formula
   std::vector<std::vector<uint32_t>> zones, targets;
@@ -47,6 +48,8 @@ Scene randomScene(uint32_t seed) {
   std::mt19937 rng(seed);
   Scene s;
   const int32_t rows = int32_t(2 + rng() % 6), cols = int32_t(2 + rng() % 6);
+  s.rows = rows;
+  s.cols = cols;
   const uint32_t n = uint32_t(rows * cols);
   const bool eight = rng() % 2;
   std::ostringstream t;
@@ -63,8 +66,8 @@ Scene randomScene(uint32_t seed) {
   if (open.empty()) { kind[0] = '.'; open.push_back(0); }
   std::string obstacles, slippery;
   for (uint32_t c = 0; c < n; ++c) {
-    if (kind[c] == '#') obstacles += " " + cellText(cols, c);
-    if (kind[c] == '~') slippery += " " + cellText(cols, c);
+    if (kind[c] == '#') obstacles += " " + cellText(s.cols, c);
+    if (kind[c] == '~') slippery += " " + cellText(s.cols, c);
   }
   if (!obstacles.empty()) t << "obstacle" << obstacles << "\n";
   if (!slippery.empty()) t << "slippery" << slippery << "\n";
@@ -77,7 +80,7 @@ Scene randomScene(uint32_t seed) {
   };
   auto region = [&](const std::string& name, const std::vector<uint32_t>& cells) {
     t << "region " << name << " =";
-    for (uint32_t c : cells) t << " " << cellText(cols, c);
+    for (uint32_t c : cells) t << " " << cellText(s.cols, c);
     t << "\n";
   };
   for (unsigned z = 0, k = 1 + rng() % 2; z < k; ++z) {
@@ -96,6 +99,16 @@ Scene randomScene(uint32_t seed) {
   s.declarations = t.str();
   return s;
 }
+
+// A session that has run `script`, its output kept for failure messages.
+struct Declared {
+  std::ostringstream out, err;
+  SessionState state{SessionOptions{}, out, err};
+  bool ok;
+  explicit Declared(const std::string& script)
+      : ok(state.runSource(lang::SourceBuffer("t.bts", script)) == RunStatus::Ok) {}
+  std::string output() const { return err.str() + out.str(); }
+};
 
 // The brute-force verdict and region of a scene, on the world its
 // declarations built.
@@ -180,13 +193,12 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
     const Scene s = randomScene(seed);
     const std::string script = s.declarations + "mission m: " + s.mission + "\n";
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
-    std::ostringstream out, err;
-    SessionState state(SessionOptions{}, out, err);
-    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", script)), RunStatus::Ok) << err.str() << out.str();
-    const MissionRecord* m = state.mission("m");
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
-    const Expected e = solve(s, *state.world());
-    ASSERT_EQ(m->winning.realizable, e.realizable) << out.str();
+    const Expected e = solve(s, *d.state.world());
+    ASSERT_EQ(m->winning.realizable, e.realizable) << d.output();
     // The region is the cycle's when the cycle moves to every target (it
     // skips a move the prediction says is done: the robot ends a cycle on
     // a target that another covers).
@@ -196,18 +208,18 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
     if (moves == s.targets.size()) {
       Cells got(e.region.size(), false);
       m->winning.region.forEach([&](CellIndex c) { got[c] = true; });
-      ASSERT_EQ(got, e.region) << out.str();
+      ASSERT_EQ(got, e.region) << d.output();
       ++compared;
     }
     if (!e.realizable) {
       ++unrealizable;
-      checkClaims(m->winning, s, *state.world(), claims);
+      checkClaims(m->winning, s, *d.state.world(), claims);
       if (HasFatalFailure()) return;
       // The environment's answer replays as a run the checker finds
       // violated, with every grid rule kept.
       std::string why;
-      auto lines = state.counterTrace(*m, why);
-      ASSERT_TRUE(lines) << why << "\n" << out.str();
+      auto lines = d.state.counterTrace(*m, why);
+      ASSERT_TRUE(lines) << why << "\n" << d.output();
       const auto parsed = check::parseTraceLines(*lines);
       const check::CheckReport rep = check::checkMission(parsed.events, "m");
       std::string text;
@@ -224,8 +236,8 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
       // The paper's legs in order only (WinningRequest::exact = false):
       // how many of the games won it refused (the 6.6 %).
       WinningRequest legs;
-      legs.game = state.game();
-      legs.model = &state.model();
+      legs.game = d.state.game();
+      legs.model = &d.state.model();
       legs.spec = &m->spec;
       legs.mission = &m->synth;
       legs.startCells = m->startCells;
@@ -338,12 +350,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
   for (uint32_t seed = 1; seed <= count; ++seed) {
     Scene s = randomScene(seed + 2000000);
     std::mt19937 rng(seed);
-    const uint32_t n = [&] {
-      std::ostringstream out, err;
-      SessionState probe(SessionOptions{}, out, err);
-      probe.runSource(lang::SourceBuffer("t.bts", s.declarations));
-      return uint32_t(probe.world()->cellCount());
-    }();
+    const uint32_t n = uint32_t(s.rows * s.cols);
     auto cells = [&](unsigned most) {
       std::vector<uint32_t> v;
       for (unsigned k = 1 + rng() % most; k-- > 0;) v.push_back(uint32_t(rng() % n));
@@ -353,27 +360,19 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     const bool recurring = rng() % 2;
     const auto at = s.declarations.find("robot R at");
     std::string extra = "region Q =";
-    const int32_t cols = [&] {
-      std::istringstream in(s.declarations);
-      std::string w;
-      int32_t r = 0, c = 0;
-      in >> w >> r >> w >> c;
-      return c;
-    }();
-    for (uint32_t c : q) extra += " " + cellText(cols, c);
+    for (uint32_t c : q) extra += " " + cellText(s.cols, c);
     extra += "\nregion Y =";
-    for (uint32_t c : y) extra += " " + cellText(cols, c);
+    for (uint32_t c : y) extra += " " + cellText(s.cols, c);
     extra += "\n";
     const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
     const std::string mission = std::string("G !Z1 & G (Q -> G !Y) & ") + (recurring ? "GF P1 & GF P2" : "F P1");
     const std::string script = decl + "mission m: " + mission + "\n";
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
-    std::ostringstream out, err;
-    SessionState state(SessionOptions{}, out, err);
-    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", script)), RunStatus::Ok) << err.str() << out.str();
-    const MissionRecord* m = state.mission("m");
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
-    BruteGame b(*state.world());
+    BruteGame b(*d.state.world());
     BitGame g{b, Cells(n, false), Cells(n, false), Cells(n, false)};
     for (uint32_t c : q) g.q[c] = true;
     for (uint32_t c : y) g.y[c] = true;
@@ -386,7 +385,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     }
     const Cells win = recurring ? g.buchi(targets) : g.reach(targets[0]);
     const bool expect = win[2 * s.start + uint32_t(g.q[s.start])];
-    ASSERT_EQ(m->winning.realizable, expect) << out.str();
+    ASSERT_EQ(m->winning.realizable, expect) << d.output();
     if (!expect) {
       ++unrealizable;
       continue;
@@ -434,11 +433,10 @@ TEST(ExactGame, EveryClaimOfACutIsTrue) {
   const uint32_t count = worldCount() * 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
     const Scene s = randomScene(seed + 1000000);
-    std::ostringstream out, err;
-    SessionState state(SessionOptions{}, out, err);
-    ASSERT_EQ(state.runSource(lang::SourceBuffer("t.bts", s.declarations)), RunStatus::Ok) << err.str();
-    const world::GridWorld& w = *state.world();
-    const Game& g = *state.game();
+    Declared d(s.declarations);
+    ASSERT_TRUE(d.ok) << d.output();
+    const world::GridWorld& w = *d.state.world();
+    const Game& g = *d.state.game();
     BruteGame b(w);
     Cells safe(b.size(), true), target(b.size(), false);
     for (const auto& z : s.zones)
@@ -489,7 +487,9 @@ TEST(ExactGame, EveryClaimOfACutIsTrue) {
       ASSERT_TRUE(meets) << c;
       ++sliding;
     }
-    if (!cut.sliding.empty()) ASSERT_FALSE(cut.slides.empty());
+    if (!cut.sliding.empty()) {
+      ASSERT_FALSE(cut.slides.empty());
+    }
     for (const Slide& sl : cut.slides) {
       ASSERT_TRUE(w.isSlippery(sl.from)) << sl.from;
       ASSERT_FALSE(u.cells[sl.from]) << sl.from;
