@@ -126,6 +126,17 @@ uint32_t StateFormula::copyInto(StateFormula& dst, uint32_t n, std::vector<uint3
   return r;
 }
 
+StateFormula StateFormula::both(const StateFormula& a, const StateFormula& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  StateFormula f;
+  std::vector<uint32_t> ca(a.nodes_.size(), UINT32_MAX), cb(b.nodes_.size(), UINT32_MAX);
+  const uint32_t ra = a.copyInto(f, a.root_, ca);
+  f.setRoot(f.addAnd(ra, b.copyInto(f, b.root_, cb)));
+  f.text = "(" + a.text + ") & (" + b.text + ")";
+  return f;
+}
+
 std::vector<StateFormula> StateFormula::disjuncts() const {
   std::vector<StateFormula> out;
   if (nodes_.empty()) return out;

@@ -129,6 +129,8 @@ class StateFormula {
   // The disjuncts when the formula is a disjunction (each a sub-formula,
   // its text printed from its nodes, e.g. "a & b").
   std::vector<StateFormula> disjuncts() const;
+  // `a & b` as one formula (an empty formula is true).
+  static StateFormula both(const StateFormula& a, const StateFormula& b);
   // The formula's structure as a string: each reachable node once, in
   // post-order, with its op and its kids' numbers in that order, and each
   // atom's identity (kind, id, cells), not its text. Two formulas with the

@@ -54,9 +54,11 @@ CutResult cutOf(const CutRequest& r) {
       // region's cells next to the attractor are ice with a bad outcome (a
       // plain cell with a move into the attractor would be in it).
       for (CellIndex c : reg.cells) {
-        if (!a.cells.test(c) && !g.isSlippery(c) && r.limited && r.limited->test(c))
+        if (!a.cells.test(c) && !g.isSlippery(c) && r.demands)
           g.forEachSuccessor(c, [&](CellIndex n) {
-            if (a.cells.test(n) && !r.allowed->test(n)) heldBack.push_back({c, n});
+            bool held = false;
+            for (const ResponseDemand& d : *r.demands) held = held || (d.trigger.test(c) && !d.answer.test(n));
+            if (a.cells.test(n) && held) heldBack.push_back({c, n});
           });
         if (a.cells.test(c) || !g.isSlippery(c)) continue;
         bool towards = false;

@@ -29,10 +29,9 @@ struct CutRequest {
   const CellBits* within = nullptr;    // the move's safe set
   const Attractor* attractor = nullptr;   // its attractor inside `within`
   CellSet from;                         // start cells outside the attractor
-  // Next-step responses (reachFixpointLimited): at a `limited` cell only
-  // moves into `allowed` count. Both null: no limits.
-  const CellBits* limited = nullptr;
-  const CellBits* allowed = nullptr;
+  // Next-step responses (reachFixpointLimited): where a demand's trigger
+  // holds only moves into its answer count. Null: no limits.
+  const std::vector<ResponseDemand>* demands = nullptr;
 };
 
 struct Slide {
@@ -46,8 +45,8 @@ struct CutResult {
   bool obstacles = false;       // the regions border obstacles too
   CellSet sliding;              // start cells that can walk to the target, not force it
   std::vector<Slide> slides;    // the slides that defeat them (sorted, at most one per ice cell)
-  // ... or the moves a next-step response holds back: from a limited cell
-  // to an attractor cell outside the answer (sorted).
+  // ... or the moves next-step responses hold back: from a cell where some
+  // may be due to an attractor cell outside their answer (sorted).
   std::vector<Slide> heldBack;
 };
 

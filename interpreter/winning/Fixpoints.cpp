@@ -45,8 +45,6 @@ CellBits safetyFixpoint(const Game& g, const CellBits& good, const CellBits* fre
   return x;
 }
 
-namespace {
-
 // Can the robot in c put itself into answer ∩ x at the next step?
 bool canAnswer(const Game& g, CellIndex c, const CellBits& answer, const CellBits& x) {
   if (answer.test(c) && x.test(c)) return true;                 // stay
@@ -60,24 +58,35 @@ bool canAnswer(const Game& g, CellIndex c, const CellBits& answer, const CellBit
   return ok;
 }
 
-}  // namespace
-
 CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits& trigger,
                           const CellBits& answer, const CellBits* free) {
+  return responseFixpoint(g, within, std::vector<ResponseDemand>{{trigger, answer}}, free);
+}
+
+CellBits responseFixpoint(const Game& g, const CellBits& within, const std::vector<ResponseDemand>& demands,
+                          const CellBits* free) {
   CellBits x = within;
   if (free) x &= *free;
   else x &= freeCells(g);
+  if (demands.empty()) return x;
+  CellBits any = demands.front().trigger;
+  for (size_t i = 1; i < demands.size(); ++i) any |= demands[i].trigger;
+  auto answers = [&](CellIndex c) {
+    for (const ResponseDemand& d : demands)
+      if (d.trigger.test(c) && !canAnswer(g, c, d.answer, x)) return false;
+    return true;
+  };
   // Worklist: a removal can only spoil the options of the cell's neighbours.
   std::vector<CellIndex> work;
   CellBits start = x;
-  start &= trigger;
+  start &= any;
   start.forEach([&](CellIndex c) { work.push_back(c); });
   while (!work.empty()) {
     CellIndex c = work.back();
     work.pop_back();
-    if (!x.test(c) || !trigger.test(c) || canAnswer(g, c, answer, x)) continue;
+    if (!x.test(c) || !any.test(c) || answers(c)) continue;
     x.reset(c);
-    g.forEachPredecessor(c, [&](CellIndex p) { if (x.test(p) && trigger.test(p)) work.push_back(p); });
+    g.forEachPredecessor(c, [&](CellIndex p) { if (x.test(p) && any.test(p)) work.push_back(p); });
   }
   return x;
 }
@@ -310,8 +319,10 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& ta
   return search.run();
 }
 
-Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target, const CellBits& limited,
-                               const CellBits& allowed, const SearchControl* control) {
+Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target,
+                               const std::vector<ResponseDemand>& demands, const SearchControl* control) {
+  CellBits limited(g.cellCount());
+  for (const ResponseDemand& d : demands) limited |= d.trigger;
   const world::TileGrid& tg = g.world().tiles();
   Attractor a;
   a.cells = CellBits(g.cellCount());
@@ -355,13 +366,26 @@ Attractor reachFixpointLimited(const Game& g, const CellBits& within, const Cell
           next.push_back(c);
         };
         if (!g.isSlippery(c)) {
-          if (!limited.test(c) || allowed.test(x)) add();
+          // Every set of responses that may be due at c has a move into its
+          // answer and the attractor so far (layers below this one).
+          bool ok = true;
+          if (limited.test(c))
+            for (const ResponseDemand& d : demands) {
+              if (!ok) break;
+              if (!d.trigger.test(c)) continue;
+              bool some = false;
+              g.forEachSuccessor(c, [&](CellIndex o) { some = some || (a.cells.test(o) && d.answer.test(o)); });
+              ok = some;
+            }
+          if (ok) add();
           return;
         }
         auto it = waiting.try_emplace(c, count(c)).first;
         if (--it->second > 0) return;
         bool ok = true;
-        if (limited.test(c)) g.forEachSuccessor(c, [&](CellIndex o) { ok = ok && allowed.test(o); });
+        if (limited.test(c))
+          for (const ResponseDemand& d : demands)
+            if (d.trigger.test(c)) g.forEachSuccessor(c, [&](CellIndex o) { ok = ok && d.answer.test(o); });
         if (ok) add();
       });
     std::sort(next.begin(), next.end());

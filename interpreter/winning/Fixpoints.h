@@ -39,6 +39,22 @@ CellBits safetyFixpoint(const Game& g, const CellBits& good, const CellBits* fre
 CellBits responseFixpoint(const Game& g, const CellBits& within, const CellBits& trigger,
                           const CellBits& answer, const CellBits* free = nullptr);
 
+// Several next-step responses at once. One demand per set of responses
+// whose triggers may hold together (some valuation of the inputs makes them
+// all true): where they may, one move must answer all of them, so
+// `answer` is the intersection of their answers. νX. { c ∈ X | for every
+// demand d with c ∈ d.trigger, ∃a: δ(c,a) ⊆ d.answer ∩ X }. Solving the
+// responses one after the other instead is unsound: it kept a cell where
+// two due responses ask for two different cells (found in review, issue 15).
+// Can the robot in c put itself into answer ∩ x at the next step (staying,
+// or a move whose every outcome is there)?
+bool canAnswer(const Game& g, CellIndex c, const CellBits& answer, const CellBits& x);
+struct ResponseDemand {
+  CellBits trigger, answer;
+};
+CellBits responseFixpoint(const Game& g, const CellBits& within, const std::vector<ResponseDemand>& demands,
+                          const CellBits* free = nullptr);
+
 // The Γ layers of an attractor in half a byte a cell: 10^8 cells in 56 MB
 // where 32-bit layers take 400 MB. Layers are assigned in increasing order,
 // so each 8×8 tile (world/Tiles.h) keeps the layer of its first cells (its
@@ -134,15 +150,18 @@ Attractor reachFixpoint(const Game& g, const CellBits& within, const CellBits& t
 Attractor reachFixpoint(const Game& g, const CellBits& within, const CellSet& target,
                         const SearchControl* control = nullptr);
 
-// The same where a next-step response limits the moves (issue 15, found in
-// review): at a cell of `limited` (where q may hold) a move counts only if
-// every outcome is in `allowed` (the answer), the moves the shield lets
-// through (Executor::startMove). So from a limited cell of layer k some
+// The same where next-step responses limit the moves (issue 15, found in
+// review): at a cell where a demand's responses may be due (its trigger),
+// a move counts only if every outcome is in the demand's answer — the
+// moves the shield lets through when they are due (Executor::startMove) —
+// and a cell joins once every demand due there has such a move into the
+// attractor so far (the moves may differ: the robot sees which are due
+// before it moves). So from a cell of layer k, whatever is due, some
 // allowed move reaches layers < k, and the shield's choice (the allowed
 // move of lowest layer) makes progress. A plain breadth-first search, a
 // cell at a time (the word-parallel one has no per-cell limits).
-Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target, const CellBits& limited,
-                               const CellBits& allowed, const SearchControl* control = nullptr);
+Attractor reachFixpointLimited(const Game& g, const CellBits& within, const CellSet& target,
+                               const std::vector<ResponseDemand>& demands, const SearchControl* control = nullptr);
 
 // The move the strategy takes from c: the successor with the lowest layer
 // (ties: direction order N E S W NE SE SW NW). -1 in the target or outside.

@@ -53,7 +53,13 @@ constexpr uint64_t kInputSearchBudget = uint64_t(1) << 20;
 
 struct InputSearchTooLarge {
   std::string formula;
+  std::string reason;   // when set, the whole message (another search too costly to finish)
 };
+
+// Sets of next-step responses that may be due together, each its own
+// demand on the response fixpoint: past this many, the mission is reported
+// as too costly to decide, never decided on part of them.
+constexpr size_t kMaxResponseDemands = 4096;
 
 template <class Known>
 bool someInputValuation(const StateFormula& f, const std::vector<uint32_t>& inputs, Known&& known, bool want,
@@ -211,14 +217,49 @@ class Solver {
         good &= cellsWhereIn(g_, free, item.body, st, true, events);
     }
     CellBits x = safetyFixpoint(g_, good, &free);
-    for (const auto& item : spec_.items) {
-      if (item.kind != ConjunctKind::NextResponse) continue;
-      CellBits trigger = cellsWhereIn(g_, free, item.trigger, st, false, events);
-      CellBits answer = cellsWhereIn(g_, free, item.body, st, true, events);
-      x = responseFixpoint(g_, x, trigger, answer, &free);
-    }
+    std::vector<ResponseDemand> demands = responseDemands(free, x, st, events);
+    if (!demands.empty()) x = responseFixpoint(g_, x, demands, &free);
     res_.safetyMs += msSince(t0);
     return safe_cache_.emplace(key, std::move(x)).first->second;
+  }
+
+  // The next-step responses' demands (Fixpoints.h): one per set of
+  // responses whose triggers may hold together somewhere in `x`, with the
+  // intersection of their answers. Depth-first over the responses in
+  // order; a set whose triggers never hold together has no superset that
+  // does, so the search stops there.
+  // `who`, if given: the responses of each demand.
+  std::vector<ResponseDemand> responseDemands(const CellBits& free, const CellBits& x, const PlanState& st,
+                                              const std::vector<uint32_t>& events,
+                                              std::vector<std::vector<const MissionSpec::Item*>>* who = nullptr) {
+    std::vector<const MissionSpec::Item*> rs;
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::NextResponse) rs.push_back(&item);
+    std::vector<CellBits> bodies;
+    for (const auto* r : rs) bodies.push_back(cellsWhereIn(g_, free, r->body, st, true, events));
+    std::vector<ResponseDemand> out;
+    std::vector<const MissionSpec::Item*> members;
+    auto add = [&](auto&& self, size_t from, const StateFormula& together, const CellBits* answer) -> void {
+      for (size_t i = from; i < rs.size(); ++i) {
+        StateFormula q = StateFormula::both(together, rs[i]->trigger);
+        CellBits t = cellsWhereIn(g_, free, q, st, false, events);
+        t &= x;
+        if (!t.any()) continue;
+        CellBits a = answer ? *answer : bodies[i];
+        if (answer) a &= bodies[i];
+        if (out.size() == kMaxResponseDemands)
+          throw InputSearchTooLarge{q.text, "more than " + std::to_string(kMaxResponseDemands) +
+                                                " sets of next-step responses may be due together: too costly to decide"};
+        out.push_back({t, a});
+        members.push_back(rs[i]);
+        if (who) who->push_back(members);
+        const CellBits kept = out.back().answer;
+        self(self, i + 1, q, &kept);
+        members.pop_back();
+      }
+    };
+    add(add, 0, StateFormula{}, nullptr);
+    return out;
   }
 
   // Why `cells` are not all in the safe set of `st`.
@@ -229,9 +270,51 @@ class Solver {
         return "outside the safe set of " + item.text +
                (item.kind == ConjunctKind::PersistResponse ? " (checked as G s; docs/semantics.md)" : "");
     }
-    for (const auto& item : spec_.items)
-      if (item.kind == ConjunctKind::NextResponse)
-        return "where " + item.text + " cannot be guaranteed";
+    // The smallest set of responses that may be due together at c and that
+    // no move (or staying) answers inside the safe set.
+    const CellBits free = freeCells(g_);
+    CellBits good = free;
+    for (size_t i = 0; i < spec_.items.size(); ++i) {
+      const auto& item = spec_.items[i];
+      if (int(i) == skip_) continue;
+      if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
+        good &= cellsWhereIn(g_, free, item.body, st, true, events);
+    }
+    const CellBits& x = cached(st, events, Set::Safe);
+    std::vector<std::vector<const MissionSpec::Item*>> who;
+    std::vector<ResponseDemand> demands = responseDemands(free, good, st, events, &who);
+    // The smallest set of responses due together at `at` that no move (or
+    // staying) answers inside `within`.
+    auto failing = [&](CellIndex at, const CellBits& within) {
+      size_t best = demands.size();
+      for (size_t d = 0; d < demands.size(); ++d)
+        if (demands[d].trigger.test(at) && !canAnswer(g_, at, demands[d].answer, within) &&
+            (best == demands.size() || who[d].size() < who[best].size()))
+          best = d;
+      return best;
+    };
+    auto text = [&](size_t d) {
+      if (who[d].size() == 1)
+        return who[d][0]->text + " may be due and no move reaches its answer inside the safe set";
+      std::string names;
+      for (size_t i = 0; i < who[d].size(); ++i)
+        names += (i == 0 ? "" : i + 1 == who[d].size() ? " and " : ", ") + who[d][i]->text;
+      return names + " may be due together and no move answers " + (who[d].size() == 2 ? "both" : "all of them");
+    };
+    const size_t here = failing(c, x);
+    if (here < demands.size()) {
+      // Where the fixpoint began to remove cells (those that fail against
+      // the plain safe set), when c is not one of them.
+      CellBits plain = good;
+      if (failing(c, plain) < demands.size()) return "where " + text(failing(c, plain));
+      std::vector<CellIndex> roots;
+      plain.forEach([&](CellIndex r) { if (roots.size() < 64 && failing(r, plain) < demands.size()) roots.push_back(r); });
+      std::string out = "where " + text(here);
+      if (!roots.empty())
+        out += "; the responses' safe set shrinks from " + cellListText(grid_, CellSet(std::vector<CellIndex>(roots))) +
+               ", where " + text(failing(roots.front(), plain));
+      return out;
+    }
     return "outside the safe set";
   }
 
@@ -287,10 +370,7 @@ class Solver {
       return target + " cannot be reached: every cell of it is outside the safe set (" +
              owners(freeTarget.toCellSet(), st, {}) + ")";
     CutRequest request{&g_, &within, &u, starts};
-    if (limits_) {
-      request.limited = &limits_->first;
-      request.allowed = &limits_->second;
-    }
+    if (limits_) request.demands = &*limits_;
     const CutResult cut = cutOf(request);
     std::vector<std::string> parts;
     if (!cut.walled.empty()) {
@@ -566,9 +646,9 @@ class Solver {
   // A move's attractor: the word-parallel search, or with next-step
   // responses the one whose moves at trigger cells stay in the answer
   // (reachFixpointLimited: the shield then never stalls the robot).
-  std::optional<std::pair<CellBits, CellBits>> limits_;   // cells where some q may hold, the answers
+  std::optional<std::vector<ResponseDemand>> limits_;   // where sets of responses may be due, their answers
   Attractor attractor(const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
-    if (limits_) return reachFixpointLimited(g_, within, seeds, limits_->first, limits_->second, control);
+    if (limits_) return reachFixpointLimited(g_, within, seeds, *limits_, control);
     return reachFixpoint(g_, within, seeds, control);
   }
 
@@ -1035,16 +1115,31 @@ WinningResult Solver::run() {
     responses_.push_back({&item, std::move(answer)});
   }
   if (!responses_.empty()) {
-    CellBits limited(n), allowed = freeCells(g_);
-    for (const Response& r : responses_) {
-      allowed &= r.answer;
-      limited |= cellsWhere(g_, r.item->trigger, req_.startState, false);
-      for (size_t pos : chain_) limited |= cellsWhere(g_, r.item->trigger, m_.plan.steps[pos].before, false);
-      for (const auto& re : m_.reactions)
-        for (size_t i = re.steps.begin; i < re.steps.end; ++i)
-          limited |= cellsWhere(g_, r.item->trigger, m_.plan.steps[i].before, false);
-    }
-    limits_.emplace(std::move(limited), std::move(allowed));
+    // One demand per set of responses that may be due together at some step
+    // of the mission (its trigger: where, at any of them), with the
+    // intersection of their answers (Fixpoints.h, reachFixpointLimited).
+    std::vector<const PlanState*> states{&req_.startState};
+    for (size_t pos : chain_) states.push_back(&m_.plan.steps[pos].before);
+    for (const auto& re : m_.reactions)
+      for (size_t i = re.steps.begin; i < re.steps.end; ++i) states.push_back(&m_.plan.steps[i].before);
+    std::vector<ResponseDemand> demands;
+    auto add = [&](auto&& self, size_t from, const StateFormula& together, const CellBits& answer) -> void {
+      for (size_t i = from; i < responses_.size(); ++i) {
+        StateFormula q = StateFormula::both(together, responses_[i].item->trigger);
+        CellBits t(n);
+        for (const PlanState* st : states) t |= cellsWhere(g_, q, *st, false);
+        if (!t.any()) continue;
+        CellBits a = answer;
+        a &= responses_[i].answer;
+        if (demands.size() == kMaxResponseDemands)
+          throw InputSearchTooLarge{q.text, "more than " + std::to_string(kMaxResponseDemands) +
+                                                " sets of next-step responses may be due together: too costly to decide"};
+        demands.push_back({std::move(t), a});
+        self(self, i + 1, q, a);
+      }
+    };
+    add(add, 0, StateFormula{}, freeCells(g_));
+    limits_.emplace(std::move(demands));
   }
 
   auto t0 = Clock::now();
@@ -1227,9 +1322,9 @@ WinningResult solveOnce(const WinningRequest& request, const WinningResult* afte
     r.realizable = false;
     // A mission already refused at its start keeps that reason (its W, which
     // the search was solving for `show winning`, stays empty).
-    r.reason = solver.refusedAtStart()
-                   ? solver.reason()
-                   : "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
+    r.reason = solver.refusedAtStart() ? solver.reason()
+               : !e.reason.empty()       ? e.reason
+                                         : "'" + e.formula + "' reads its inputs in a way too costly to decide exactly (more than " +
                          std::to_string(kInputSearchBudget) + " partial valuations searched)";
     r.winning = CellBits(request.game->cellCount());
     r.undecided = true;

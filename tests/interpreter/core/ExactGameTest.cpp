@@ -404,6 +404,180 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
               realizable, twoPhase, unrealizable);
 }
 
+// ---- Next-step responses with inputs ---------------------------------------
+
+// The game of G (t1 -> X s1) & G (t2 -> X s2) over two inputs a, b: at each
+// step the environment picks the inputs, the robot sees them and picks an
+// action, which must put it into the answer of every response due.
+struct InputGame {
+  const BruteGame& b;
+  Cells q;                          // the region Q a trigger may read
+  int form[2] = {0, 0};             // each trigger's form (text below)
+  Cells answer[2];
+  static constexpr const char* kForms[] = {"a", "b", "a & Q", "!a", "a | b", "b & !Q"};
+  bool due(int r, uint32_t c, unsigned v) const {
+    const bool a = v & 1, bb = v & 2;
+    switch (form[r]) {
+      case 0: return a;
+      case 1: return bb;
+      case 2: return a && q[c];
+      case 3: return !a;
+      case 4: return a || bb;
+      default: return bb && !q[c];
+    }
+  }
+  Cells cpre(const Cells& x) const {
+    Cells out(b.size(), false);
+    for (uint32_t c = 0; c < b.size(); ++c) {
+      if (!b.isFree(c)) continue;
+      bool every = true;
+      for (unsigned v = 0; v < 4 && every; ++v) {
+        bool some = false;
+        for (const auto& act : b.actions(c)) {
+          bool ok = true;
+          for (uint32_t n : act)
+            ok = ok && x[n] && (!due(0, c, v) || answer[0][n]) && (!due(1, c, v) || answer[1][n]);
+          some = some || ok;
+        }
+        every = some;
+      }
+      out[c] = every;
+    }
+    return out;
+  }
+  // νX. safe ∩ CPre(X): where every response can be answered for ever.
+  Cells safety(const Cells& safe) const {
+    Cells x(b.size());
+    for (uint32_t c = 0; c < b.size(); ++c) x[c] = safe[c] && b.isFree(c);
+    for (;;) {
+      const Cells p = cpre(x);
+      Cells next(b.size());
+      for (uint32_t c = 0; c < b.size(); ++c) next[c] = x[c] && p[c];
+      if (next == x) return x;
+      x = std::move(next);
+    }
+  }
+  Cells buchi(const Cells& safe, const std::vector<Cells>& targets) const {
+    Cells z = safety(safe);
+    for (;;) {
+      const Cells cz = cpre(z);
+      Cells next(b.size(), true);
+      for (const Cells& t : targets) {
+        Cells y(b.size(), false);
+        for (;;) {
+          const Cells cy = cpre(y);
+          Cells grown(b.size());
+          for (uint32_t c = 0; c < b.size(); ++c) grown[c] = safe[c] && b.isFree(c) && ((t[c] && cz[c]) || cy[c]);
+          if (grown == y) break;
+          y = std::move(grown);
+        }
+        for (uint32_t c = 0; c < b.size(); ++c) next[c] = next[c] && y[c];
+      }
+      if (next == z) return z;
+      z = std::move(next);
+    }
+  }
+};
+
+// Random worlds with the scene's G !Z & G F P1 & ... and two next-step
+// responses over two inputs (triggers that may or may not hold together,
+// answers a region or its complement): btsynth's safe set equals the
+// input game's safety, its verdict the input game's Büchi verdict, and
+// every realizable mission is won against the worst slides and a seeded
+// input schedule, as the checker confirms. (Solving the responses one
+// after the other, or one move for every answer at once, failed here.)
+TEST(ExactGame, NextResponsesMatchTheInputGame) {
+  size_t realizable = 0, unrealizable = 0, together = 0, safeSets = 0;
+  const uint32_t count = worldCount() / 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 3000000);
+    std::mt19937 rng(seed);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    auto cells = [&](unsigned most) {
+      std::vector<uint32_t> v;
+      for (unsigned k = 1 + rng() % most; k-- > 0;) v.push_back(uint32_t(rng() % n));
+      return v;
+    };
+    const auto at = s.declarations.find("robot R at");
+    std::string extra = "input a\ninput b\n";
+    auto region = [&](const std::string& name, const std::vector<uint32_t>& v) {
+      extra += "region " + name + " =";
+      for (uint32_t c : v) extra += " " + cellText(s.cols, c);
+      extra += "\n";
+    };
+    const std::vector<uint32_t> q = cells(4), a1 = cells(5), a2 = cells(5);
+    region("Q", q);
+    region("A1", a1);
+    region("A2", a2);
+    const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
+    int form[2];
+    bool negated[2];
+    std::string mission = s.mission;
+    for (int r = 0; r < 2; ++r) {
+      form[r] = int(rng() % 6);
+      negated[r] = rng() % 3 != 0;
+      mission += std::string(" & G (") + InputGame::kForms[form[r]] + " -> X " + (negated[r] ? "!" : "") + "A" +
+                 std::to_string(r + 1) + ")";
+    }
+    const std::string script = decl + "mission m: " + mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    BruteGame real(*d.state.world());
+    InputGame game{real, Cells(n, false), {form[0], form[1]}, {}};
+    for (uint32_t c : q) game.q[c] = true;
+    for (int r = 0; r < 2; ++r) {
+      game.answer[r] = Cells(n, negated[r]);
+      for (uint32_t c : r == 0 ? a1 : a2) game.answer[r][c] = !negated[r];
+    }
+    Cells safe(n, true);
+    for (const auto& z : s.zones)
+      for (uint32_t c : z) safe[c] = false;
+    std::vector<Cells> targets;
+    for (const auto& p : s.targets) {
+      Cells t(n, false);
+      for (uint32_t c : p) t[c] = true;
+      targets.push_back(std::move(t));
+    }
+    bool both = false;
+    for (uint32_t c = 0; c < n; ++c)
+      for (unsigned v = 0; v < 4; ++v) both = both || (game.due(0, c, v) && game.due(1, c, v));
+    together += both;
+    const Cells win = game.buchi(safe, targets);
+    if (!m->winning.undecided && m->winning.safe.size() == n) {
+      Cells got(n, false);
+      m->winning.safe.forEach([&](CellIndex c) { got[c] = true; });
+      ASSERT_EQ(got, game.safety(safe)) << d.output();
+      ++safeSets;
+    }
+    ASSERT_EQ(m->winning.realizable, bool(win[s.start])) << d.output();
+    if (!win[s.start]) {
+      ++unrealizable;
+      continue;
+    }
+    ++realizable;
+    // The inputs flip at seeded times; the slides are the worst.
+    std::string schedule;
+    std::mt19937 times(seed * 7 + 1);
+    for (int k = 0; k < 12; ++k)
+      schedule += "at " + std::to_string(1 + times() % 60) + "." + std::to_string(times() % 10) + " s set " +
+                  (times() % 2 ? "a" : "b") + (times() % 2 ? " true\n" : " false\n");
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut)) << runOut;
+  }
+  EXPECT_GE(realizable, count / 20);
+  EXPECT_GE(unrealizable, count / 10);
+  EXPECT_GE(together, count / 4);
+  EXPECT_GE(safeSets, count / 2);
+  std::printf("next-step responses: %u worlds, %zu realizable, %zu unrealizable, %zu with triggers that may come "
+              "together, %zu safe sets compared\n",
+              count, realizable, unrealizable, together, safeSets);
+}
+
 // ---- The reasons' claims ---------------------------------------------------
 
 // The cells the robot walks to from `s` inside `safe`, slides ignored.
