@@ -56,6 +56,13 @@ bool Replay::isInput(const std::string& name) const {
   return inputs_.count(name) != 0 || (world_ && world_->hasInput(name));
 }
 
+std::set<std::string> Replay::trueInputs() const {
+  std::set<std::string> out;
+  for (const auto& [name, value] : inputs_)
+    if (value) out.insert(name);
+  return out;
+}
+
 bool Replay::input(const std::string& name) const {
   auto it = inputs_.find(name);
   return it != inputs_.end() && it->second;

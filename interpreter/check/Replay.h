@@ -59,6 +59,8 @@ class Replay {
   bool emittedNow(const std::string& canonical) const { return emits_.count(canonical) != 0; }
   bool isInput(const std::string& name) const;
   bool input(const std::string& name) const;
+  // The inputs that are true now.
+  std::set<std::string> trueInputs() const;
 
   const std::vector<GridViolation>& violations() const { return violations_; }
 

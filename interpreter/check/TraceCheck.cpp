@@ -161,7 +161,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
   struct LoopState {
     std::optional<GridCell> cell;
     bool atRest = false;
-    std::set<std::string> facts;
+    std::set<std::string> facts, inputs;
     double t = 0;
   };
   std::optional<LoopState> loopStart, loopEnd;
@@ -195,8 +195,9 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
     o.inLoop = rep.loopFrom && t >= *rep.loopFrom - kTimeEpsilon;
     // A lasso's state where it begins, to compare with the state where it
     // closes (the loop line's own observation, the last).
-    if (o.inLoop && !loopStart) loopStart = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), t};
-    if (o.inLoop) loopEnd = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), t};
+    if (o.inLoop && !loopStart)
+      loopStart = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), replay.trueInputs(), t};
+    if (o.inLoop) loopEnd = LoopState{r ? r->cell : std::nullopt, o.atRest, replay.facts(), replay.trueInputs(), t};
     for (auto& m : monitors) m->observe(o);
     ++rep.observations;
   }
@@ -224,7 +225,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
       if (*rep.loopFrom > l.t + kTimeEpsilon || *rep.loopFrom < rep.begin - kTimeEpsilon)
         why = "loop: from t=" + timeText(*rep.loopFrom, rep.tick) + " is outside the mission's run";
       else if (!loopStart || !loopEnd || loopStart->cell != loopEnd->cell || loopStart->atRest != loopEnd->atRest ||
-               loopStart->facts != loopEnd->facts)
+               loopStart->facts != loopEnd->facts || loopStart->inputs != loopEnd->inputs)
         why = "loop: the state at t=" + timeText(l.t, rep.tick) + " is not the state at t=" +
               timeText(*rep.loopFrom, rep.tick) + " that it says repeats";
       if (!why.empty()) rep.gridViolations.push_back({l.line, l.t, why});

@@ -70,12 +70,23 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
       objects[o] = *st0.objects[o].cells.begin();
       t.fact(at(), {objectAt(o, *objects[o]), true});
     }
+  // The inputs the environment sets: all false at the start, then changed
+  // at a decision point before the robot decides.
+  std::vector<bool> inputs(play.inputs.size(), false);
+  auto setInputs = [&](const std::vector<bool>& want) {
+    for (size_t k = 0; k < want.size() && k < inputs.size(); ++k)
+      if (want[k] != inputs[k]) {
+        inputs[k] = want[k];
+        t.input(at(), {symbols_.inputs.name(play.inputs[k]), want[k]});
+      }
+  };
   std::vector<uint64_t> departed(play.moves.size(), 0);
   constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
   uint32_t trying = kNone;   // the action whose start was written last
   for (size_t i = 0; i < play.moves.size(); ++i) {
     const CounterMove& mv = play.moves[i];
     departed[i] = now;
+    setInputs(mv.inputs);
     const GroundAction& a = m.synth.plan.actions[mv.action];
     if (trying != mv.action) {
       t.action(at(), {robot, a.label, "start"});
@@ -109,7 +120,11 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
       trying = kNone;
     }
   }
-  if (play.loopFrom) t.loop(at(), {SimTime::ofTicks(departed[*play.loopFrom]).seconds()});
+  if (play.loopFrom) {
+    // The state the loop closes on is the one it began in, inputs included.
+    setInputs(play.moves[*play.loopFrom].inputs);
+    t.loop(at(), {SimTime::ofTicks(departed[*play.loopFrom]).seconds()});
+  }
   else t.end(at(), {"counter", int64_t(now)});
   return t.lines();
 }
@@ -129,6 +144,16 @@ void SessionState::showCounter(const MissionRecord& m) {
     const CounterMove& mv = play.moves[i];
     const std::string label = m.synth.plan.actions[mv.action].label;
     if (play.loopFrom && *play.loopFrom == i) out_ << "  from here the run repeats for ever:\n";
+    {
+      // The inputs the environment changes before this step.
+      const std::vector<bool>* before = i == 0 ? nullptr : &play.moves[i - 1].inputs;
+      std::string set;
+      for (size_t k = 0; k < mv.inputs.size(); ++k)
+        if (before ? (k < before->size() && (*before)[k] != mv.inputs[k]) : mv.inputs[k])
+          set += std::string(set.empty() ? "" : ", ") + symbols_.inputs.name(play.inputs[k]) + " " +
+                 (mv.inputs[k] ? "true" : "false");
+      if (!set.empty()) out_ << "  the environment sets " << set << " at " << cellText(mv.from) << '\n';
+    }
     if (mv.step) out_ << "  " << label << " at " << cellText(mv.from) << '\n';
     else if (mv.stay) out_ << "  " << label << ": the robot stays in " << cellText(mv.from) << " (no way on)\n";
     else if (mv.to != mv.intended)
@@ -141,6 +166,8 @@ void SessionState::showCounter(const MissionRecord& m) {
   if (play.breaksSafety)
     out_ << "  the run ends in " << cellText(play.moves.empty() ? play.start : play.moves.back().to)
          << ", where a G conjunct fails\n";
+  if (play.breaksResponse)
+    out_ << "  the run ends in " << cellText(play.moves.back().to) << ", where a due next-step response is not answered\n";
   out_ << "check of that run:\n";
   auto parsed = check::parseTraceLines(*lines);
   out_ << check::checkMission(parsed.events, m.name).text();

@@ -697,18 +697,69 @@ class Solver {
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
   static constexpr size_t kCounterMoves = size_t(1) << 20;
-  // Missions of moves and other actions with G and G F (and F) conjuncts:
-  // no reactions, next-step responses or G (q -> G s), whose answers the
+  // With next-step responses the environment also picks the inputs their
+  // triggers read, among every valuation: at most 2^kCounterInputs of them.
+  static constexpr size_t kCounterInputs = 10;
+  static constexpr size_t kCounterResponseCells = size_t(1) << 16;
+  // Missions of moves and other actions with G, G F, F and next-step
+  // response conjuncts: no reactions or G (q -> G s), whose answers the
   // counter-run would have to time.
   bool counterPossible() const {
     if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty() || !m_.reactions.empty()) return false;
+    bool responses = false;
+    for (const auto& item : spec_.items) {
+      if (item.kind == ConjunctKind::PersistResponse || item.kind == ConjunctKind::Reaction) return false;
+      responses = responses || item.kind == ConjunctKind::NextResponse;
+    }
+    return !responses || (g_.cellCount() <= kCounterResponseCells && responseInputs().size() <= kCounterInputs);
+  }
+  std::vector<uint32_t> responseInputs() const {
+    std::vector<uint32_t> ids;
     for (const auto& item : spec_.items)
-      if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::PersistResponse ||
-          item.kind == ConjunctKind::Reaction)
-        return false;
-    return true;
+      if (item.kind == ConjunctKind::NextResponse)
+        for (const auto& a : item.trigger.atoms())
+          if (a.kind == AtomRef::Kind::Input && std::find(ids.begin(), ids.end(), a.id) == ids.end()) ids.push_back(a.id);
+    std::sort(ids.begin(), ids.end());
+    return ids;
   }
   void counterPlay(const CellSet& from);
+  // The environment's side of the next-step responses for counterPlay.
+  struct CounterEnv {
+    std::vector<uint32_t> inputs;   // the inputs the triggers read (ids, sorted)
+    std::vector<CellBits> bodies;   // each response's s at the start (outside it: broken)
+    // Per cell: 0 where the responses can be kept; else the round (from 1:
+    // a G conjunct fails there) in which the environment's attractor for
+    // breaking a response took it in, the complement of their fixpoint.
+    std::vector<uint32_t> rank;
+  };
+  CounterEnv env_;
+  void counterResponses();
+  // The responses due at c under the inputs `v` (bit k: env_.inputs[k]).
+  uint32_t dueAt(CellIndex c, const PlanState& st, uint32_t v) const {
+    uint32_t due = 0;
+    for (size_t r = 0; r < responses_.size(); ++r) {
+      const bool holds = responses_[r].item->trigger.evalWith([&](const AtomRef& a) -> bool {
+        switch (a.kind) {
+          case AtomRef::Kind::True: return true;
+          case AtomRef::Kind::False: return false;
+          case AtomRef::Kind::RobotIn: return a.cells.contains(c);
+          case AtomRef::Kind::ObjectIn: {
+            const auto& o = st.objects[a.id];
+            return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+          }
+          case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
+          case AtomRef::Kind::Event: return false;
+          case AtomRef::Kind::Input: {
+            const size_t k = size_t(std::lower_bound(env_.inputs.begin(), env_.inputs.end(), a.id) - env_.inputs.begin());
+            return k < env_.inputs.size() && (v >> k & 1);
+          }
+        }
+        return false;
+      });
+      if (holds) due |= uint32_t(1) << r;
+    }
+    return due;
+  }
 
   const WinningRequest& req_;
   const Game& g_;
@@ -916,6 +967,69 @@ bool Solver::walkFirstPhase(CellBits& visited) {
 // run breaks a conjunct or repeats, from some point on, for ever without
 // ending its leg. Both players depend only on (leg, cell): the run is a
 // lasso.
+// The environment's attractor for breaking a next-step response: round 1
+// the cells where a G conjunct fails; a cell joins in round k when some
+// valuation of the inputs makes responses due there such that every action
+// (staying, each move) has an outcome outside their answers or in an
+// earlier round. Its complement in the G conjuncts' cells is the
+// responses' fixpoint; following the rounds down ends in a broken response.
+void Solver::counterResponses() {
+  env_.inputs = responseInputs();
+  const size_t n = g_.cellCount();
+  const CellBits free = freeCells(g_);
+  for (const Response& r : responses_) env_.bodies.push_back(cellsWhereIn(g_, free, r.item->body, req_.startState, true, {}));
+  CellBits good = free;
+  for (const auto& item : spec_.items)
+    if (item.kind == ConjunctKind::Safety) good &= cellsWhereIn(g_, free, item.body, req_.startState, true, {});
+  env_.rank.assign(n, 0);
+  free.forEach([&](CellIndex c) {
+    if (!good.test(c)) env_.rank[c] = 1;
+  });
+  auto forced = [&](CellIndex c, uint32_t round) {
+    for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
+      const uint32_t due = dueAt(c, req_.startState, v);
+      if (!due) continue;
+      auto breaks = [&](CellIndex o) {
+        if (env_.rank[o] && env_.rank[o] < round) return true;
+        for (size_t r = 0; r < responses_.size(); ++r)
+          if ((due >> r & 1) && !env_.bodies[r].test(o)) return true;
+        return false;
+      };
+      bool every = breaks(c);   // staying
+      const uint8_t mask = g_.moveMask(c);
+      for (int d = 0; d < g_.directions() && every; ++d) {
+        if (!(mask & (1u << d))) continue;
+        bool some = false;
+        if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { some = some || breaks(o); });
+        else some = breaks(g_.step(c, d));
+        every = some;
+      }
+      if (every) return true;
+    }
+    return false;
+  };
+  // Round 2 looks at every cell (a response may fail far from any bad
+  // cell); later rounds only at the neighbours of the round before.
+  std::vector<CellIndex> candidates;
+  good.forEach([&](CellIndex c) { candidates.push_back(c); });
+  for (uint32_t round = 2; !candidates.empty(); ++round) {
+    std::vector<CellIndex> joined;
+    for (CellIndex c : candidates)
+      if (!env_.rank[c] && forced(c, round)) joined.push_back(c);
+    for (CellIndex c : joined) env_.rank[c] = round;
+    CellBits seen(n);
+    candidates.clear();
+    for (CellIndex x : joined)
+      g_.forEachPredecessor(x, [&](CellIndex p) {
+        if (!env_.rank[p] && free.test(p) && !seen.test(p)) {
+          seen.set(p);
+          candidates.push_back(p);
+        }
+      });
+    std::sort(candidates.begin(), candidates.end());
+  }
+}
+
 void Solver::counterPlay(const CellSet& from) {
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
@@ -924,8 +1038,14 @@ void Solver::counterPlay(const CellSet& from) {
                            ? "the grid is too large for the counter-strategy (more than " + std::to_string(kCounterCells) + " cells)"
                        : !req_.exact ? "the counter-strategy needs the exact game (WinningRequest::exact)"
                        : chain_.empty() ? "the mission has no step to defeat"
-                                        : "the counter-strategy is made for missions of actions with G, F and G F conjuncts only "
-                                          "(no reactions, next-step responses or G (q -> G s))";
+                       : !responses_.empty() && g_.cellCount() > kCounterResponseCells
+                           ? "the grid is too large for the counter-strategy with next-step responses (more than " +
+                                 std::to_string(kCounterResponseCells) + " cells)"
+                       : !responses_.empty() && responseInputs().size() > kCounterInputs
+                           ? "the next-step responses read more than " + std::to_string(kCounterInputs) +
+                                 " inputs: too many valuations for the counter-strategy"
+                                        : "the counter-strategy is made for missions of actions with G, F, G F and "
+                                          "next-step response conjuncts only (no reactions or G (q -> G s))";
     return;
   }
   if (from.empty()) return;
@@ -934,6 +1054,8 @@ void Solver::counterPlay(const CellSet& from) {
     if (!winsFrom(0, c)) { start = c; break; }
   CounterPlay play;
   play.start = start;
+  if (!responses_.empty()) counterResponses();
+  play.inputs = env_.inputs;
   // Where the G conjuncts hold at a chain position: before a move, after
   // another action (its new facts and events). A cell outside breaks one.
   std::map<size_t, CellBits> goods;
@@ -997,6 +1119,7 @@ void Solver::counterPlay(const CellSet& from) {
       // Another action: done where the robot is; its effects may break a G conjunct.
       CounterMove act{c, c, c, false, action};
       act.step = chain_[pos];
+      act.inputs.assign(env_.inputs.size(), false);
       play.moves.push_back(act);
       for (const auto& e : a.objectEffects) placed[e.object] = e.place ? 1 + uint64_t(c) : 0;
       if (!good(pos).test(c)) {
@@ -1020,23 +1143,79 @@ void Solver::counterPlay(const CellSet& from) {
         it = noSlip_.emplace(action, reachFixpoint(g_.withoutSlips(), *within_.at(action).set, *a.motionTarget)).first;
       if (it->second.layerOf(c) != kNoLayer && it->second.layerOf(c) > 0) dir = strategyMove(g_.withoutSlips(), it->second, c);
     }
-    if (dir < 0) {
-      play.moves.push_back({c, c, c, true, action});
-      continue;   // the same state again: the loop closes
-    }
-    const CellIndex intended = g_.step(c, dir);
-    std::vector<CellIndex> outcomes;
-    if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outcomes.push_back(o); });
-    else outcomes.push_back(intended);
+    auto outcomesOf = [&](int d) {
+      std::vector<CellIndex> out;
+      if (d < 0) out.push_back(c);
+      else if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { out.push_back(o); });
+      else out.push_back(g_.step(c, d));
+      return out;
+    };
+    // The robot's move when the responses in `due` are due: the shield's
+    // (Executor::startMove) — the strategy's move if it answers them, else
+    // the answering move of lowest layer, else it stays.
+    auto robotMove = [&](uint32_t due) {
+      if (!due) return dir;
+      auto answers = [&](int d) {
+        for (CellIndex o : outcomesOf(d))
+          for (size_t r = 0; r < responses_.size(); ++r)
+            if ((due >> r & 1) && !responses_[r].answer.test(o)) return false;
+        return true;
+      };
+      if (answers(dir)) return dir;
+      int best = -1;
+      uint32_t bestLayer = kNoLayer;
+      const uint8_t mask = g_.moveMask(c);
+      for (int d = 0; d < g_.directions(); ++d) {
+        if (!(mask & (1u << d)) || !answers(d)) continue;
+        const uint32_t l = attr.layerOf(g_.step(c, d));
+        if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
+      }
+      return best;
+    };
     const CellBits& safe = good(pos);
+    // How much an outcome o of the robot's move from c hurts it: a broken G
+    // conjunct, a due response not answered, deeper into where the
+    // responses cannot be kept (env_.rank), then outside the rank's
+    // attractor away from the target, then outside it.
+    auto harm = [&](CellIndex o, uint32_t due) {
+      if (!safe.test(o)) return 5;
+      for (size_t r = 0; r < responses_.size(); ++r)
+        if ((due >> r & 1) && !env_.bodies[r].test(o)) return 4;
+      if (!env_.rank.empty() && env_.rank[o] && (!env_.rank[c] || env_.rank[o] < env_.rank[c])) return 3;
+      if (outsideRank(action, c, o) && !a.motionTarget->contains(o)) return 2;
+      if (outsideRank(action, c, o)) return 1;
+      return 0;
+    };
+    // The environment picks the inputs first (every valuation tried, the
+    // first that hurts most), then the slide.
+    const PlanState& st = m_.plan.steps[chain_[pos]].before;
+    uint32_t bestValuation = 0;
+    int bestHarm = -1;
+    for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
+      const uint32_t due = dueAt(c, st, v);
+      int h = 0;
+      for (CellIndex o : outcomesOf(robotMove(due))) h = std::max(h, harm(o, due));
+      if (h > bestHarm) { bestHarm = h; bestValuation = v; }
+    }
+    const uint32_t due = dueAt(c, st, bestValuation);
+    const int d = robotMove(due);
+    std::vector<bool> valuation(env_.inputs.size());
+    for (size_t k = 0; k < env_.inputs.size(); ++k) valuation[k] = bestValuation >> k & 1;
+    const CellIndex intended = d < 0 ? c : g_.step(c, d);
+    const std::vector<CellIndex> outcomes = outcomesOf(d);
     std::optional<CellIndex> pick;
-    for (CellIndex o : outcomes) if (!pick && !safe.test(o)) pick = o;
-    for (CellIndex o : outcomes) if (!pick && outsideRank(action, c, o) && !a.motionTarget->contains(o)) pick = o;
-    for (CellIndex o : outcomes) if (!pick && outsideRank(action, c, o)) pick = o;
+    for (CellIndex o : outcomes)
+      if (!pick && harm(o, due) == bestHarm && bestHarm > 0) pick = o;
     const CellIndex to = pick ? *pick : (std::find(outcomes.begin(), outcomes.end(), intended) != outcomes.end() ? intended : outcomes.front());
-    play.moves.push_back({c, to, intended, false, action});
+    CounterMove mv{c, to, intended, d < 0, action};
+    mv.inputs = std::move(valuation);
+    play.moves.push_back(std::move(mv));
     if (!safe.test(to)) {
       play.breaksSafety = true;
+      break;
+    }
+    if (harm(to, due) == 4) {
+      play.breaksResponse = true;
       break;
     }
     c = to;
@@ -1067,7 +1246,9 @@ WinningResult Solver::run() {
       for (const auto& item : spec_.items)
         breaks = breaks || (item.kind == ConjunctKind::Safety && !cellsWhere(g_, item.body, req_.startState, true).test(c));
       if (breaks) res_.counter = CounterPlay{c, {}, std::nullopt, true};
-      else res_.counterNote = "the start is refused by a conjunct that the run would not break yet";
+      else if (chain_.empty())
+        res_.counterNote = "the mission has no step for the counter-strategy to defeat (its goals hold at the start)";
+      else if (!counterPossible()) res_.counterNote = "the start is refused by a conjunct that the run would not break yet";
       break;
     }
   }
@@ -1210,7 +1391,11 @@ WinningResult Solver::run() {
   }
   res_.region = regionAt(cycleAt_ < chain_.size() ? cycleAt_ : 0, safe0);
   res_.reachMs += msSince(t0);
-  if (start_refused_) return finish();
+  if (start_refused_) {
+    // A start the responses refuse: the environment plays from there.
+    if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+    return finish();
+  }
 
   // Algorithm 7: the legs in execution order, each starting where the last
   // can end; then the G F cycle again from its own end until the set of

@@ -45,17 +45,22 @@ struct WinningRequest {
 // "Counter-strategies"): a run in which the robot does its best and the
 // environment, choosing every slide, defeats it — a move that ends where a
 // G conjunct fails, or a part that repeats for ever without ending its leg.
+// Where next-step responses read inputs, the environment also sets the
+// inputs at each decision point, before the robot decides.
 struct CounterMove {
   CellIndex from = 0, to = 0, intended = 0;   // to != intended: a slide the environment chose
   bool stay = false;                            // the robot has no way on and stays a tick
   uint32_t action = 0;                          // the move it is trying, or the action it does
   std::optional<size_t> step;                   // another action than a move: its plan step (from = to)
+  std::vector<bool> inputs;                     // the inputs the environment set first (CounterPlay::inputs)
 };
 struct CounterPlay {
   CellIndex start = 0;
   std::vector<CounterMove> moves;
   std::optional<size_t> loopFrom;   // moves[loopFrom..] repeat for ever
   bool breaksSafety = false;        // the run ends where a G conjunct fails (the start, with no moves)
+  bool breaksResponse = false;      // ... or where a due next-step response is not answered
+  std::vector<uint32_t> inputs;     // the inputs the environment sets (ids), all false at the start
 };
 
 struct WinningResult {

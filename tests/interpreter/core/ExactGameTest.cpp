@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <map>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -487,7 +488,8 @@ struct InputGame {
 // input schedule, as the checker confirms. (Solving the responses one
 // after the other, or one move for every answer at once, failed here.)
 TEST(ExactGame, NextResponsesMatchTheInputGame) {
-  size_t realizable = 0, unrealizable = 0, together = 0, safeSets = 0;
+  size_t realizable = 0, unrealizable = 0, together = 0, safeSets = 0, counters = 0, lassos = 0, responseBroken = 0;
+  std::map<std::string, size_t> notes;   // why no counter-run was made
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
     Scene s = randomScene(seed + 3000000);
@@ -555,6 +557,26 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
     ASSERT_EQ(m->winning.realizable, bool(win[s.start])) << d.output();
     if (!win[s.start]) {
       ++unrealizable;
+      // The environment's answer, inputs and slides, replays as a run the
+      // checker finds violated, with every grid rule (and the lasso) kept.
+      std::string why;
+      auto lines = d.state.counterTrace(*m, why);
+      if (!lines) {
+        // Only a mission with no step to play (the robot starts where its
+        // goals hold) goes without one.
+        ASSERT_TRUE(m->synth.plan.steps.empty()) << why << "\n" << d.output();
+        notes[why] += 1;
+        continue;
+      }
+      const auto parsed = check::parseTraceLines(*lines);
+      const check::CheckReport rep = check::checkMission(parsed.events, "m");
+      std::string text;
+      for (const auto& l : *lines) text += l + "\n";
+      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
+      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      ++counters;
+      lassos += m->winning.counter->loopFrom.has_value();
+      responseBroken += m->winning.counter->breaksResponse;
       continue;
     }
     ++realizable;
@@ -573,6 +595,9 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(together, count / 4);
   EXPECT_GE(safeSets, count / 2);
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  EXPECT_GE(counters, unrealizable * 99 / 100);
+  std::printf("  counter-runs: %zu violated (%zu lassos, %zu break a due response)\n", counters, lassos, responseBroken);
   std::printf("next-step responses: %u worlds, %zu realizable, %zu unrealizable, %zu with triggers that may come "
               "together, %zu safe sets compared\n",
               count, realizable, unrealizable, together, safeSets);
