@@ -107,11 +107,18 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   };
   m.plan.factAtoms = factAtoms;
   std::vector<size_t> fs, gfs, rs;
+  // A reaction's detour, or the shield of a next-step response, can take
+  // the robot away from a place the prediction says it is in: every place
+  // the plan needs is then guarded by its move (found by ExactGame's long
+  // mode: a patrol whose targets all held at the start had no move, the
+  // shield pushed the robot off, and its tree failed).
+  bool keepPlaces = false;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     switch (spec.items[i].kind) {
       case ConjunctKind::Reach: fs.push_back(i); break;
       case ConjunctKind::Recur: gfs.push_back(i); break;
-      case ConjunctKind::Reaction: rs.push_back(i); break;
+      case ConjunctKind::Reaction: rs.push_back(i); keepPlaces = true; break;
+      case ConjunctKind::NextResponse: keepPlaces = true; break;
       default: break;
     }
   }
@@ -139,7 +146,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     for (size_t attempt = 0;; ++attempt) {
       m.plan.steps.clear();
       st = start;
-      pass = planPass(order, spec, model, resolver, m.plan, st, !rs.empty(), control, &hints);
+      pass = planPass(order, spec, model, resolver, m.plan, st, keepPlaces, control, &hints);
       if (pass.error.empty()) break;
       if (pass.interrupted) return interrupted();
       size_t k = pass.failedAt;
@@ -175,7 +182,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
         const bool seenStart = std::find(cycleStarts.begin(), cycleStarts.end(), cyc) != cycleStarts.end();
         cycleStarts.push_back(cyc);
         size_t begin = m.plan.steps.size();
-        Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, !rs.empty(), control, &hints);
+        Pass again = planPass(gfOrder, spec, model, resolver, m.plan, cyc, keepPlaces, control, &hints);
         if (again.interrupted) return interrupted();
         if (!again.error.empty()) {
           m.error = spec.items[gfOrder[again.failedAt]].text + " cannot be repeated: " + again.error;

@@ -1471,6 +1471,45 @@ WinningResult Solver::run() {
   // robot may then be anywhere an answer can leave it.
   if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
 
+  // A place the plan found held is guarded by its move (keepPlaces): the
+  // robot waits there while every condition holds, and a next-step
+  // response due there that staying does not answer makes the shield push
+  // it (Executor::enforceResponses) along any move that answers. From
+  // wherever such a push may end, every move of the mission must still be
+  // winnable (sound, conservative; found by ExactGame's long mode: a patrol
+  // whose targets all held at the start, pushed off one, could not return).
+  if (limits_ && !m_.plan.standby.empty()) {
+    for (uint32_t standby : m_.plan.standby) {
+      const GroundAction& s = m_.plan.actions[standby];
+      if (!s.isMotion()) continue;
+      for (CellIndex h : *s.motionTarget) {
+        if (!visited.test(h)) continue;
+        for (size_t k = 0; k < limits_->size(); ++k) {
+          const ResponseDemand& d = (*limits_)[k];
+          if (!d.trigger.test(h) || d.answer.test(h)) continue;
+          const uint8_t mask = g_.moveMask(h);
+          for (int dir = 0; dir < g_.directions(); ++dir) {
+            if (!(mask & (1u << dir))) continue;
+            std::vector<CellIndex> outs;
+            if (g_.isSlippery(h)) g_.forEachSuccessor(h, [&](CellIndex o) { outs.push_back(o); });
+            else outs.push_back(g_.step(h, dir));
+            bool answers = true;
+            for (CellIndex o : outs) answers = answers && d.answer.test(o);
+            if (!answers) continue;
+            for (CellIndex o : outs)
+              for (const auto& [action, idx] : res_.attractorOf)
+                if (!res_.attractors[idx].cells.test(o)) {
+                  if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+                  fail(s.label + ": the robot waits at " + cellName(grid_, h) +
+                       " with its place held, a next-step response due there may push it to " + cellName(grid_, o) +
+                       ", and " + m_.plan.actions[action].label + " cannot be won from there");
+                  return finish();
+                }
+          }
+        }
+      }
+    }
+  }
   for (const Response& r : responses_) res_.responseAnswers.push_back(r.answer);
   // A next-step response that is due where the mission gives way still
   // moves the robot on its last tick (Executor::enforceResponses): the next
