@@ -374,7 +374,19 @@ void Executor::tickOnce() {
         l.wasPending = engine_->pending(uint32_t(r));
       }
     }
-    if (active_ && atRest) enforceResponses(moving_);
+    if (active_ && atRest) {
+      // A pass that ends now starts again (a G F cycle) at the next tick with
+      // the cycle's first move: a push the shield makes now must follow that
+      // move's strategy, not the finished leg's (found by ExactGame's long
+      // mode: the push left the next leg's attractor).
+      const Attractor* next = nullptr;
+      if (s == bt::Status::Success && active_->recurring())
+        for (size_t i = active_->synth.cycleSteps.begin; i < active_->synth.cycleSteps.end && !next; ++i) {
+          const uint32_t a = active_->synth.plan.steps[i].action;
+          if (active_->synth.plan.actions[a].isMotion()) next = strategyFor(a);
+        }
+      enforceResponses(moving_, next);
+    }
     if (!stale) noteWitnessed();
     if (s != bt::Status::Running && active_) finishPass(s);
   }
@@ -591,20 +603,27 @@ bool Executor::stayingAnswersResponses() const {
   return true;
 }
 
-void Executor::enforceResponses(bool movedThisTick) {
+void Executor::enforceResponses(bool movedThisTick, const Attractor* next) {
   if (movedThisTick) return;
   // The robot stays this step: that answers a due response only if its
-  // cell already satisfies it; otherwise it must move now.
+  // cell already satisfies it; otherwise it must move now, by the allowed
+  // move of lowest layer of the strategy that goes on (`next`, else the
+  // current move's).
   if (stayingAnswersResponses()) return;
   for (size_t id = 0; id < runs_.size(); ++id)
     if (runs_[id].started && !active_->synth.plan.actions[id].isMotion()) halt(static_cast<uint32_t>(id));
+  const Attractor* attr = next ? next : current_motion_ >= 0 ? strategyFor(uint32_t(current_motion_)) : nullptr;
   const uint8_t mask = game_->moveMask(robot_cell_);
-  for (int d = 0; d < game_->directions(); ++d)
-    if ((mask & (1u << d)) && shieldAllows(robot_cell_, d)) {
-      say("a next-step response moves " + robotName() + " now");
-      startMove(d);
-      return;
-    }
+  int best = -1;
+  uint32_t bestLayer = kNoLayer;
+  for (int d = 0; d < game_->directions(); ++d) {
+    if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
+    const uint32_t l = attr ? attr->layerOf(game_->step(robot_cell_, d)) : 0;
+    if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
+  }
+  if (best < 0) return;
+  say("a next-step response moves " + robotName() + " now");
+  startMove(best);
 }
 
 void Executor::advanceMotion() {

@@ -122,7 +122,7 @@ class Executor final : private bt::Host, private WorldView {
   void advanceMotion();
   void startMove(int dir);
   bool shieldAllows(CellIndex from, int dir) const;
-  void enforceResponses(bool movedThisTick);
+  void enforceResponses(bool movedThisTick, const Attractor* next = nullptr);
   // Every next-step response due now is answered if the robot stays put.
   bool stayingAnswersResponses() const;
   void applyEffects(const GroundAction& a);
