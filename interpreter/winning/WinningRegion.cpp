@@ -705,18 +705,22 @@ class Solver {
   // response conjuncts: no reactions or G (q -> G s), whose answers the
   // counter-run would have to time.
   bool counterPossible() const {
-    if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty() || !m_.reactions.empty()) return false;
+    if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty()) return false;
     bool responses = false;
     for (const auto& item : spec_.items) {
-      if (item.kind == ConjunctKind::PersistResponse || item.kind == ConjunctKind::Reaction) return false;
+      if (item.kind == ConjunctKind::PersistResponse) return false;
       responses = responses || item.kind == ConjunctKind::NextResponse;
     }
-    return !responses || (g_.cellCount() <= kCounterResponseCells && responseInputs().size() <= kCounterInputs);
+    if (responses && !m_.reactions.empty()) return false;
+    return (!responses && m_.reactions.empty()) ||
+           (g_.cellCount() <= kCounterResponseCells && responseInputs().size() <= kCounterInputs);
   }
+  // The inputs the environment sets in a counter-run: those the triggers of
+  // next-step responses and reactions read.
   std::vector<uint32_t> responseInputs() const {
     std::vector<uint32_t> ids;
     for (const auto& item : spec_.items)
-      if (item.kind == ConjunctKind::NextResponse)
+      if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::Reaction)
         for (const auto& a : item.trigger.atoms())
           if (a.kind == AtomRef::Kind::Input && std::find(ids.begin(), ids.end(), a.id) == ids.end()) ids.push_back(a.id);
     std::sort(ids.begin(), ids.end());
@@ -734,30 +738,32 @@ class Solver {
   };
   CounterEnv env_;
   void counterResponses();
-  // The responses due at c under the inputs `v` (bit k: env_.inputs[k]).
+  // Whether f holds at c under the inputs `v` (bit k: env_.inputs[k]).
+  bool holdsAt(const StateFormula& f, CellIndex c, const PlanState& st, uint32_t v) const {
+    return f.evalWith([&](const AtomRef& a) -> bool {
+      switch (a.kind) {
+        case AtomRef::Kind::True: return true;
+        case AtomRef::Kind::False: return false;
+        case AtomRef::Kind::RobotIn: return a.cells.contains(c);
+        case AtomRef::Kind::ObjectIn: {
+          const auto& o = st.objects[a.id];
+          return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+        }
+        case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
+        case AtomRef::Kind::Event: return false;
+        case AtomRef::Kind::Input: {
+          const size_t k = size_t(std::lower_bound(env_.inputs.begin(), env_.inputs.end(), a.id) - env_.inputs.begin());
+          return k < env_.inputs.size() && (v >> k & 1);
+        }
+      }
+      return false;
+    });
+  }
+  // The responses due at c under the inputs `v`.
   uint32_t dueAt(CellIndex c, const PlanState& st, uint32_t v) const {
     uint32_t due = 0;
-    for (size_t r = 0; r < responses_.size(); ++r) {
-      const bool holds = responses_[r].item->trigger.evalWith([&](const AtomRef& a) -> bool {
-        switch (a.kind) {
-          case AtomRef::Kind::True: return true;
-          case AtomRef::Kind::False: return false;
-          case AtomRef::Kind::RobotIn: return a.cells.contains(c);
-          case AtomRef::Kind::ObjectIn: {
-            const auto& o = st.objects[a.id];
-            return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
-          }
-          case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
-          case AtomRef::Kind::Event: return false;
-          case AtomRef::Kind::Input: {
-            const size_t k = size_t(std::lower_bound(env_.inputs.begin(), env_.inputs.end(), a.id) - env_.inputs.begin());
-            return k < env_.inputs.size() && (v >> k & 1);
-          }
-        }
-        return false;
-      });
-      if (holds) due |= uint32_t(1) << r;
-    }
+    for (size_t r = 0; r < responses_.size(); ++r)
+      if (holdsAt(responses_[r].item->trigger, c, st, v)) due |= uint32_t(1) << r;
     return due;
   }
 
@@ -1044,8 +1050,12 @@ void Solver::counterPlay(const CellSet& from) {
                        : !responses_.empty() && responseInputs().size() > kCounterInputs
                            ? "the next-step responses read more than " + std::to_string(kCounterInputs) +
                                  " inputs: too many valuations for the counter-strategy"
-                                        : "the counter-strategy is made for missions of actions with G, F, G F and "
-                                          "next-step response conjuncts only (no reactions or G (q -> G s))";
+                                        : !m_.reactions.empty() && !responses_.empty()
+                           ? "the counter-strategy is not made for a mission with both reactions and next-step responses"
+                       : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
+                                                     " inputs, or the grid has more than " +
+                                                     std::to_string(kCounterResponseCells) + " cells"
+                                        : "the counter-strategy is not made for G (q -> G s)";
     return;
   }
   if (from.empty()) return;
@@ -1055,21 +1065,22 @@ void Solver::counterPlay(const CellSet& from) {
   CounterPlay play;
   play.start = start;
   if (!responses_.empty()) counterResponses();
+  else env_.inputs = responseInputs();
   play.inputs = env_.inputs;
   // Where the G conjuncts hold at a chain position: before a move, after
   // another action (its new facts and events). A cell outside breaks one.
-  std::map<size_t, CellBits> goods;
-  auto good = [&](size_t pos) -> const CellBits& {
-    auto it = goods.find(pos);
+  std::map<size_t, CellBits> goods;   // by plan step
+  auto good = [&](size_t stepIndex) -> const CellBits& {
+    auto it = goods.find(stepIndex);
     if (it != goods.end()) return it->second;
-    const PlanStep& step = m_.plan.steps[chain_[pos]];
+    const PlanStep& step = m_.plan.steps[stepIndex];
     const GroundAction& a = m_.plan.actions[step.action];
     const PlanState& st = a.isMotion() ? step.before : step.after;
     const std::vector<uint32_t> events = a.isMotion() ? std::vector<uint32_t>{} : a.emits;
     CellBits all = freeCells(g_);
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::Safety) all &= cellsWhere(g_, item.body, st, true, events);
-    return goods.emplace(pos, std::move(all)).first->second;
+    return goods.emplace(stepIndex, std::move(all)).first->second;
   };
   // Outside the attractor of the round in which c left the move's one: a
   // cell whose rank is at most c's (c inside the final attractor: the
@@ -1079,27 +1090,190 @@ void Solver::counterPlay(const CellSet& from) {
     return rank[o] <= rank[c] && rank[c] != kInside;
   };
   const size_t n = g_.cellCount();
-  // (position, cell, where the run's actions left objects) -> index of the
-  // move made from there: a state seen again closes the lasso.
+  // Where the robot is in the tree: chain position `pos`, or step k of
+  // reaction `react` (which then resumes `pos`).
+  struct Where {
+    size_t pos = 0;
+    int react = -1;
+    size_t k = 0;
+  };
+  auto stepOf = [&](const Where& w) {
+    return w.react < 0 ? chain_[w.pos] : m_.reactions[size_t(w.react)].steps.begin + w.k;
+  };
+  // To the next step; false when the mission is complete.
+  auto advance = [&](Where& w) {
+    if (w.react >= 0) {
+      const StepRange& r = m_.reactions[size_t(w.react)].steps;
+      if (r.begin + ++w.k < r.end) return true;
+      w.react = -1;   // answered: the interrupted leg goes on
+      w.k = 0;
+      return true;
+    }
+    auto next = nextInChain(w.pos);
+    if (!next) return false;
+    w.pos = *next;
+    return true;
+  };
+  // A leg ends as soon as the robot is in its target; false: complete.
+  const size_t bound = m_.plan.steps.size() + chain_.size() + 1;
+  auto settle = [&](Where& w, CellIndex c) {
+    for (size_t k = 0; k < bound; ++k) {
+      const GroundAction& a = m_.plan.actions[m_.plan.steps[stepOf(w)].action];
+      if (!a.isMotion() || !a.motionTarget->contains(c)) return true;
+      if (!advance(w)) return false;
+    }
+    return true;
+  };
+  // The robot's move for `action` from c: the strategy's, else the move
+  // alone's, else slides ignored, else none (-1).
+  auto strategyDir = [&](uint32_t action, CellIndex c) {
+    const GroundAction& a = m_.plan.actions[action];
+    const Attractor& attr = res_.attractors[res_.attractorOf.at(action)];
+    const auto whole = res_.unrestricted.find(action);
+    const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
+    if (attr.layerOf(c) != kNoLayer && attr.layerOf(c) > 0) return strategyMove(g_, attr, c);
+    if (u.layerOf(c) != kNoLayer && u.layerOf(c) > 0) return strategyMove(g_, u, c);
+    auto it = noSlip_.find(action);
+    if (it == noSlip_.end())
+      it = noSlip_.emplace(action, reachFixpoint(g_.withoutSlips(), *within_.at(action).set, *a.motionTarget)).first;
+    if (it->second.layerOf(c) != kNoLayer && it->second.layerOf(c) > 0) return strategyMove(g_.withoutSlips(), it->second, c);
+    return -1;
+  };
+  auto outcomesFrom = [&](CellIndex c, int d) {
+    std::vector<CellIndex> out;
+    if (d < 0) out.push_back(c);
+    else if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { out.push_back(o); });
+    else out.push_back(g_.step(c, d));
+    return out;
+  };
+
+  // Reactions: the environment raises a trigger once, at a cell where the
+  // answer cannot be won from there (outside its first move's attractor),
+  // or from which it can make the answer end where the interrupted leg
+  // cannot be won; it steers the robot there by its slides (a search over
+  // the closed loop), and inside the answer towards that end.
+  bool recurring = false;
+  for (const auto& item : spec_.items) recurring = recurring || item.kind == ConjunctKind::Recur;
+  std::optional<std::pair<size_t, CellIndex>> raiseAt;   // (chain position, cell)
+  int raiseReaction = -1;
+  uint32_t raiseValuation = 0;
+  std::map<std::pair<size_t, CellIndex>, CellIndex> steerMain;   // slide choices on the way
+  std::map<CellIndex, CellIndex> steerAnswer;                    // ... and inside the answer
+  if (!m_.reactions.empty()) {
+    // Does raising reaction r at (pos, c) win? Sets steerAnswer for an
+    // answer that can be made to end badly.
+    auto raiseWins = [&](size_t pos, CellIndex c, int& r, uint32_t& v) {
+      const PlanState& st = m_.plan.steps[chain_[pos]].before;
+      for (size_t ri = 0; ri < m_.reactions.size(); ++ri) {
+        const auto& re = m_.reactions[ri];
+        const StateFormula& q = spec_.items[re.item].trigger;
+        std::optional<uint32_t> val;
+        for (uint32_t x = 0; x < (uint32_t(1) << env_.inputs.size()) && !val; ++x)
+          if (holdsAt(q, c, st, x)) val = x;
+        if (!val) continue;
+        std::optional<uint32_t> move;
+        size_t motions = 0;
+        for (size_t i = re.steps.begin; i < re.steps.end; ++i)
+          if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) {
+            if (!move) move = m_.plan.steps[i].action;
+            ++motions;
+          }
+        if (!move) continue;
+        const Attractor& ra = res_.attractors[res_.attractorOf.at(*move)];
+        if (!ra.cells.test(c) && !m_.plan.actions[*move].motionTarget->contains(c)) {
+          r = int(ri);
+          v = *val;
+          steerAnswer.clear();
+          return true;
+        }
+        // The answer's ends the slides can reach from c, with the way there.
+        if (motions != 1) continue;
+        const uint32_t leg = m_.plan.steps[chain_[pos]].action;
+        if (!m_.plan.actions[leg].isMotion()) continue;
+        const Attractor& la = res_.attractors[res_.attractorOf.at(leg)];
+        if (!la.cells.test(c)) continue;   // the leg is lost already: the slides do it
+        std::map<CellIndex, CellIndex> parent{{c, c}};
+        std::vector<CellIndex> work{c};
+        for (size_t i = 0; i < work.size(); ++i) {
+          const CellIndex x = work[i];
+          if (m_.plan.actions[*move].motionTarget->contains(x)) {
+            if (la.cells.test(x)) continue;
+            // A bad end: the way back to c is the steering.
+            steerAnswer.clear();
+            for (CellIndex y = x; y != c; y = parent.at(y)) steerAnswer[parent.at(y)] = y;
+            r = int(ri);
+            v = *val;
+            return true;
+          }
+          for (CellIndex o : outcomesFrom(x, strategyDir(*move, x)))
+            if (parent.emplace(o, x).second) work.push_back(o);
+        }
+      }
+      return false;
+    };
+    // Breadth-first over (position, cell) of the main tree, the slides
+    // the environment's, to the first state where raising wins.
+    std::map<std::pair<size_t, CellIndex>, std::optional<std::pair<std::pair<size_t, CellIndex>, CellIndex>>> parentOf;
+    std::vector<std::pair<size_t, CellIndex>> work;
+    Where w0;
+    if (settle(w0, start) || recurring) {
+      parentOf.emplace(std::pair{w0.pos, start}, std::nullopt);
+      work.push_back({w0.pos, start});
+    }
+    for (size_t i = 0; i < work.size() && work.size() < (size_t(1) << 20); ++i) {
+      const auto [pos, c] = work[i];
+      int r = -1;
+      uint32_t v = 0;
+      if (raiseWins(pos, c, r, v)) {
+        raiseAt = work[i];
+        raiseReaction = r;
+        raiseValuation = v;
+        for (auto at = work[i]; parentOf.at(at); at = parentOf.at(at)->first) steerMain[parentOf.at(at)->first] = parentOf.at(at)->second;
+        break;
+      }
+      const uint32_t action = m_.plan.steps[chain_[pos]].action;
+      const GroundAction& a = m_.plan.actions[action];
+      std::vector<std::pair<Where, CellIndex>> nexts;
+      // A patrol whose places all hold waits where it is (its tree keeps
+      // ticking); that state is kept for a raise too.
+      if (!a.isMotion()) {
+        Where w{pos};
+        if (advance(w) && (settle(w, c) || recurring)) nexts.push_back({w, c});
+      } else if (!a.motionTarget->contains(c)) {
+        for (CellIndex o : outcomesFrom(c, strategyDir(action, c))) {
+          if (!good(chain_[pos]).test(o)) continue;
+          Where w{pos};
+          if (settle(w, o) || recurring) nexts.push_back({w, o});
+        }
+      }
+      for (const auto& [w, o] : nexts)
+        if (parentOf.emplace(std::pair{w.pos, o}, std::pair{work[i], o}).second) work.push_back({w.pos, o});
+    }
+  }
+
+  // (step, cell, raised, where the run's actions left objects) -> index of
+  // the move made from there: a state seen again closes the lasso.
   std::map<std::vector<uint64_t>, size_t> seen;
   std::map<uint32_t, uint64_t> placed;   // object -> 1 + the cell a Place left it in, 0 once picked
-  size_t pos = 0;
+  Where w;
   CellIndex c = start;
+  bool raised = false;
   auto done = [&] {
     res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
   };
   for (;;) {
-    // A leg ends as soon as the robot is in its target.
-    bool finished = false;
-    for (size_t k = 0; k < chain_.size(); ++k) {
-      const GroundAction& a = m_.plan.actions[m_.plan.steps[chain_[pos]].action];
-      if (!a.isMotion() || !a.motionTarget->contains(c)) break;
-      auto next = nextInChain(pos);
-      if (!next) { finished = true; break; }
-      pos = *next;
+    const bool going = settle(w, c);
+    uint32_t valuationNow = 0;
+    if (!raised && w.react < 0 && raiseAt && *raiseAt == std::pair{w.pos, c}) {
+      raised = true;
+      valuationNow = raiseValuation;
+      w.react = raiseReaction;
+      w.k = 0;
+      if (!settle(w, c)) return done();
+    } else if (!going) {
+      return done();
     }
-    if (finished) return done();
-    std::vector<uint64_t> key{uint64_t(pos) * n + c};
+    std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow};
     for (const auto& [object, where] : placed) {
       key.push_back(object);
       key.push_back(where);
@@ -1113,43 +1287,31 @@ void Solver::counterPlay(const CellSet& from) {
       return;
     }
     seen.emplace(key, play.moves.size());
-    const uint32_t action = m_.plan.steps[chain_[pos]].action;
+    const size_t stepIndex = stepOf(w);
+    const uint32_t action = m_.plan.steps[stepIndex].action;
     const GroundAction& a = m_.plan.actions[action];
+    auto bits = [&](uint32_t v) {
+      std::vector<bool> out(env_.inputs.size());
+      for (size_t k = 0; k < env_.inputs.size(); ++k) out[k] = v >> k & 1;
+      return out;
+    };
     if (!a.isMotion()) {
       // Another action: done where the robot is; its effects may break a G conjunct.
       CounterMove act{c, c, c, false, action};
-      act.step = chain_[pos];
-      act.inputs.assign(env_.inputs.size(), false);
+      act.step = stepIndex;
+      act.inputs = bits(valuationNow);
       play.moves.push_back(act);
       for (const auto& e : a.objectEffects) placed[e.object] = e.place ? 1 + uint64_t(c) : 0;
-      if (!good(pos).test(c)) {
+      if (!good(stepIndex).test(c)) {
         play.breaksSafety = true;
         break;
       }
-      auto next = nextInChain(pos);
-      if (!next) return done();
-      pos = *next;
+      if (!advance(w)) return done();
       continue;
     }
     const Attractor& attr = res_.attractors[res_.attractorOf.at(action)];
-    const auto whole = res_.unrestricted.find(action);
-    const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
-    int dir = -1;
-    if (attr.layerOf(c) != kNoLayer && attr.layerOf(c) > 0) dir = strategyMove(g_, attr, c);
-    else if (u.layerOf(c) != kNoLayer && u.layerOf(c) > 0) dir = strategyMove(g_, u, c);
-    else {
-      auto it = noSlip_.find(action);
-      if (it == noSlip_.end())
-        it = noSlip_.emplace(action, reachFixpoint(g_.withoutSlips(), *within_.at(action).set, *a.motionTarget)).first;
-      if (it->second.layerOf(c) != kNoLayer && it->second.layerOf(c) > 0) dir = strategyMove(g_.withoutSlips(), it->second, c);
-    }
-    auto outcomesOf = [&](int d) {
-      std::vector<CellIndex> out;
-      if (d < 0) out.push_back(c);
-      else if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { out.push_back(o); });
-      else out.push_back(g_.step(c, d));
-      return out;
-    };
+    const int dir = strategyDir(action, c);
+    auto outcomesOf = [&](int d) { return outcomesFrom(c, d); };
     // The robot's move when the responses in `due` are due: the shield's
     // (Executor::startMove) — the strategy's move if it answers them, else
     // the answering move of lowest layer, else it stays.
@@ -1172,7 +1334,7 @@ void Solver::counterPlay(const CellSet& from) {
       }
       return best;
     };
-    const CellBits& safe = good(pos);
+    const CellBits& safe = good(stepIndex);
     // How much an outcome o of the robot's move from c hurts it: a broken G
     // conjunct, a due response not answered, deeper into where the
     // responses cannot be kept (env_.rank), then outside the rank's
@@ -1188,27 +1350,38 @@ void Solver::counterPlay(const CellSet& from) {
     };
     // The environment picks the inputs first (every valuation tried, the
     // first that hurts most), then the slide.
-    const PlanState& st = m_.plan.steps[chain_[pos]].before;
-    uint32_t bestValuation = 0;
+    const PlanState& st = m_.plan.steps[stepIndex].before;
+    uint32_t bestValuation = valuationNow;
     int bestHarm = -1;
-    for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
-      const uint32_t due = dueAt(c, st, v);
-      int h = 0;
-      for (CellIndex o : outcomesOf(robotMove(due))) h = std::max(h, harm(o, due));
-      if (h > bestHarm) { bestHarm = h; bestValuation = v; }
-    }
-    const uint32_t due = dueAt(c, st, bestValuation);
+    if (!responses_.empty())
+      for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
+        const uint32_t due = dueAt(c, st, v);
+        int h = 0;
+        for (CellIndex o : outcomesOf(robotMove(due))) h = std::max(h, harm(o, due));
+        if (h > bestHarm) { bestHarm = h; bestValuation = v; }
+      }
+    const uint32_t due = responses_.empty() ? 0 : dueAt(c, st, bestValuation);
     const int d = robotMove(due);
-    std::vector<bool> valuation(env_.inputs.size());
-    for (size_t k = 0; k < env_.inputs.size(); ++k) valuation[k] = bestValuation >> k & 1;
+    if (bestHarm < 0) {
+      bestHarm = 0;
+      for (CellIndex o : outcomesOf(d)) bestHarm = std::max(bestHarm, harm(o, due));
+    }
     const CellIndex intended = d < 0 ? c : g_.step(c, d);
     const std::vector<CellIndex> outcomes = outcomesOf(d);
     std::optional<CellIndex> pick;
+    // On the way to the raise, and inside the answer, the steering decides.
+    if (!raised) {
+      auto it = steerMain.find({w.pos, c});
+      if (it != steerMain.end() && std::find(outcomes.begin(), outcomes.end(), it->second) != outcomes.end()) pick = it->second;
+    } else if (w.react >= 0) {
+      auto it = steerAnswer.find(c);
+      if (it != steerAnswer.end() && std::find(outcomes.begin(), outcomes.end(), it->second) != outcomes.end()) pick = it->second;
+    }
     for (CellIndex o : outcomes)
       if (!pick && harm(o, due) == bestHarm && bestHarm > 0) pick = o;
     const CellIndex to = pick ? *pick : (std::find(outcomes.begin(), outcomes.end(), intended) != outcomes.end() ? intended : outcomes.front());
     CounterMove mv{c, to, intended, d < 0, action};
-    mv.inputs = std::move(valuation);
+    mv.inputs = bits(bestValuation);
     play.moves.push_back(std::move(mv));
     if (!safe.test(to)) {
       play.breaksSafety = true;
@@ -1443,6 +1616,7 @@ WinningResult Solver::run() {
         if (!attr.cells.containsAll(from)) {
           for (CellIndex c : from)
             if (!attr.cells.test(c)) {
+              if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
               fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
                    ", where the robot may be when the trigger comes");
               return finish();
@@ -1457,6 +1631,7 @@ WinningResult Solver::run() {
         const Attractor& attr = res_.attractors[idx];
         for (CellIndex c : from)
           if (!attr.cells.test(c)) {
+            if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
             fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
                  m_.plan.actions[action].label + " cannot resume from there");
             return finish();

@@ -615,6 +615,73 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
               count, realizable, unrealizable, together, safeSets);
 }
 
+// Random worlds with the scene's mission and a reaction G (alarm -> F B):
+// every refused mission has a counter-run (the environment raises the
+// alarm where the answer or the leg it interrupts is lost, steering the
+// robot there by its slides) that the checker finds violated, grid rules
+// and lasso kept; every realizable one is won under the worst slides with
+// the alarm raised at seeded times.
+TEST(ExactGame, ReactionCounterRunsAreViolated) {
+  size_t realizable = 0, unrealizable = 0, counters = 0, raisedRuns = 0;
+  std::map<std::string, size_t> notes;
+  const uint32_t count = worldCount() / 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 4000000);
+    std::mt19937 rng(seed);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    const auto at = s.declarations.find("robot R at");
+    std::string extra = "input alarm\nregion B =";
+    for (unsigned k = 1 + rng() % 2; k-- > 0;) extra += " " + cellText(s.cols, uint32_t(rng() % n));
+    extra += "\n";
+    const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
+    const std::string script = decl + "mission m: " + s.mission + " & G (alarm -> F B)\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    if (!m->synth.error.empty()) continue;
+    if (m->winning.realizable) {
+      ++realizable;
+      std::string schedule;
+      std::mt19937 times(seed * 5 + 3);
+      for (int k = 0; k < 6; ++k)
+        schedule += "at " + std::to_string(1 + times() % 40) + "." + std::to_string(times() % 10) + " s set alarm " +
+                    (k % 2 ? "false\n" : "true\n");
+      std::string runOut;
+      SessionOptions worst;
+      worst.worstSlides = true;
+      ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut)) << runOut;
+      continue;
+    }
+    ++unrealizable;
+    std::string why;
+    auto lines = d.state.counterTrace(*m, why);
+    if (!lines) {
+      notes[why] += 1;
+      if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s%s\n", script.c_str(), d.output().c_str());
+      continue;
+    }
+    const auto parsed = check::parseTraceLines(*lines);
+    const check::CheckReport rep = check::checkMission(parsed.events, "m");
+    std::string text;
+    for (const auto& l : *lines) text += l + "\n";
+    ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
+    ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+    ++counters;
+    const bool raises = text.find("\"ev\":\"input\",\"name\":\"alarm\",\"value\":true") != std::string::npos;
+    raisedRuns += raises;
+    if (raises && std::getenv("BTSYNTH_SHOW_RAISE")) std::printf("%s", script.c_str());
+  }
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  std::printf("reactions: %u worlds, %zu realizable, %zu unrealizable (%zu counter-runs violated, %zu raise the "
+              "alarm)\n",
+              count, realizable, unrealizable, counters, raisedRuns);
+  EXPECT_GE(realizable, count / 20);
+  EXPECT_GE(raisedRuns, count / 50);
+  EXPECT_GE(counters, unrealizable * 95 / 100);
+}
+
 // ---- The reasons' claims ---------------------------------------------------
 
 // The cells the robot walks to from `s` inside `safe`, slides ignored.
