@@ -126,7 +126,18 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
     t.loop(at(), {SimTime::ofTicks(departed[*play.loopFrom]).seconds()});
   }
   else t.end(at(), {"counter", int64_t(now)});
-  return t.lines();
+  // Only a run the independent checker finds violated is the environment's
+  // answer; any other is a bug of the counter-strategy, said so, never shown
+  // as one.
+  auto lines = t.lines();
+  const auto parsed = check::parseTraceLines(lines);
+  const check::CheckReport rep = check::checkMission(parsed.events, m.name);
+  if (rep.verdict != check::MissionVerdict::Violated || !rep.gridViolations.empty()) {
+    why = "the counter-strategy's run is not violated by the checker's account (a bug in btsynth: please report it "
+          "with this script)";
+    return std::nullopt;
+  }
+  return lines;
 }
 
 void SessionState::showCounter(const MissionRecord& m) {

@@ -158,8 +158,12 @@ class Solver {
   // `after` and `skip`: this solves the first phase of the exact game of
   // G (q -> G s) (docs/semantics.md): item `skip`'s s is not kept until q
   // holds, and `after` is the solution from then on (s kept, G s).
-  explicit Solver(const WinningRequest& r, const WinningResult* after = nullptr, int skip = -1)
-      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid), after_(after), skip_(skip) {}
+  // `secondPhase`: this is G s for such an item, solved to be the second
+  // phase: the environment's ranks are kept for the first's counter-run.
+  explicit Solver(const WinningRequest& r, const WinningResult* after = nullptr, int skip = -1,
+                  bool secondPhase = false)
+      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid), after_(after), skip_(skip),
+        second_phase_(secondPhase) {}
 
   WinningResult run();
   // After run() threw: whether the start had been refused, and why.
@@ -520,6 +524,8 @@ class Solver {
 
   // The result, with the start's safe set moved out of the cache.
   WinningResult finish() {
+    if (second_phase_ && !rank_.empty())
+      res_.counterRanks = std::make_shared<const std::map<uint32_t, std::vector<uint32_t>>>(std::move(rank_));
     // A mission refused before its attractors has an empty W, not none:
     // `show winning` and the snapshots read it (a fuzz regression).
     if (res_.winning.size() == 0) res_.winning = CellBits(g_.cellCount());
@@ -540,6 +546,11 @@ class Solver {
     return std::move(res_);
   }
 
+  // fail, with the environment's answer played first (as failStep does).
+  bool counterThenFail(std::string why) {
+    if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+    return fail(std::move(why));
+  }
   bool fail(std::string why) {
     res_.realizable = false;
     res_.reason = std::move(why);
@@ -705,10 +716,15 @@ class Solver {
   // response conjuncts: no reactions or G (q -> G s), whose answers the
   // counter-run would have to time.
   bool counterPossible() const {
-    if (skip_ >= 0 || g_.cellCount() > kCounterCells || chain_.empty()) return false;
+    if (g_.cellCount() > kCounterCells || chain_.empty()) return false;
     bool responses = false;
-    for (const auto& item : spec_.items) {
-      if (item.kind == ConjunctKind::PersistResponse) return false;
+    for (size_t i = 0; i < spec_.items.size(); ++i) {
+      const auto& item = spec_.items[i];
+      // G (q -> G s) is played in two phases when it is solved so (skip_);
+      // checked as G s, it may refuse a game the environment cannot win.
+      // (One whose q held before a re-plan is not: the run would have to
+      // show q first.)
+      if (item.kind == ConjunctKind::PersistResponse && int(i) != skip_ && !second_phase_) return false;
       responses = responses || item.kind == ConjunctKind::NextResponse;
     }
     if (responses && !m_.reactions.empty()) return false;
@@ -795,6 +811,7 @@ class Solver {
   std::map<uint32_t, Within> within_;
   const WinningResult* after_ = nullptr;   // the second phase, when this solves the first
   int skip_ = -1;                          // the G (q -> G s) item whose s waits for q
+  bool second_phase_ = false;              // this solves G s as the second phase (ranks kept)
   std::map<uint32_t, CellSet> exits_;      // phase one: per move, where q surely holds and phase two wins
   // Per move, its attractor's cells after each round of restrictEnds that
   // changed it (round 0: before any): the environment's ranks.
@@ -804,6 +821,7 @@ class Solver {
   static constexpr uint32_t kInside = std::numeric_limits<uint32_t>::max();
   std::map<uint32_t, std::vector<uint32_t>> rank_;
   std::map<uint32_t, Attractor> noSlip_;   // counterPlay's robot: each move with slides ignored
+  std::map<uint32_t, Attractor> noSlipAfter_;   // ... in the second phase of G (q -> G s)
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
@@ -894,7 +912,7 @@ bool Solver::walkFirstPhase(CellBits& visited) {
   }
   for (CellIndex c : cur1)
     if (chain_.empty() ? !safeFor(req_.startState, {}, true).test(c) : !winsFrom(0, c, true))
-      return fail("the robot starts in " + cellName(grid_, c) + ", where " + item.text +
+      return counterThenFail("the robot starts in " + cellName(grid_, c) + ", where " + item.text +
                   " may be triggered, and from there s cannot be kept to the end");
   auto pass = [&](size_t begin, size_t end, CellSet& c0, CellSet& c1) {
     for (size_t pos = begin; pos < end; ++pos) {
@@ -905,7 +923,7 @@ bool Solver::walkFirstPhase(CellBits& visited) {
         const Attractor& a1 = after_->attractors[after_->attractorOf.at(step.action)];
         if (!a0.cells.containsAll(c0)) return failStep(pos, c0);
         assert(a1.cells.containsAll(c1) && "phase two is entered only where it wins");
-        if (!a1.cells.containsAll(c1)) return fail(stepName(pos) + ": the second phase of " + item.text + " cannot go on");
+        if (!a1.cells.containsAll(c1)) return counterThenFail(stepName(pos) + ": the second phase of " + item.text + " cannot go on");
         CellBits leg(n);
         const CellSet e0 = legEnds(g_, a0, c0, &leg);
         const CellBits& may = triggerCells(step.before, {}, false);
@@ -935,7 +953,7 @@ bool Solver::walkFirstPhase(CellBits& visited) {
         }
         c1 = c1.unite(CellSet(std::move(second)));
         for (CellIndex c : c1)
-          if (!s1.test(c)) return fail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
+          if (!s1.test(c)) return counterThenFail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
                                        whyUnsafe(c, step.after, a.emits));
         c0 = CellSet(std::move(keep));
         for (CellIndex c : c0) visited.set(c);
@@ -1037,6 +1055,7 @@ void Solver::counterResponses() {
 }
 
 void Solver::counterPlay(const CellSet& from) {
+  if (second_phase_) return;   // the first phase plays it, with this one's ranks
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
   if (!counterPossible() || (moves && rank_.empty())) {
@@ -1055,7 +1074,8 @@ void Solver::counterPlay(const CellSet& from) {
                        : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
                                                      " inputs, or the grid has more than " +
                                                      std::to_string(kCounterResponseCells) + " cells"
-                                        : "the counter-strategy is not made for G (q -> G s)";
+                                        : "the counter-strategy is made for G (q -> G s) only where it is solved "
+                                          "in two phases (docs/semantics.md), not where it is checked as G s";
     return;
   }
   if (from.empty()) return;
@@ -1126,8 +1146,33 @@ void Solver::counterPlay(const CellSet& from) {
   };
   // The robot's move for `action` from c: the strategy's, else the move
   // alone's, else slides ignored, else none (-1).
+  // In the second phase of G (q -> G s) (skip_, once q held) the robot
+  // follows the second phase's attractors (after_).
+  bool phase2 = false;
   auto strategyDir = [&](uint32_t action, CellIndex c) {
     const GroundAction& a = m_.plan.actions[action];
+    if (phase2) {
+      // The second phase's strategy, else its move alone, else (its best)
+      // slides ignored, s forgotten.
+      const auto it = after_->attractorOf.find(action);
+      if (it != after_->attractorOf.end()) {
+        const Attractor& second = after_->attractors[it->second];
+        if (second.layerOf(c) != kNoLayer && second.layerOf(c) > 0) return strategyMove(g_, second, c);
+      }
+      const auto whole = after_->unrestricted.find(action);
+      if (whole != after_->unrestricted.end() && whole->second.layerOf(c) != kNoLayer && whole->second.layerOf(c) > 0)
+        return strategyMove(g_, whole->second, c);
+      auto plain = noSlipAfter_.find(action);
+      if (plain == noSlipAfter_.end()) {
+        CellBits within(g_.cellCount());
+        for (size_t i = 0; i < chain_.size(); ++i)
+          if (m_.plan.steps[chain_[i]].action == action) within |= good(chain_[i]);
+        plain = noSlipAfter_.emplace(action, reachFixpoint(g_.withoutSlips(), within, *a.motionTarget)).first;
+      }
+      if (plain->second.layerOf(c) != kNoLayer && plain->second.layerOf(c) > 0)
+        return strategyMove(g_.withoutSlips(), plain->second, c);
+      return -1;
+    }
     const Attractor& attr = res_.attractors[res_.attractorOf.at(action)];
     const auto whole = res_.unrestricted.find(action);
     const Attractor& u = whole != res_.unrestricted.end() ? whole->second : attr;
@@ -1273,7 +1318,10 @@ void Solver::counterPlay(const CellSet& from) {
     } else if (!going) {
       return done();
     }
-    std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow};
+    // q of G (q -> G s) holds here (it reads no input): the second phase.
+    if (skip_ >= 0 && !phase2 && holdsAt(spec_.items[size_t(skip_)].trigger, c, m_.plan.steps[stepOf(w)].before, 0))
+      phase2 = true;
+    std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow, phase2};
     for (const auto& [object, where] : placed) {
       key.push_back(object);
       key.push_back(where);
@@ -1334,7 +1382,22 @@ void Solver::counterPlay(const CellSet& from) {
       }
       return best;
     };
-    const CellBits& safe = good(stepIndex);
+    // In the second phase s is kept too.
+    std::optional<CellBits> withS;
+    if (phase2) {
+      withS = good(stepIndex);
+      *withS &= cellsWhere(g_, spec_.items[size_t(skip_)].body, m_.plan.steps[stepIndex].before, true);
+    }
+    const CellBits& safe = withS ? *withS : good(stepIndex);
+    auto outsideNow = [&](CellIndex o) {
+      if (!phase2) return outsideRank(action, c, o);
+      if (after_->counterRanks) {
+        const auto r = after_->counterRanks->find(action);
+        if (r != after_->counterRanks->end()) return r->second[o] <= r->second[c] && r->second[c] != kInside;
+      }
+      const auto it = after_->attractorOf.find(action);
+      return it == after_->attractorOf.end() || !after_->attractors[it->second].cells.test(o);
+    };
     // How much an outcome o of the robot's move from c hurts it: a broken G
     // conjunct, a due response not answered, deeper into where the
     // responses cannot be kept (env_.rank), then outside the rank's
@@ -1344,8 +1407,8 @@ void Solver::counterPlay(const CellSet& from) {
       for (size_t r = 0; r < responses_.size(); ++r)
         if ((due >> r & 1) && !env_.bodies[r].test(o)) return 4;
       if (!env_.rank.empty() && env_.rank[o] && (!env_.rank[c] || env_.rank[o] < env_.rank[c])) return 3;
-      if (outsideRank(action, c, o) && !a.motionTarget->contains(o)) return 2;
-      if (outsideRank(action, c, o)) return 1;
+      if (outsideNow(o) && !a.motionTarget->contains(o)) return 2;
+      if (outsideNow(o)) return 1;
       return 0;
     };
     // The environment picks the inputs first (every valuation tried, the
@@ -1712,8 +1775,8 @@ WinningResult Solver::run() {
 
 namespace {
 
-WinningResult solveOnce(const WinningRequest& request, const WinningResult* after, int skip) {
-  Solver solver(request, after, skip);
+WinningResult solveOnce(const WinningRequest& request, const WinningResult* after, int skip, bool secondPhase = false) {
+  Solver solver(request, after, skip, secondPhase);
   try {
     return solver.run();
   } catch (const InputSearchTooLarge& e) {
@@ -1756,8 +1819,8 @@ int twoPhaseItem(const MissionSpec& spec) {
 WinningResult getWinningRegion(const WinningRequest& request) {
   // G (q -> G s) kept as G s from the start: when that wins, s is simply
   // always kept (one strategy, no memory).
-  WinningResult always = solveOnce(request, nullptr, -1);
   const int item = request.exact ? twoPhaseItem(*request.spec) : -1;
+  WinningResult always = solveOnce(request, nullptr, -1, item >= 0);
   if (always.realizable || always.cancelled || always.undecided || item < 0) return always;
   // Otherwise the exact game: s is kept only once q has held, and until
   // then the robot may go where s fails, as long as wherever q may come

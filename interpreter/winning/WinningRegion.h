@@ -98,6 +98,10 @@ struct WinningResult {
   // follows `afterTrigger` (s kept from then on). Null: one phase.
   std::shared_ptr<const WinningResult> afterTrigger;
   size_t triggerItem = 0;
+  // Of a second phase: per move, the round of the exact game in which each
+  // cell left its attractor (the environment's ranks, for the first
+  // phase's counter-run once q has held).
+  std::shared_ptr<const std::map<uint32_t, std::vector<uint32_t>>> counterRanks;
 };
 
 WinningResult getWinningRegion(const WinningRequest& request);

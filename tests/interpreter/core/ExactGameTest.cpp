@@ -346,7 +346,8 @@ struct BitGame {
 // P2: btsynth's verdict equals the product game's, and every realizable
 // mission is won against the worst slides, as the checker confirms.
 TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
-  size_t realizable = 0, unrealizable = 0, twoPhase = 0;
+  size_t realizable = 0, unrealizable = 0, twoPhase = 0, counters = 0;
+  std::map<std::string, size_t> notes;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
     Scene s = randomScene(seed + 2000000);
@@ -389,6 +390,21 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     ASSERT_EQ(m->winning.realizable, expect) << d.output();
     if (!expect) {
       ++unrealizable;
+      // The environment's answer replays as a violated run, when made: the
+      // exact game's refusals (two phases), not those checked as G s.
+      std::string why;
+      auto lines = d.state.counterTrace(*m, why);
+      if (!lines) {
+        notes[why] += 1;
+        continue;
+      }
+      const auto parsed = check::parseTraceLines(*lines);
+      const check::CheckReport rep = check::checkMission(parsed.events, "m");
+      std::string text;
+      for (const auto& l : *lines) text += l + "\n";
+      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
+      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      ++counters;
       continue;
     }
     ++realizable;
@@ -401,6 +417,9 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
   EXPECT_GE(realizable, count / 20);
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(twoPhase, count / 200);
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
+  EXPECT_GE(counters, unrealizable * 9 / 10);
   std::printf("G (q -> G s): %u worlds, %zu realizable (%zu needing two phases), %zu unrealizable\n", count,
               realizable, twoPhase, unrealizable);
 }
