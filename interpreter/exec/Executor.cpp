@@ -524,6 +524,17 @@ void Executor::applyEffects(const GroundAction& a) {
 bool Executor::shieldAllows(CellIndex from, int dir) const {
   if (!active_) return true;
   const auto& items = active_->spec.items;
+  // First phase of G (q -> G s) with q reading an input: where q may rise
+  // on the way, the move must end where the second phase wins.
+  if (&phase() != active_->winning.afterTrigger.get() && current_motion_ >= 0) {
+    const auto& limits = active_->winning.firstPhaseLimits;
+    if (auto it = limits.find(uint32_t(current_motion_)); it != limits.end() && it->second.trigger.test(from)) {
+      bool all = true;
+      if (game_->isSlippery(from)) game_->forEachSuccessor(from, [&](CellIndex n) { all = all && it->second.answer.test(n); });
+      else all = it->second.answer.test(game_->step(from, dir));
+      if (!all) return false;
+    }
+  }
   size_t k = 0;
   for (const auto& item : items) {
     if (item.kind != lang::ConjunctKind::NextResponse) continue;

@@ -658,8 +658,10 @@ class Solver {
   // responses the one whose moves at trigger cells stay in the answer
   // (reachFixpointLimited: the shield then never stalls the robot).
   std::optional<std::vector<ResponseDemand>> limits_;   // where sets of responses may be due, their answers
-  Attractor attractor(const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
+  Attractor attractor(uint32_t action, const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
     if (limits_) return reachFixpointLimited(g_, within, seeds, *limits_, control);
+    if (auto it = res_.firstPhaseLimits.find(action); it != res_.firstPhaseLimits.end())
+      return reachFixpointLimited(g_, within, seeds, {it->second}, control);
     return reachFixpoint(g_, within, seeds, control);
   }
 
@@ -681,6 +683,17 @@ class Solver {
       }
       w.own->subtract(lost);
       CellBits sure = triggerCells(step.before, {}, true);
+      // Where q may rise but need not hold (an input): the move from there
+      // must end where the second phase wins, q having risen on the way.
+      CellBits rising = triggerCells(step.before, {}, false);
+      rising.subtract(sure);
+      if (rising.any()) {
+        auto [lim, fresh] = res_.firstPhaseLimits.try_emplace(step.action, ResponseDemand{rising, second});
+        if (!fresh) {
+          lim->second.trigger |= rising;
+          lim->second.answer &= second;
+        }
+      }
       sure &= second;
       const CellSet cells = sure.toCellSet();
       auto [it, added] = exits_.try_emplace(step.action, cells);
@@ -736,13 +749,15 @@ class Solver {
   std::vector<uint32_t> responseInputs() const {
     std::vector<uint32_t> ids;
     for (const auto& item : spec_.items)
-      if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::Reaction)
+      if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::Reaction ||
+          (item.kind == ConjunctKind::PersistResponse && &item - spec_.items.data() == skip_))
         for (const auto& a : item.trigger.atoms())
           if (a.kind == AtomRef::Kind::Input && std::find(ids.begin(), ids.end(), a.id) == ids.end()) ids.push_back(a.id);
     std::sort(ids.begin(), ids.end());
     return ids;
   }
   void counterPlay(const CellSet& from);
+  void counterPlayOnce(const CellSet& from, bool raisePersist);
   // The environment's side of the next-step responses for counterPlay.
   struct CounterEnv {
     std::vector<uint32_t> inputs;   // the inputs the triggers read (ids, sorted)
@@ -877,7 +892,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
       CellBits inside = *within_.at(action).set;
       for (CellIndex c : *m_.plan.actions[action].motionTarget)
         if (!mine.contains(c) && !isExit(action, c)) inside.reset(c);
-      Attractor a = attractor(inside, seedsOf(action, mine), &control);
+      Attractor a = attractor(action, inside, seedsOf(action, mine), &control);
       if (a.cancelled) return false;
       Attractor& slot = res_.attractors[res_.attractorOf.at(action)];
       if (keep) {
@@ -930,6 +945,27 @@ bool Solver::walkFirstPhase(CellBits& visited) {
         const CellBits& must = triggerCells(step.before, {}, true);
         std::vector<CellIndex> flips, stay;
         leg.forEach([&](CellIndex c) { if (may.test(c)) flips.push_back(c); });
+        // q rising on the way from c: the move (one the limits allow)
+        // ends in the second phase, anywhere such a move may end.
+        if (auto lim = res_.firstPhaseLimits.find(step.action); lim != res_.firstPhaseLimits.end()) {
+          const size_t before = flips.size();
+          for (size_t i = 0; i < before; ++i) {
+            const CellIndex c = flips[i];
+            if (!lim->second.trigger.test(c) || a0.layerOf(c) == 0) continue;
+            const uint8_t mask = g_.moveMask(c);
+            for (int d = 0; d < g_.directions(); ++d) {
+              if (!(mask & (1u << d))) continue;
+              std::vector<CellIndex> outs;
+              if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outs.push_back(o); });
+              else outs.push_back(g_.step(c, d));
+              bool allowed = true;
+              for (CellIndex o : outs) allowed = allowed && lim->second.answer.test(o);
+              if (allowed) flips.insert(flips.end(), outs.begin(), outs.end());
+            }
+          }
+          std::sort(flips.begin(), flips.end());
+          flips.erase(std::unique(flips.begin(), flips.end()), flips.end());
+        }
         for (CellIndex c : e0)
           if (!must.test(c)) stay.push_back(c);
         visited |= leg;
@@ -1055,6 +1091,17 @@ void Solver::counterResponses() {
 }
 
 void Solver::counterPlay(const CellSet& from) {
+  counterPlayOnce(from, true);
+  // An input in q of G (q -> G s): raising it is the environment's choice;
+  // where raising it at once finds no losing run, never raising it may.
+  if (!res_.counter && skip_ >= 0 && spec_.items[size_t(skip_)].trigger.mentions(AtomRef::Kind::Input) &&
+      res_.counterNote.find("found no losing run") != std::string::npos) {
+    res_.counterNote.clear();
+    counterPlayOnce(from, false);
+  }
+}
+
+void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   if (second_phase_) return;   // the first phase plays it, with this one's ranks
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
@@ -1303,6 +1350,7 @@ void Solver::counterPlay(const CellSet& from) {
   Where w;
   CellIndex c = start;
   bool raised = false;
+  uint32_t heldValuation = 0;   // the inputs raised for G (q -> G s), kept
   auto done = [&] {
     res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
   };
@@ -1318,9 +1366,15 @@ void Solver::counterPlay(const CellSet& from) {
     } else if (!going) {
       return done();
     }
-    // q of G (q -> G s) holds here (it reads no input): the second phase.
-    if (skip_ >= 0 && !phase2 && holdsAt(spec_.items[size_t(skip_)].trigger, c, m_.plan.steps[stepOf(w)].before, 0))
-      phase2 = true;
+    // q of G (q -> G s) may hold here: the environment makes it hold (an
+    // input it reads is raised and stays so), and the second phase begins.
+    if (skip_ >= 0 && !phase2)
+      for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()) && !phase2; ++v)
+        if ((raisePersist || v == 0) && holdsAt(spec_.items[size_t(skip_)].trigger, c, m_.plan.steps[stepOf(w)].before, v)) {
+          phase2 = true;
+          heldValuation = v;
+        }
+    valuationNow |= heldValuation;
     std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow, phase2};
     for (const auto& [object, where] : placed) {
       key.push_back(object);
@@ -1580,7 +1634,7 @@ WinningResult Solver::run() {
       solved[i].cancelled = true;
       return;
     }
-    solved[i] = attractor(*jobs[i].second, seedsOf(jobs[i].first, *a.motionTarget), &control);
+    solved[i] = attractor(jobs[i].first, *jobs[i].second, seedsOf(jobs[i].first, *a.motionTarget), &control);
   };
   constexpr size_t kParallelCells = size_t(1) << 16;
   if (jobs.size() >= 2 && !req_.progress && n >= kParallelCells) {
@@ -1806,8 +1860,8 @@ int twoPhaseItem(const MissionSpec& spec) {
     if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return -1;
     if (item.kind != ConjunctKind::PersistResponse || item.triggered) continue;
     // An input can raise q while the robot is between cells, after phase
-    // one chose a move it would not make in phase two: such a q stays G s.
-    if (item.trigger.mentions(AtomRef::Kind::Input)) return -1;
+    // one chose its move: where q may rise, phase one's moves must end
+    // where phase two wins (Solver::limitFirstPhase, firstPhaseLimits).
     if (found >= 0) return -1;
     found = int(i);
   }

@@ -98,6 +98,11 @@ struct WinningResult {
   // follows `afterTrigger` (s kept from then on). Null: one phase.
   std::shared_ptr<const WinningResult> afterTrigger;
   size_t triggerItem = 0;
+  // First phase, q reading an input: per move, where q may rise while the
+  // robot is on its way (the move then ends in the second phase), and the
+  // cells the move must then end in (where the second phase wins). The
+  // executor keeps the move's outcomes there (Executor::startMove).
+  std::map<uint32_t, ResponseDemand> firstPhaseLimits;
   // Of a second phase: per move, the round of the exact game in which each
   // cell left its attractor (the environment's ranks, for the first
   // phase's counter-run once q has held).

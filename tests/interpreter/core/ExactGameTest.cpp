@@ -291,9 +291,15 @@ TEST(ExactGame, TheIcyEndOfALegIsAvoided) {
 // The robot picks an action of c (stay or a move), the environment an
 // outcome c', and the bit becomes b | q(c'). Safe: free, outside Z, and
 // outside Y once the bit is set.
+//
+// With q reading an input (`input`: q = Q & i), the environment may raise
+// it at rest (the bit is set before the robot decides), on the way (the
+// robot's move was chosen with the bit clear and ends with it set), or at
+// the arrival; `q` is then where q may hold (Q), and it surely holds nowhere.
 struct BitGame {
   const BruteGame& b;
   Cells q, y, z;
+  bool input = false;
   bool safe(uint32_t st) const {
     const uint32_t c = st / 2;
     return b.isFree(c) && !z[c] && (!(st & 1) || !y[c]);
@@ -301,12 +307,20 @@ struct BitGame {
   uint32_t states() const { return uint32_t(b.size() * 2); }
   Cells cpre(const Cells& x) const {
     Cells out(states(), false);
-    for (uint32_t st = 0; st < states(); ++st)
-      for (const auto& a : b.actions(st / 2)) {
+    for (uint32_t st = 0; st < states(); ++st) {
+      const uint32_t c = st / 2;
+      const bool bit = st & 1;
+      if (input && !bit && q[c] && !x[2 * c + 1]) continue;   // raised at rest
+      for (const auto& a : b.actions(c)) {
         bool all = true;
-        for (uint32_t n : a) all = all && x[2 * n + ((st & 1) | uint32_t(q[n]))];
+        for (uint32_t n : a) {
+          if (bit) { all = all && x[2 * n + 1]; continue; }
+          if (!input) { all = all && x[2 * n + uint32_t(q[n])]; continue; }
+          all = all && x[2 * n] && ((!q[c] && !q[n]) || x[2 * n + 1]);   // raised on the way or at n
+        }
         if (all) { out[st] = true; break; }
       }
+    }
     return out;
   }
   Cells buchi(const std::vector<Cells>& targets) const {
@@ -335,7 +349,11 @@ struct BitGame {
     for (;;) {
       const Cells cy = cpre(yy);
       Cells grown(states());
-      for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && (target[st / 2] || cy[st]);
+      for (uint32_t st = 0; st < states(); ++st) {
+        // At the target the mission is done, but q may rise at that instant.
+        const bool raisable = input && !(st & 1) && q[st / 2];
+        grown[st] = safe(st) && ((target[st / 2] && (!raisable || safe(st | 1))) || cy[st]);
+      }
       if (grown == yy) return yy;
       yy = std::move(grown);
     }
@@ -346,7 +364,7 @@ struct BitGame {
 // P2: btsynth's verdict equals the product game's, and every realizable
 // mission is won against the worst slides, as the checker confirms.
 TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
-  size_t realizable = 0, unrealizable = 0, twoPhase = 0, counters = 0;
+  size_t realizable = 0, unrealizable = 0, twoPhase = 0, counters = 0, inputRealizable = 0, inputTwoPhase = 0;
   std::map<std::string, size_t> notes;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -360,14 +378,17 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     };
     const std::vector<uint32_t> q = cells(3), y = cells(4);
     const bool recurring = rng() % 2;
+    const bool input = rng() % 2;
     const auto at = s.declarations.find("robot R at");
     std::string extra = "region Q =";
     for (uint32_t c : q) extra += " " + cellText(s.cols, c);
     extra += "\nregion Y =";
     for (uint32_t c : y) extra += " " + cellText(s.cols, c);
     extra += "\n";
+    if (input) extra += "input i\n";
     const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
-    const std::string mission = std::string("G !Z1 & G (Q -> G !Y) & ") + (recurring ? "GF P1 & GF P2" : "F P1");
+    const std::string mission = std::string("G !Z1 & G (") + (input ? "Q & i" : "Q") + " -> G !Y) & " +
+                                (recurring ? "GF P1 & GF P2" : "F P1");
     const std::string script = decl + "mission m: " + mission + "\n";
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
     Declared d(script);
@@ -375,7 +396,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
     BruteGame b(*d.state.world());
-    BitGame g{b, Cells(n, false), Cells(n, false), Cells(n, false)};
+    BitGame g{b, Cells(n, false), Cells(n, false), Cells(n, false), input};
     for (uint32_t c : q) g.q[c] = true;
     for (uint32_t c : y) g.y[c] = true;
     for (uint32_t c : s.zones[0]) g.z[c] = true;
@@ -386,7 +407,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
       targets.push_back(std::move(t));
     }
     const Cells win = recurring ? g.buchi(targets) : g.reach(targets[0]);
-    const bool expect = win[2 * s.start + uint32_t(g.q[s.start])];
+    const bool expect = win[2 * s.start + uint32_t(g.q[s.start] && !input)];
     ASSERT_EQ(m->winning.realizable, expect) << d.output();
     if (!expect) {
       ++unrealizable;
@@ -409,16 +430,28 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     }
     ++realizable;
     twoPhase += m->winning.afterTrigger != nullptr;
+    inputRealizable += input;
+    inputTwoPhase += input && m->winning.afterTrigger != nullptr;
     std::string runOut;
     SessionOptions worst;
     worst.worstSlides = true;
-    ASSERT_TRUE(runsSatisfy(script, worst, runOut, recurring)) << runOut;
+    // An input q rises at seeded times, mid-move as likely as not.
+    std::string schedule;
+    if (input) {
+      std::mt19937 times(seed * 3 + 11);
+      for (int k = 0; k < 4; ++k)
+        schedule += "at " + std::to_string(times() % 20) + "." + std::to_string(times() % 10) + " s set i " +
+                    (k % 2 ? "false\n" : "true\n");
+    }
+    ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut, recurring)) << runOut;
   }
   EXPECT_GE(realizable, count / 20);
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(twoPhase, count / 200);
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
   std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
+  std::printf("  q reading an input: %zu realizable, %zu of them needing two phases\n", inputRealizable, inputTwoPhase);
+  EXPECT_GE(inputTwoPhase, count / 400);
   EXPECT_GE(counters, unrealizable * 9 / 10);
   std::printf("G (q -> G s): %u worlds, %zu realizable (%zu needing two phases), %zu unrealizable\n", count,
               realizable, twoPhase, unrealizable);
