@@ -1763,41 +1763,69 @@ WinningResult Solver::run() {
   // robot may then be anywhere an answer can leave it.
   if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
 
-  // A place the plan found held is guarded by its move (keepPlaces): the
-  // robot waits there while every condition holds, and a next-step
+  // Where a cycle ends the robot may wait a tick (the cycle starts again at
+  // the next), or for ever when every place of the cycle holds there (the
+  // plan found them held: keepPlaces guards each by its move); a next-step
   // response due there that staying does not answer makes the shield push
-  // it (Executor::enforceResponses) along any move that answers. From
-  // wherever such a push may end, every move of the mission must still be
-  // winnable (sound, conservative; found by ExactGame's long mode: a patrol
-  // whose targets all held at the start, pushed off one, could not return).
-  if (limits_ && !m_.plan.standby.empty()) {
-    for (uint32_t standby : m_.plan.standby) {
-      const GroundAction& s = m_.plan.actions[standby];
-      if (!s.isMotion()) continue;
-      for (CellIndex h : *s.motionTarget) {
-        if (!visited.test(h)) continue;
+  // it (Executor::enforceResponses: the answering move of lowest layer in
+  // the cycle's first move). From where that push ends the cycle must be
+  // winnable: its first move's attractor, or without one every guard's
+  // (sound; found by ExactGame's long mode: a patrol whose targets all held
+  // at the start, pushed off one, could not return). A mission without a
+  // cycle never waits: its end is where it gives way (below).
+  bool recurring = false;
+  for (const auto& item : spec_.items) recurring = recurring || item.kind == ConjunctKind::Recur;
+  std::set<uint32_t> cycleMoves(m_.plan.standby.begin(), m_.plan.standby.end());
+  for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) cycleMoves.insert(m_.plan.steps[i].action);
+  if (limits_ && recurring) {
+    {
+      for (CellIndex h : res_.endCells) {
         for (size_t k = 0; k < limits_->size(); ++k) {
           const ResponseDemand& d = (*limits_)[k];
           if (!d.trigger.test(h) || d.answer.test(h)) continue;
-          const uint8_t mask = g_.moveMask(h);
-          for (int dir = 0; dir < g_.directions(); ++dir) {
-            if (!(mask & (1u << dir))) continue;
+          // The push the shield makes: the answering move of lowest layer in
+          // the cycle's first move (Executor::enforceResponses), else the
+          // first answering move.
+          auto outcomes = [&](int dir) {
             std::vector<CellIndex> outs;
             if (g_.isSlippery(h)) g_.forEachSuccessor(h, [&](CellIndex o) { outs.push_back(o); });
             else outs.push_back(g_.step(h, dir));
+            return outs;
+          };
+          const Attractor* next = nullptr;
+          uint32_t nextAction = 0;
+          for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end && !next; ++i)
+            if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) {
+              nextAction = m_.plan.steps[i].action;
+              next = &res_.attractors[res_.attractorOf.at(nextAction)];
+            }
+          int best = -1;
+          uint32_t bestLayer = kNoLayer;
+          const uint8_t mask = g_.moveMask(h);
+          for (int dir = 0; dir < g_.directions(); ++dir) {
+            if (!(mask & (1u << dir))) continue;
             bool answers = true;
-            for (CellIndex o : outs) answers = answers && d.answer.test(o);
+            for (CellIndex o : outcomes(dir)) answers = answers && d.answer.test(o);
             if (!answers) continue;
-            for (CellIndex o : outs)
-              for (const auto& [action, idx] : res_.attractorOf)
-                if (!res_.attractors[idx].cells.test(o)) {
-                  if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-                  fail(s.label + ": the robot waits at " + cellName(grid_, h) +
-                       " with its place held, a next-step response due there may push it to " + cellName(grid_, o) +
-                       ", and " + m_.plan.actions[action].label + " cannot be won from there");
-                  return finish();
-                }
+            const uint32_t l = next ? next->layerOf(g_.step(h, dir)) : 0;
+            if (best < 0 || l < bestLayer) { best = dir; bestLayer = l; }
           }
+          if (best < 0) continue;   // no answering move: h is not in the safe set
+          // From where it ends the cycle starts again: with its first move
+          // when it has one (whose ends the rest of the cycle is won from),
+          // else with the guard of a place that no longer holds.
+          for (CellIndex o : outcomes(best))
+            for (const auto& [action, idx] : res_.attractorOf) {
+              const bool runs = next ? action == nextAction : cycleMoves.count(action) > 0;
+              if (runs && !res_.attractors[idx].cells.test(o)) {
+                if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+                fail("the cycle may end at " + cellName(grid_, h) +
+                     ", where a next-step response may push the robot to " + cellName(grid_, o) +
+                     " before the cycle starts again, and " + m_.plan.actions[action].label +
+                     " cannot be won from there");
+                return finish();
+              }
+            }
         }
       }
     }

@@ -541,7 +541,6 @@ struct InputGame {
 // after the other, or one move for every answer at once, failed here.)
 TEST(ExactGame, NextResponsesMatchTheInputGame) {
   size_t realizable = 0, unrealizable = 0, together = 0, safeSets = 0, counters = 0, lassos = 0, responseBroken = 0;
-  size_t heldRefused = 0;   // won games refused by the held-place check
   std::map<std::string, size_t> notes;   // why no counter-run was made
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -607,15 +606,6 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
       ASSERT_EQ(got, game.safety(safe)) << d.output();
       ++safeSets;
     }
-    // Sound always; complete except where the robot may wait on a held
-    // place that a due response pushes it off (the check asks every move of
-    // the mission to be winnable from where the push ends: conservative,
-    // docs/semantics.md), counted and reported.
-    if (!m->winning.realizable && win[s.start] &&
-        m->winning.reason.find("with its place held") != std::string::npos) {
-      ++heldRefused;
-      continue;
-    }
     ASSERT_EQ(m->winning.realizable, bool(win[s.start])) << d.output();
     if (!win[s.start]) {
       ++unrealizable;
@@ -657,8 +647,6 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(together, count / 4);
   EXPECT_GE(safeSets, count / 2);
-  EXPECT_LE(heldRefused, count / 100);
-  std::printf("  won games refused by the held-place check: %zu\n", heldRefused);
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
   EXPECT_GE(counters, unrealizable * 99 / 100);
   std::printf("  counter-runs: %zu violated (%zu lassos, %zu break a due response)\n", counters, lassos, responseBroken);
