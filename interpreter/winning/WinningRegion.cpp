@@ -90,6 +90,26 @@ bool someInputValuation(const StateFormula& f, const std::vector<uint32_t>& inpu
   return search(search, 0);
 }
 
+// An atom's value with the robot in `cell` (null: in none of the named
+// places), in prediction `st`, with `eventsNow` just emitted; an input is
+// `input`.
+bool atomHolds(const AtomRef& a, const CellIndex* cell, const PlanState& st, const std::vector<uint32_t>& eventsNow,
+               bool input) {
+  switch (a.kind) {
+    case AtomRef::Kind::True: return true;
+    case AtomRef::Kind::False: return false;
+    case AtomRef::Kind::RobotIn: return cell && a.cells.contains(*cell);
+    case AtomRef::Kind::ObjectIn: {
+      const auto& o = st.objects[a.id];
+      return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
+    }
+    case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
+    case AtomRef::Kind::Event: return std::find(eventsNow.begin(), eventsNow.end(), a.id) != eventsNow.end();
+    case AtomRef::Kind::Input: return input;
+  }
+  return false;
+}
+
 // cellsWhere with the free cells already at hand.
 CellBits cellsWhereIn(const Game& g, const CellBits& free, const StateFormula& f, const PlanState& st,
                       bool universal, const std::vector<uint32_t>& eventsNow) {
@@ -108,22 +128,8 @@ CellBits cellsWhereIn(const Game& g, const CellBits& free, const StateFormula& f
   }
   uint64_t budget = kInputSearchBudget;
   auto valueAt = [&](CellIndex cell, bool anyCell) {
-    auto known = [&](const AtomRef& a) -> bool {
-      switch (a.kind) {
-        case AtomRef::Kind::True: return true;
-        case AtomRef::Kind::False: return false;
-        case AtomRef::Kind::RobotIn: return !anyCell && a.cells.contains(cell);
-        case AtomRef::Kind::ObjectIn: {
-          const auto& o = st.objects[a.id];
-          return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
-        }
-        case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
-        case AtomRef::Kind::Event:
-          return std::find(eventsNow.begin(), eventsNow.end(), a.id) != eventsNow.end();
-        case AtomRef::Kind::Input: return false;   // searched over, never asked
-      }
-      return false;
-    };
+    // Inputs are searched over, never asked.
+    auto known = [&](const AtomRef& a) { return atomHolds(a, anyCell ? nullptr : &cell, st, eventsNow, false); };
     // Inputs are the environment's: for every valuation (universal) is
     // "no valuation makes it false"; for some, "one makes it true".
     return universal ? !someInputValuation(f, inputs, known, false, budget)
@@ -771,23 +777,10 @@ class Solver {
   void counterResponses();
   // Whether f holds at c under the inputs `v` (bit k: env_.inputs[k]).
   bool holdsAt(const StateFormula& f, CellIndex c, const PlanState& st, uint32_t v) const {
-    return f.evalWith([&](const AtomRef& a) -> bool {
-      switch (a.kind) {
-        case AtomRef::Kind::True: return true;
-        case AtomRef::Kind::False: return false;
-        case AtomRef::Kind::RobotIn: return a.cells.contains(c);
-        case AtomRef::Kind::ObjectIn: {
-          const auto& o = st.objects[a.id];
-          return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
-        }
-        case AtomRef::Kind::Fact: return st.facts.count(a.id) > 0;
-        case AtomRef::Kind::Event: return false;
-        case AtomRef::Kind::Input: {
-          const size_t k = size_t(std::lower_bound(env_.inputs.begin(), env_.inputs.end(), a.id) - env_.inputs.begin());
-          return k < env_.inputs.size() && (v >> k & 1);
-        }
-      }
-      return false;
+    return f.evalWith([&](const AtomRef& a) {
+      const size_t k = size_t(std::lower_bound(env_.inputs.begin(), env_.inputs.end(), a.id) - env_.inputs.begin());
+      const bool input = a.kind == AtomRef::Kind::Input && k < env_.inputs.size() && (v >> k & 1);
+      return atomHolds(a, &c, st, {}, input);
     });
   }
   // The responses due at c under the inputs `v`.
