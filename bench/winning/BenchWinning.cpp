@@ -16,6 +16,7 @@
 #include <atomic>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "bench/common/Literal.h"
@@ -46,7 +47,21 @@ struct Prepared {
   std::vector<CellBits> goods;    // [[!RZ1]], [[!RZ2]] over the free cells
   CellBits freeBits;
   std::unique_ptr<ByteGame> baselineGame;   // what the baselines read
+  // Scenario 2 with two next-step responses over two inputs that may come
+  // together (three demands; docs/semantics.md): declared on first use.
+  std::optional<Scenario::Mission> responses;
 };
+
+constexpr const char* kResponses = " & G (alarm -> X !RZ1) & G (siren -> X !RZ2)";
+
+const Scenario::Mission& responsesMission(Prepared& p) {
+  if (!p.responses) {
+    p.s.scenario->run("input alarm\ninput siren\n");
+    p.responses = p.s.scenario->mission(std::string(kPhi3) + kResponses);
+    if (!p.responses->error.empty()) checkFailed("the responses mission: " + p.responses->error);
+  }
+  return *p.responses;
+}
 
 Prepared& prepared(int32_t n, int variant) {
   static std::unique_ptr<Prepared> p;
@@ -136,6 +151,23 @@ void BM_GetWinningRegionLegs(benchmark::State& state) {
     WinningResult r = getWinningRegion(req);
     benchmark::DoNotOptimize(r.realizable);
   }
+  setScenarioCounters(state, p);
+}
+
+// With two next-step responses (kResponses): the responses' fixpoint over
+// its demands and the attractors limited per demand, a cell at a time;
+// GetWinningRegion of the plain mission, in the same run, is the baseline.
+void BM_GetWinningRegionResponses(benchmark::State& state) {
+  Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
+  const Scenario::Mission& m = responsesMission(p);
+  const WinningRequest req = p.s.scenario->request(m);
+  bool realizable = false;
+  for (auto _ : state) {
+    WinningResult r = getWinningRegion(req);
+    realizable = r.realizable;
+    benchmark::DoNotOptimize(r.realizable);
+  }
+  if (!realizable) checkFailed("the responses mission is not realizable");
   setScenarioCounters(state, p);
 }
 
@@ -292,6 +324,7 @@ void registerAll() {
       medianOf5(reg("GetWinningRegion", BM_GetWinningRegion));
       medianOf5(reg("GetWinningRegionCold", BM_GetWinningRegionCold));
       medianOf5(reg("GetWinningRegionLegs", BM_GetWinningRegionLegs));
+      if (n <= 4000 || hugeRun()) medianOf5(reg("GetWinningRegionResponses", BM_GetWinningRegionResponses));
       medianOf5(reg("Reach", BM_Reach));
       if (n <= 4000 || hugeRun()) medianOf5(reg("Worklist", BM_Worklist));
       if (n <= kLiteralMaxN) {
@@ -370,6 +403,16 @@ void summary(const Medians& m) {
       if (exact && legs) std::snprintf(ratio, sizeof ratio, "%.2f×", exact->cpuSeconds / legs->cpuSeconds);
       std::printf("| %d×%d | %s | %s | %s |\n", n, n, exact ? cpuWallText(*exact).c_str() : "-",
                   legs ? cpuWallText(*legs).c_str() : "-", ratio);
+    }
+    std::printf("\n| n×n | GetWinningRegion | with two next-step responses | ratio |\n");
+    std::printf("| --- | --- | --- | --- |\n");
+    for (int32_t n : sizes()) {
+      const Median* plain = get("GetWinningRegion", n, v);
+      const Median* resp = get("GetWinningRegionResponses", n, v);
+      char ratio[32] = "-";
+      if (plain && resp) std::snprintf(ratio, sizeof ratio, "%.2f×", resp->cpuSeconds / plain->cpuSeconds);
+      std::printf("| %d×%d | %s | %s | %s |\n", n, n, plain ? cpuWallText(*plain).c_str() : "-",
+                  resp ? cpuWallText(*resp).c_str() : "-", ratio);
     }
     std::printf("\n| n×n | product attractors | previous worklist | ratio | peak above abstraction |\n");
     std::printf("| --- | --- | --- | --- | --- |\n");
