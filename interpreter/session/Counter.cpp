@@ -127,14 +127,14 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
   }
   else t.end(at(), {"counter", int64_t(now)});
   // Only a run the independent checker finds violated is the environment's
-  // answer; any other is a bug of the counter-strategy, said so, never shown
-  // as one.
+  // answer; any other is never shown as one (the environment's play is not
+  // complete: it raises a reaction's trigger at most once; docs/semantics.md).
   auto lines = t.lines();
   const auto parsed = check::parseTraceLines(lines);
   const check::CheckReport rep = check::checkMission(parsed.events, m.name);
   if (rep.verdict != check::MissionVerdict::Violated || !rep.gridViolations.empty()) {
-    why = "the counter-strategy's run is not violated by the checker's account (a bug in btsynth: please report it "
-          "with this script)";
+    why = "the environment's play found no run the checker finds violated (it raises a reaction's trigger at most "
+          "once: docs/semantics.md, \"Counter-strategies\")";
     return std::nullopt;
   }
   return lines;

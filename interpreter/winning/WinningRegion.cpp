@@ -746,7 +746,6 @@ class Solver {
       if (item.kind == ConjunctKind::PersistResponse && int(i) != skip_ && !second_phase_) return false;
       responses = responses || item.kind == ConjunctKind::NextResponse;
     }
-    if (responses && !m_.reactions.empty()) return false;
     return (!responses && m_.reactions.empty()) ||
            (g_.cellCount() <= kCounterResponseCells && responseInputs().size() <= kCounterInputs);
   }
@@ -1109,9 +1108,7 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
                        : !responses_.empty() && responseInputs().size() > kCounterInputs
                            ? "the next-step responses read more than " + std::to_string(kCounterInputs) +
                                  " inputs: too many valuations for the counter-strategy"
-                                        : !m_.reactions.empty() && !responses_.empty()
-                           ? "the counter-strategy is not made for a mission with both reactions and next-step responses"
-                       : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
+                                        : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
                                                      " inputs, or the grid has more than " +
                                                      std::to_string(kCounterResponseCells) + " cells"
                                         : "the counter-strategy is made for G (q -> G s) only where it is solved "
@@ -1463,8 +1460,16 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
     const PlanState& st = m_.plan.steps[stepIndex].before;
     uint32_t bestValuation = valuationNow;
     int bestHarm = -1;
+    // A valuation that would set off a reaction is the raise's alone (the
+    // robot's tree would answer it): elsewhere such valuations are not tried.
+    auto setsOffReaction = [&](uint32_t v) {
+      for (const auto& re : m_.reactions)
+        if (holdsAt(spec_.items[re.item].trigger, c, st, v)) return true;
+      return false;
+    };
     if (!responses_.empty())
       for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
+        if (valuationNow ? (v & valuationNow) != valuationNow : setsOffReaction(v)) continue;
         const uint32_t due = dueAt(c, st, v);
         int h = 0;
         for (CellIndex o : outcomesOf(robotMove(due))) h = std::max(h, harm(o, due));

@@ -662,7 +662,7 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
 // and lasso kept; every realizable one is won under the worst slides with
 // the alarm raised at seeded times.
 TEST(ExactGame, ReactionCounterRunsAreViolated) {
-  size_t realizable = 0, unrealizable = 0, counters = 0, raisedRuns = 0;
+  size_t realizable = 0, unrealizable = 0, counters = 0, raisedRuns = 0, withResponse = 0;
   std::map<std::string, size_t> notes;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -673,8 +673,14 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
     std::string extra = "input alarm\nregion B =";
     for (unsigned k = 1 + rng() % 2; k-- > 0;) extra += " " + cellText(s.cols, uint32_t(rng() % n));
     extra += "\n";
+    // A third of the missions also have a next-step response over another
+    // input and the alarm.
+    const bool response = rng() % 3 == 0;
+    if (response) extra += "input siren\n";
     const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
-    const std::string script = decl + "mission m: " + s.mission + " & G (alarm -> F B)\n";
+    const std::string script = decl + "mission m: " + s.mission + " & G (alarm -> F B)" +
+                               (response ? " & G (siren | alarm -> X !Z1)" : "") + "\n";
+    withResponse += response;
     SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
     Declared d(script);
     ASSERT_TRUE(d.ok) << d.output();
@@ -699,7 +705,7 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
     auto lines = d.state.counterTrace(*m, why);
     if (!lines) {
       notes[why] += 1;
-      if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s%s\n", script.c_str(), d.output().c_str());
+      if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s\n%s%s\n", why.c_str(), script.c_str(), d.output().c_str());
       continue;
     }
     const auto parsed = check::parseTraceLines(*lines);
@@ -714,9 +720,9 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
     if (raises && std::getenv("BTSYNTH_SHOW_RAISE")) std::printf("%s", script.c_str());
   }
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
-  std::printf("reactions: %u worlds, %zu realizable, %zu unrealizable (%zu counter-runs violated, %zu raise the "
-              "alarm)\n",
-              count, realizable, unrealizable, counters, raisedRuns);
+  std::printf("reactions: %u worlds (%zu with a next-step response too), %zu realizable, %zu unrealizable (%zu "
+              "counter-runs violated, %zu raise the alarm)\n",
+              count, withResponse, realizable, unrealizable, counters, raisedRuns);
   EXPECT_GE(realizable, count / 20);
   EXPECT_GE(raisedRuns, count / 50);
   EXPECT_GE(counters, unrealizable * 95 / 100);
