@@ -120,6 +120,7 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
       trying = kNone;
     }
   }
+  if (!play.finalInputs.empty()) setInputs(play.finalInputs);
   if (play.loopFrom) {
     // The state the loop closes on is the one it began in, inputs included.
     setInputs(play.moves[*play.loopFrom].inputs);

@@ -1095,6 +1095,22 @@ void Solver::counterPlay(const CellSet& from) {
 
 void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   if (second_phase_) return;   // the first phase plays it, with this one's ranks
+  // A mission with nothing to do, refused because q of G (q -> G s) may
+  // hold where it starts and s fails there: the environment makes q hold.
+  if (chain_.empty() && skip_ >= 0 && !from.empty()) {
+    env_.inputs = responseInputs();
+    const auto& item = spec_.items[size_t(skip_)];
+    for (CellIndex c : from)
+      for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v)
+        if (holdsAt(item.trigger, c, req_.startState, v) && !holdsAt(item.body, c, req_.startState, v)) {
+          CounterPlay play{c, {}, std::nullopt, true};
+          play.inputs = env_.inputs;
+          play.finalInputs.resize(env_.inputs.size());
+          for (size_t k = 0; k < env_.inputs.size(); ++k) play.finalInputs[k] = v >> k & 1;
+          res_.counter = std::move(play);
+          return;
+        }
+  }
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
   if (!counterPossible() || (moves && rank_.empty())) {
@@ -1365,6 +1381,14 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
           heldValuation = v;
         }
     valuationNow |= heldValuation;
+    // Once q has held, s at once: a cell where s fails ends the run (the
+    // start, or where a move of the first phase ended).
+    if (phase2 && !holdsAt(spec_.items[size_t(skip_)].body, c, m_.plan.steps[stepOf(w)].before, heldValuation)) {
+      play.finalInputs.resize(env_.inputs.size());
+      for (size_t k = 0; k < env_.inputs.size(); ++k) play.finalInputs[k] = heldValuation >> k & 1;
+      play.breaksSafety = true;
+      break;
+    }
     std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow, phase2};
     for (const auto& [object, where] : placed) {
       key.push_back(object);
@@ -1448,6 +1472,14 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
     // attractor away from the target, then outside it.
     auto harm = [&](CellIndex o, uint32_t due) {
       if (!safe.test(o)) return 5;
+      // In the first phase: where q may hold and s fails (the environment
+      // makes q hold there).
+      if (skip_ >= 0 && !phase2) {
+        const PlanState& before = m_.plan.steps[stepIndex].before;
+        if (!holdsAt(spec_.items[size_t(skip_)].body, o, before, 0))
+          for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v)
+            if ((raisePersist || v == 0) && holdsAt(spec_.items[size_t(skip_)].trigger, o, before, v)) return 5;
+      }
       for (size_t r = 0; r < responses_.size(); ++r)
         if ((due >> r & 1) && !env_.bodies[r].test(o)) return 4;
       if (!env_.rank.empty() && env_.rank[o] && (!env_.rank[c] || env_.rank[o] < env_.rank[c])) return 3;

@@ -61,6 +61,7 @@ struct CounterPlay {
   bool breaksSafety = false;        // the run ends where a G conjunct fails (the start, with no moves)
   bool breaksResponse = false;      // ... or where a due next-step response is not answered
   std::vector<uint32_t> inputs;     // the inputs the environment sets (ids), all false at the start
+  std::vector<bool> finalInputs;    // ... and sets once more where the run ends (empty: none)
 };
 
 struct WinningResult {

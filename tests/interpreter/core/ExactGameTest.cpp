@@ -417,6 +417,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
       auto lines = d.state.counterTrace(*m, why);
       if (!lines) {
         notes[why] += 1;
+        if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s\n%s%s\n", why.c_str(), script.c_str(), d.output().c_str());
         continue;
       }
       const auto parsed = check::parseTraceLines(*lines);
