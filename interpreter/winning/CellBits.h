@@ -32,6 +32,12 @@ class CellBits {
     for (uint64_t w : w_) if (w) return true;
     return false;
   }
+  // Every cell of this set is in `o` (same size).
+  bool subsetOf(const CellBits& o) const {
+    for (size_t i = 0; i < w_.size(); ++i)
+      if (w_[i] & ~o.w_[i]) return false;
+    return true;
+  }
   CellBits& operator&=(const CellBits& o) {
     for (size_t i = 0; i < w_.size(); ++i) w_[i] &= o.w_[i];
     return *this;

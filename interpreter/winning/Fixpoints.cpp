@@ -68,12 +68,19 @@ CellBits responseFixpoint(const Game& g, const CellBits& within, const std::vect
   CellBits x = within;
   if (free) x &= *free;
   else x &= freeCells(g);
-  if (demands.empty()) return x;
-  CellBits any = demands.front().trigger;
-  for (size_t i = 1; i < demands.size(); ++i) any |= demands[i].trigger;
+  // A demand whose answer holds wherever the robot may be is answered by
+  // staying: it removes nothing (a pass over the words, not the cells).
+  std::vector<const ResponseDemand*> live;
+  for (const ResponseDemand& d : demands)
+    if (!x.subsetOf(d.answer)) live.push_back(&d);
+  if (live.empty()) return x;
+  CellBits any = live.front()->trigger;
+  for (size_t i = 1; i < live.size(); ++i) any |= live[i]->trigger;
   auto answers = [&](CellIndex c) {
-    for (const ResponseDemand& d : demands)
+    for (const ResponseDemand* dp : live) {
+      const ResponseDemand& d = *dp;
       if (d.trigger.test(c) && !canAnswer(g, c, d.answer, x)) return false;
+    }
     return true;
   };
   // Worklist: a removal can only spoil the options of the cell's neighbours.

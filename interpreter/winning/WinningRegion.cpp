@@ -665,7 +665,14 @@ class Solver {
   // (reachFixpointLimited: the shield then never stalls the robot).
   std::optional<std::vector<ResponseDemand>> limits_;   // where sets of responses may be due, their answers
   Attractor attractor(uint32_t action, const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
-    if (limits_) return reachFixpointLimited(g_, within, seeds, *limits_, control);
+    if (limits_) {
+      // A demand whose answer holds all over `within` limits no move that
+      // stays inside it; without any other the tiled search does.
+      std::vector<ResponseDemand> live;
+      for (const ResponseDemand& d : *limits_)
+        if (!within.subsetOf(d.answer)) live.push_back(d);
+      if (!live.empty()) return reachFixpointLimited(g_, within, seeds, live, control);
+    }
     if (auto it = res_.firstPhaseLimits.find(action); it != res_.firstPhaseLimits.end())
       return reachFixpointLimited(g_, within, seeds, {it->second}, control);
     return reachFixpoint(g_, within, seeds, control);
