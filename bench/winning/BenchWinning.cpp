@@ -394,26 +394,23 @@ void summary(const Medians& m) {
                   cell(paper ? paper->reach : 0, reaT).c_str(), gwrT.c_str(), coldT.c_str(), exT.c_str(),
                   litT.c_str(), ratio.c_str());
     }
-    std::printf("\n| n×n | GetWinningRegion, exact game | the paper's legs only | exact / legs |\n");
-    std::printf("| --- | --- | --- | --- |\n");
-    for (int32_t n : sizes()) {
-      const Median* exact = get("GetWinningRegion", n, v);
-      const Median* legs = get("GetWinningRegionLegs", n, v);
-      char ratio[32] = "-";
-      if (exact && legs) std::snprintf(ratio, sizeof ratio, "%.2f×", exact->cpuSeconds / legs->cpuSeconds);
-      std::printf("| %d×%d | %s | %s | %s |\n", n, n, exact ? cpuWallText(*exact).c_str() : "-",
-                  legs ? cpuWallText(*legs).c_str() : "-", ratio);
-    }
-    std::printf("\n| n×n | GetWinningRegion | with two next-step responses | ratio |\n");
-    std::printf("| --- | --- | --- | --- |\n");
-    for (int32_t n : sizes()) {
-      const Median* plain = get("GetWinningRegion", n, v);
-      const Median* resp = get("GetWinningRegionResponses", n, v);
-      char ratio[32] = "-";
-      if (plain && resp) std::snprintf(ratio, sizeof ratio, "%.2f×", resp->cpuSeconds / plain->cpuSeconds);
-      std::printf("| %d×%d | %s | %s | %s |\n", n, n, plain ? cpuWallText(*plain).c_str() : "-",
-                  resp ? cpuWallText(*resp).c_str() : "-", ratio);
-    }
+    // Two benchmarks side by side, `a`'s time over `b`'s.
+    auto ratioTable = [&](const char* head, const char* a, const char* b, bool bOverA) {
+      std::printf("\n%s\n| --- | --- | --- | --- |\n", head);
+      for (int32_t n : sizes()) {
+        const Median* x = get(a, n, v);
+        const Median* y = get(b, n, v);
+        char ratio[32] = "-";
+        if (x && y)
+          std::snprintf(ratio, sizeof ratio, "%.2f×", bOverA ? y->cpuSeconds / x->cpuSeconds : x->cpuSeconds / y->cpuSeconds);
+        std::printf("| %d×%d | %s | %s | %s |\n", n, n, x ? cpuWallText(*x).c_str() : "-",
+                    y ? cpuWallText(*y).c_str() : "-", ratio);
+      }
+    };
+    ratioTable("| n×n | GetWinningRegion, exact game | the paper's legs only | exact / legs |", "GetWinningRegion",
+               "GetWinningRegionLegs", false);
+    ratioTable("| n×n | GetWinningRegion | with two next-step responses | ratio |", "GetWinningRegion",
+               "GetWinningRegionResponses", true);
     std::printf("\n| n×n | product attractors | previous worklist | ratio | peak above abstraction |\n");
     std::printf("| --- | --- | --- | --- | --- |\n");
     for (int32_t n : sizes()) {

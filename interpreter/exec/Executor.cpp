@@ -381,10 +381,7 @@ void Executor::tickOnce() {
       // mode: the push left the next leg's attractor).
       const Attractor* next = nullptr;
       if (s == bt::Status::Success && active_->recurring())
-        for (size_t i = active_->synth.cycleSteps.begin; i < active_->synth.cycleSteps.end && !next; ++i) {
-          const uint32_t a = active_->synth.plan.steps[i].action;
-          if (active_->synth.plan.actions[a].isMotion()) next = strategyFor(a);
-        }
+        if (auto first = active_->synth.firstCycleMove()) next = strategyFor(*first);
       enforceResponses(moving_, next);
     }
     if (!stale) noteWitnessed();
@@ -524,29 +521,24 @@ void Executor::applyEffects(const GroundAction& a) {
 bool Executor::shieldAllows(CellIndex from, int dir) const {
   if (!active_) return true;
   const auto& items = active_->spec.items;
+  auto endsIn = [&](const CellBits& cells) {
+    bool all = true;
+    game_->forEachOutcome(from, dir, [&](CellIndex n) { all = all && cells.test(n); });
+    return all;
+  };
   // First phase of G (q -> G s) with q reading an input: where q may rise
   // on the way, the move must end where the second phase wins.
   if (&phase() != active_->winning.afterTrigger.get() && current_motion_ >= 0) {
     const auto& limits = active_->winning.firstPhaseLimits;
-    if (auto it = limits.find(uint32_t(current_motion_)); it != limits.end() && it->second.trigger.test(from)) {
-      bool all = true;
-      if (game_->isSlippery(from)) game_->forEachSuccessor(from, [&](CellIndex n) { all = all && it->second.answer.test(n); });
-      else all = it->second.answer.test(game_->step(from, dir));
-      if (!all) return false;
-    }
+    if (auto it = limits.find(uint32_t(current_motion_));
+        it != limits.end() && it->second.trigger.test(from) && !endsIn(it->second.answer))
+      return false;
   }
   size_t k = 0;
   for (const auto& item : items) {
     if (item.kind != lang::ConjunctKind::NextResponse) continue;
     const CellBits& answer = phase().responseAnswers[k++];
-    if (!item.trigger.eval(*this)) continue;
-    if (game_->isSlippery(from)) {
-      bool all = true;
-      game_->forEachSuccessor(from, [&](CellIndex n) { all = all && answer.test(n); });
-      if (!all) return false;
-    } else if (!answer.test(game_->step(from, dir))) {
-      return false;
-    }
+    if (item.trigger.eval(*this) && !endsIn(answer)) return false;
   }
   return true;
 }

@@ -55,6 +55,13 @@ struct SynthesizedMission {
   std::string error;           // non-empty: synthesis failed, with the reason
   bool cancelled = false;      // by the control's cancel flag (error says "interrupted")
   bool ok() const { return error.empty(); }
+  // The first move of the G F cycle (a plan action), which runs when a
+  // cycle starts again; none when the cycle has no move.
+  std::optional<uint32_t> firstCycleMove() const {
+    for (size_t i = cycleSteps.begin; i < cycleSteps.end; ++i)
+      if (plan.actions[plan.steps[i].action].isMotion()) return plan.steps[i].action;
+    return std::nullopt;
+  }
 };
 
 SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model,

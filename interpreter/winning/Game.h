@@ -37,6 +37,12 @@ class Game {
     for (int d = 0; d < dirs_; ++d)
       if (m & (1u << d)) f(step(c, d));
   }
+  // f(n) for every cell a move from c in direction `dir` may end in: on ice
+  // any successor (the environment's choice), else the cell in that direction.
+  template <class F> void forEachOutcome(CellIndex c, int dir, F&& f) const {
+    if (isSlippery(c)) forEachSuccessor(c, f);
+    else f(step(c, dir));
+  }
   // Moves are symmetric (the swept footprint is the same both ways), so a
   // cell's predecessors are its successors.
   template <class F> void forEachPredecessor(CellIndex c, F&& f) const { forEachSuccessor(c, f); }

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/winning/WinningRegion.h"
 
-#include <cassert>
-
 #include <algorithm>
+#include <cassert>
 #include <chrono>
-#include <map>
 #include <exception>
+#include <functional>
+#include <map>
 #include <optional>
 #include <thread>
 #include <unordered_map>
@@ -219,57 +219,71 @@ class Solver {
       res_.safetyMs += msSince(t0);
       return safe_cache_.emplace(key, std::move(q)).first->second;
     }
-    CellBits good = free;
-    for (size_t i = 0; i < spec_.items.size(); ++i) {
-      const auto& item = spec_.items[i];
-      if (int(i) == skip_ && what == Set::Safe) continue;   // phase one: s not kept yet
-      if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
-        good &= cellsWhereIn(g_, free, item.body, st, true, events);
-    }
-    CellBits x = safetyFixpoint(g_, good, &free);
+    CellBits x = safetyFixpoint(g_, goodCells(free, st, events, what == Set::All), &free);
     std::vector<ResponseDemand> demands = responseDemands(free, x, st, events);
     if (!demands.empty()) x = responseFixpoint(g_, x, demands, &free);
     res_.safetyMs += msSince(t0);
     return safe_cache_.emplace(key, std::move(x)).first->second;
   }
 
-  // The next-step responses' demands (Fixpoints.h): one per set of
-  // responses whose triggers may hold together somewhere in `x`, with the
-  // intersection of their answers. Depth-first over the responses in
-  // order; a set whose triggers never hold together has no superset that
-  // does, so the search stops there.
-  // `who`, if given: the responses of each demand.
-  std::vector<ResponseDemand> responseDemands(const CellBits& free, const CellBits& x, const PlanState& st,
-                                              const std::vector<uint32_t>& events,
-                                              std::vector<std::vector<const MissionSpec::Item*>>* who = nullptr) {
-    std::vector<const MissionSpec::Item*> rs;
-    for (const auto& item : spec_.items)
-      if (item.kind == ConjunctKind::NextResponse) rs.push_back(&item);
-    std::vector<CellBits> bodies;
-    for (const auto* r : rs) bodies.push_back(cellsWhereIn(g_, free, r->body, st, true, events));
+  // The free cells where the G conjuncts hold in `st` (and G (q -> G s),
+  // checked as G s; the skipped item's s only with `all`: the second phase).
+  CellBits goodCells(const CellBits& free, const PlanState& st, const std::vector<uint32_t>& events, bool all) {
+    CellBits good = free;
+    for (size_t i = 0; i < spec_.items.size(); ++i) {
+      const auto& item = spec_.items[i];
+      if (int(i) == skip_ && !all) continue;   // phase one: s not kept yet
+      if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
+        good &= cellsWhereIn(g_, free, item.body, st, true, events);
+    }
+    return good;
+  }
+
+  // Every set of the next-step responses `rs` (in order) whose triggers may
+  // hold together, as a demand (Fixpoints.h): `where(q)` gives the cells
+  // where q, the conjunction of their triggers, may hold, and the answer is
+  // the intersection of theirs (`answers`, by position in rs). Depth-first;
+  // a set whose triggers never hold together has no superset that does, so
+  // the search stops there. `who`, if given: the responses of each demand.
+  using Items = std::vector<const MissionSpec::Item*>;
+  std::vector<ResponseDemand> demandsOf(const Items& rs, const std::vector<CellBits>& answers,
+                                        const std::function<CellBits(const StateFormula&)>& where,
+                                        std::vector<Items>* who = nullptr) const {
     std::vector<ResponseDemand> out;
-    std::vector<const MissionSpec::Item*> members;
+    Items members;
     auto add = [&](auto&& self, size_t from, const StateFormula& together, const CellBits* answer) -> void {
       for (size_t i = from; i < rs.size(); ++i) {
         StateFormula q = StateFormula::both(together, rs[i]->trigger);
-        CellBits t = cellsWhereIn(g_, free, q, st, false, events);
-        t &= x;
+        CellBits t = where(q);
         if (!t.any()) continue;
-        CellBits a = answer ? *answer : bodies[i];
-        if (answer) a &= bodies[i];
+        CellBits a = answers[i];
+        if (answer) a &= *answer;
         if (out.size() == kMaxResponseDemands)
           throw InputSearchTooLarge{q.text, "more than " + std::to_string(kMaxResponseDemands) +
                                                 " sets of next-step responses may be due together: too costly to decide"};
-        out.push_back({t, a});
+        out.push_back({std::move(t), a});
         members.push_back(rs[i]);
         if (who) who->push_back(members);
-        const CellBits kept = out.back().answer;
-        self(self, i + 1, q, &kept);
+        self(self, i + 1, q, &a);
         members.pop_back();
       }
     };
     add(add, 0, StateFormula{}, nullptr);
     return out;
+  }
+  // The demands in prediction `st`, where they may be due inside `x`.
+  std::vector<ResponseDemand> responseDemands(const CellBits& free, const CellBits& x, const PlanState& st,
+                                              const std::vector<uint32_t>& events, std::vector<Items>* who = nullptr) {
+    Items rs;
+    for (const auto& item : spec_.items)
+      if (item.kind == ConjunctKind::NextResponse) rs.push_back(&item);
+    std::vector<CellBits> bodies;
+    for (const auto* r : rs) bodies.push_back(cellsWhereIn(g_, free, r->body, st, true, events));
+    return demandsOf(rs, bodies, [&](const StateFormula& q) {
+      CellBits t = cellsWhereIn(g_, free, q, st, false, events);
+      t &= x;
+      return t;
+    }, who);
   }
 
   // Why `cells` are not all in the safe set of `st`.
@@ -283,15 +297,9 @@ class Solver {
     // The smallest set of responses that may be due together at c and that
     // no move (or staying) answers inside the safe set.
     const CellBits free = freeCells(g_);
-    CellBits good = free;
-    for (size_t i = 0; i < spec_.items.size(); ++i) {
-      const auto& item = spec_.items[i];
-      if (int(i) == skip_) continue;
-      if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
-        good &= cellsWhereIn(g_, free, item.body, st, true, events);
-    }
+    const CellBits good = goodCells(free, st, events, false);
     const CellBits& x = cached(st, events, Set::Safe);
-    std::vector<std::vector<const MissionSpec::Item*>> who;
+    std::vector<Items> who;
     std::vector<ResponseDemand> demands = responseDemands(free, good, st, events, &who);
     // The smallest set of responses due together at `at` that no move (or
     // staying) answers inside `within`.
@@ -955,8 +963,7 @@ bool Solver::walkFirstPhase(CellBits& visited) {
             for (int d = 0; d < g_.directions(); ++d) {
               if (!(mask & (1u << d))) continue;
               std::vector<CellIndex> outs;
-              if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { outs.push_back(o); });
-              else outs.push_back(g_.step(c, d));
+              g_.forEachOutcome(c, d, [&](CellIndex o) { outs.push_back(o); });
               bool allowed = true;
               for (CellIndex o : outs) allowed = allowed && lim->second.answer.test(o);
               if (allowed) flips.insert(flips.end(), outs.begin(), outs.end());
@@ -1037,9 +1044,7 @@ void Solver::counterResponses() {
   const size_t n = g_.cellCount();
   const CellBits free = freeCells(g_);
   for (const Response& r : responses_) env_.bodies.push_back(cellsWhereIn(g_, free, r.item->body, req_.startState, true, {}));
-  CellBits good = free;
-  for (const auto& item : spec_.items)
-    if (item.kind == ConjunctKind::Safety) good &= cellsWhereIn(g_, free, item.body, req_.startState, true, {});
+  const CellBits good = goodCells(free, req_.startState, {}, false);
   env_.rank.assign(n, 0);
   free.forEach([&](CellIndex c) {
     if (!good.test(c)) env_.rank[c] = 1;
@@ -1059,8 +1064,7 @@ void Solver::counterResponses() {
       for (int d = 0; d < g_.directions() && every; ++d) {
         if (!(mask & (1u << d))) continue;
         bool some = false;
-        if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { some = some || breaks(o); });
-        else some = breaks(g_.step(c, d));
+        g_.forEachOutcome(c, d, [&](CellIndex o) { some = some || breaks(o); });
         every = some;
       }
       if (every) return true;
@@ -1162,6 +1166,15 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
       if (item.kind == ConjunctKind::Safety) all &= cellsWhere(g_, item.body, st, true, events);
     return goods.emplace(stepIndex, std::move(all)).first->second;
   };
+  // ... and in the second phase of G (q -> G s), where its s holds too.
+  std::map<size_t, CellBits> goodsS;   // by plan step
+  auto goodKeepingS = [&](size_t stepIndex) -> const CellBits& {
+    auto it = goodsS.find(stepIndex);
+    if (it != goodsS.end()) return it->second;
+    CellBits all = good(stepIndex);
+    all &= cellsWhere(g_, spec_.items[size_t(skip_)].body, m_.plan.steps[stepIndex].before, true);
+    return goodsS.emplace(stepIndex, std::move(all)).first->second;
+  };
   // Outside the attractor of the round in which c left the move's one: a
   // cell whose rank is at most c's (c inside the final attractor: the
   // robot wins from it, which a lost start never is).
@@ -1244,11 +1257,10 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
     if (it->second.layerOf(c) != kNoLayer && it->second.layerOf(c) > 0) return strategyMove(g_.withoutSlips(), it->second, c);
     return -1;
   };
-  auto outcomesFrom = [&](CellIndex c, int d) {
+  auto outcomesFrom = [&](CellIndex c, int d) {   // d < 0: staying
     std::vector<CellIndex> out;
     if (d < 0) out.push_back(c);
-    else if (g_.isSlippery(c)) g_.forEachSuccessor(c, [&](CellIndex o) { out.push_back(o); });
-    else out.push_back(g_.step(c, d));
+    else g_.forEachOutcome(c, d, [&](CellIndex o) { out.push_back(o); });
     return out;
   };
 
@@ -1458,12 +1470,7 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
       return best;
     };
     // In the second phase s is kept too.
-    std::optional<CellBits> withS;
-    if (phase2) {
-      withS = good(stepIndex);
-      *withS &= cellsWhere(g_, spec_.items[size_t(skip_)].body, m_.plan.steps[stepIndex].before, true);
-    }
-    const CellBits& safe = withS ? *withS : good(stepIndex);
+    const CellBits& safe = phase2 ? goodKeepingS(stepIndex) : good(stepIndex);
     auto outsideNow = [&](CellIndex o) {
       if (!phase2) return outsideRank(action, c, o);
       if (after_->counterRanks) {
@@ -1630,23 +1637,17 @@ WinningResult Solver::run() {
     for (size_t pos : chain_) states.push_back(&m_.plan.steps[pos].before);
     for (const auto& re : m_.reactions)
       for (size_t i = re.steps.begin; i < re.steps.end; ++i) states.push_back(&m_.plan.steps[i].before);
-    std::vector<ResponseDemand> demands;
-    auto add = [&](auto&& self, size_t from, const StateFormula& together, const CellBits& answer) -> void {
-      for (size_t i = from; i < responses_.size(); ++i) {
-        StateFormula q = StateFormula::both(together, responses_[i].item->trigger);
-        CellBits t(n);
-        for (const PlanState* st : states) t |= cellsWhere(g_, q, *st, false);
-        if (!t.any()) continue;
-        CellBits a = answer;
-        a &= responses_[i].answer;
-        if (demands.size() == kMaxResponseDemands)
-          throw InputSearchTooLarge{q.text, "more than " + std::to_string(kMaxResponseDemands) +
-                                                " sets of next-step responses may be due together: too costly to decide"};
-        demands.push_back({std::move(t), a});
-        self(self, i + 1, q, a);
-      }
-    };
-    add(add, 0, StateFormula{}, freeCells(g_));
+    Items rs;
+    std::vector<CellBits> answers;
+    for (const Response& r : responses_) {
+      rs.push_back(r.item);
+      answers.push_back(r.answer);
+    }
+    std::vector<ResponseDemand> demands = demandsOf(rs, answers, [&](const StateFormula& q) {
+      CellBits t(n);
+      for (const PlanState* st : states) t |= cellsWhere(g_, q, *st, false);
+      return t;
+    });
     limits_.emplace(std::move(demands));
   }
 
@@ -1825,17 +1826,11 @@ WinningResult Solver::run() {
           // first answering move.
           auto outcomes = [&](int dir) {
             std::vector<CellIndex> outs;
-            if (g_.isSlippery(h)) g_.forEachSuccessor(h, [&](CellIndex o) { outs.push_back(o); });
-            else outs.push_back(g_.step(h, dir));
+            g_.forEachOutcome(h, dir, [&](CellIndex o) { outs.push_back(o); });
             return outs;
           };
-          const Attractor* next = nullptr;
-          uint32_t nextAction = 0;
-          for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end && !next; ++i)
-            if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) {
-              nextAction = m_.plan.steps[i].action;
-              next = &res_.attractors[res_.attractorOf.at(nextAction)];
-            }
+          const std::optional<uint32_t> nextAction = m_.firstCycleMove();
+          const Attractor* next = nextAction ? &res_.attractors[res_.attractorOf.at(*nextAction)] : nullptr;
           int best = -1;
           uint32_t bestLayer = kNoLayer;
           const uint8_t mask = g_.moveMask(h);
@@ -1853,7 +1848,7 @@ WinningResult Solver::run() {
           // else with the guard of a place that no longer holds.
           for (CellIndex o : outcomes(best))
             for (const auto& [action, idx] : res_.attractorOf) {
-              const bool runs = next ? action == nextAction : cycleMoves.count(action) > 0;
+              const bool runs = nextAction ? action == *nextAction : cycleMoves.count(action) > 0;
               if (runs && !res_.attractors[idx].cells.test(o)) {
                 if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
                 fail("the cycle may end at " + cellName(grid_, h) +

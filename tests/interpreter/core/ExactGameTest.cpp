@@ -150,6 +150,26 @@ bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, 
 // The claims a reason's text makes about single cells, re-checked: "Zk at
 // CELLS" names cells of zone k (the conjunct G !Zk forbids them), and "A may
 // slide to B" names an icy A with B among its successors.
+// A counter-run's trace as the checker reads it: violated, every grid rule
+// (and the lasso) kept; fatal failures otherwise. `text`: the trace.
+void expectViolated(const std::vector<std::string>& lines, const std::string& context, std::string* text = nullptr) {
+  const auto parsed = check::parseTraceLines(lines);
+  const check::CheckReport rep = check::checkMission(parsed.events, "m");
+  std::string all;
+  for (const auto& l : lines) all += l + "\n";
+  if (text) *text = all;
+  ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << all << context;
+  ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << all;
+}
+
+// A refused mission without a counter-run, counted by why
+// (BTSYNTH_SHOW_NOTES=1 prints each).
+void noteMissing(std::map<std::string, size_t>& notes, const std::string& why, const std::string& script,
+                 const std::string& output) {
+  notes[why] += 1;
+  if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s\n%s%s\n", why.c_str(), script.c_str(), output.c_str());
+}
+
 struct Claims {
   size_t zones = 0, slides = 0;
 };
@@ -221,12 +241,8 @@ TEST(ExactGame, RecurringMissionsMatchTheGeneralizedBuchiGame) {
       std::string why;
       auto lines = d.state.counterTrace(*m, why);
       ASSERT_TRUE(lines) << why << "\n" << d.output();
-      const auto parsed = check::parseTraceLines(*lines);
-      const check::CheckReport rep = check::checkMission(parsed.events, "m");
-      std::string text;
-      for (const auto& l : *lines) text += l + "\n";
-      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text;
-      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      expectViolated(*lines, d.output());
+      if (HasFatalFailure()) return;
       counters += 1;
       lassos += m->winning.counter->loopFrom.has_value();
       continue;
@@ -416,16 +432,11 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
       std::string why;
       auto lines = d.state.counterTrace(*m, why);
       if (!lines) {
-        notes[why] += 1;
-        if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s\n%s%s\n", why.c_str(), script.c_str(), d.output().c_str());
+        noteMissing(notes, why, script, d.output());
         continue;
       }
-      const auto parsed = check::parseTraceLines(*lines);
-      const check::CheckReport rep = check::checkMission(parsed.events, "m");
-      std::string text;
-      for (const auto& l : *lines) text += l + "\n";
-      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
-      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      expectViolated(*lines, d.output());
+      if (HasFatalFailure()) return;
       ++counters;
       continue;
     }
@@ -621,12 +632,8 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
         notes[why] += 1;
         continue;
       }
-      const auto parsed = check::parseTraceLines(*lines);
-      const check::CheckReport rep = check::checkMission(parsed.events, "m");
-      std::string text;
-      for (const auto& l : *lines) text += l + "\n";
-      ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
-      ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+      expectViolated(*lines, d.output());
+      if (HasFatalFailure()) return;
       ++counters;
       lassos += m->winning.counter->loopFrom.has_value();
       responseBroken += m->winning.counter->breaksResponse;
@@ -705,16 +712,12 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
     std::string why;
     auto lines = d.state.counterTrace(*m, why);
     if (!lines) {
-      notes[why] += 1;
-      if (std::getenv("BTSYNTH_SHOW_NOTES")) std::printf("%s\n%s%s\n", why.c_str(), script.c_str(), d.output().c_str());
+      noteMissing(notes, why, script, d.output());
       continue;
     }
-    const auto parsed = check::parseTraceLines(*lines);
-    const check::CheckReport rep = check::checkMission(parsed.events, "m");
     std::string text;
-    for (const auto& l : *lines) text += l + "\n";
-    ASSERT_EQ(rep.verdict, check::MissionVerdict::Violated) << rep.text() << text << d.output();
-    ASSERT_TRUE(rep.gridViolations.empty()) << rep.text() << text;
+    expectViolated(*lines, d.output(), &text);
+    if (HasFatalFailure()) return;
     ++counters;
     const bool raises = text.find("\"ev\":\"input\",\"name\":\"alarm\",\"value\":true") != std::string::npos;
     raisedRuns += raises;
