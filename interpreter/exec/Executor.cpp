@@ -257,9 +257,13 @@ void Executor::settle() {
 
 const WinningResult& Executor::phase() const {
   const WinningResult& w = active_->winning;
-  if (!w.afterTrigger) return w;
-  const size_t conjunct = active_->spec.items[w.triggerItem].conjunct;
-  return conjunct < active_->triggered.size() && active_->triggered[conjunct] ? *w.afterTrigger : w;
+  if (w.laterPhases.empty()) return w;
+  uint32_t held = 0;
+  for (size_t k = 0; k < w.persistItems.size(); ++k) {
+    const size_t conjunct = active_->spec.items[w.persistItems[k]].conjunct;
+    if (conjunct < active_->triggered.size() && active_->triggered[conjunct]) held |= uint32_t(1) << k;
+  }
+  return w.phaseAfter(held);
 }
 
 const Attractor* Executor::strategyFor(uint32_t action) const {
@@ -526,13 +530,13 @@ bool Executor::shieldAllows(CellIndex from, int dir) const {
     game_->forEachOutcome(from, dir, [&](CellIndex n) { all = all && cells.test(n); });
     return all;
   };
-  // First phase of G (q -> G s) with q reading an input: where q may rise
-  // on the way, the move must end where the second phase wins.
-  if (&phase() != active_->winning.afterTrigger.get() && current_motion_ >= 0) {
-    const auto& limits = active_->winning.firstPhaseLimits;
-    if (auto it = limits.find(uint32_t(current_motion_));
-        it != limits.end() && it->second.trigger.test(from) && !endsIn(it->second.answer))
-      return false;
+  // A phase of G (q -> G s) whose q reads an input: where q may rise on
+  // the way, the move must end where the phase after it wins.
+  if (current_motion_ >= 0) {
+    const auto& limits = phase().firstPhaseLimits;
+    if (auto it = limits.find(uint32_t(current_motion_)); it != limits.end())
+      for (const ResponseDemand& d : it->second)
+        if (d.trigger.test(from) && !endsIn(d.answer)) return false;
   }
   size_t k = 0;
   for (const auto& item : items) {

@@ -137,6 +137,22 @@ StateFormula StateFormula::both(const StateFormula& a, const StateFormula& b) {
   return f;
 }
 
+StateFormula StateFormula::negation(const StateFormula& a) {
+  StateFormula f;
+  if (a.empty()) {
+    AtomRef no;
+    no.kind = AtomRef::Kind::False;
+    no.text = "false";
+    f.setRoot(f.addAtom(std::move(no)));
+    f.text = "false";
+    return f;
+  }
+  std::vector<uint32_t> ca(a.nodes_.size(), UINT32_MAX);
+  f.setRoot(f.addNot(a.copyInto(f, a.root_, ca)));
+  f.text = "!(" + a.text + ")";
+  return f;
+}
+
 std::vector<StateFormula> StateFormula::disjuncts() const {
   std::vector<StateFormula> out;
   if (nodes_.empty()) return out;

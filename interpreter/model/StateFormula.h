@@ -131,6 +131,8 @@ class StateFormula {
   std::vector<StateFormula> disjuncts() const;
   // `a & b` as one formula (an empty formula is true).
   static StateFormula both(const StateFormula& a, const StateFormula& b);
+  // `!a` as one formula (of the empty formula, true: false).
+  static StateFormula negation(const StateFormula& a);
   // The formula's structure as a string: each reachable node once, in
   // post-order, with its op and its kids' numbers in that order, and each
   // atom's identity (kind, id, cells), not its text. Two formulas with the

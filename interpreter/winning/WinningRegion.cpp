@@ -61,6 +61,11 @@ struct InputSearchTooLarge {
 // as too costly to decide, never decided on part of them.
 constexpr size_t kMaxResponseDemands = 4096;
 
+// G (q -> G s) conjuncts decided exactly in phases (2^k of them, each a
+// whole solve): past this many, the mission is reported as too costly to
+// decide, never decided as G s.
+constexpr size_t kMaxPersistPhased = 4;
+
 template <class Known>
 bool someInputValuation(const StateFormula& f, const std::vector<uint32_t>& inputs, Known&& known, bool want,
                         uint64_t& budget) {
@@ -159,17 +164,27 @@ CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, b
 
 namespace {
 
+// The G (q -> G s) conjuncts solved in phases (docs/semantics.md, "G (q ->
+// G s), exactly"): a phase is the set of them whose q has not held yet (a
+// mask, bit k for items[k]), and each is solved once the phases it can
+// lead to are (their masks are its subsets).
+struct Phases {
+  std::vector<size_t> items;                                        // spec items
+  std::map<uint32_t, std::shared_ptr<const WinningResult>> solved;  // by mask
+};
+
 class Solver {
  public:
-  // `after` and `skip`: this solves the first phase of the exact game of
-  // G (q -> G s) (docs/semantics.md): item `skip`'s s is not kept until q
-  // holds, and `after` is the solution from then on (s kept, G s).
-  // `secondPhase`: this is G s for such an item, solved to be the second
-  // phase: the environment's ranks are kept for the first's counter-run.
-  explicit Solver(const WinningRequest& r, const WinningResult* after = nullptr, int skip = -1,
-                  bool secondPhase = false)
-      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid), after_(after), skip_(skip),
-        second_phase_(secondPhase) {}
+  // `phases` and `mask`: this solves phase `mask` of the exact game of
+  // G (q -> G s) (docs/semantics.md): the s of the conjuncts in `mask` are
+  // not kept until their q holds, and `phases` holds the solutions of the
+  // phases that may come next (every subset of `mask`). Without: every
+  // G (q -> G s) is G s (one phase).
+  // `later`: this is a phase after the first: the environment's ranks are
+  // kept for the first's counter-run, which plays all of them.
+  explicit Solver(const WinningRequest& r, const Phases* phases = nullptr, uint32_t mask = 0, bool later = false)
+      : req_(r), g_(*r.game), spec_(*r.spec), m_(*r.mission), grid_(r.model->grid), phases_(phases), mask_(mask),
+        later_(later) {}
 
   WinningResult run();
   // After run() threw: whether the start had been refused, and why.
@@ -177,19 +192,46 @@ class Solver {
   const std::string& reason() const { return res_.reason; }
 
  private:
-  // The safe set for one prediction: the G conjuncts (and G (q -> G s),
-  // checked as G s), then the next-step responses' fixpoint inside it.
-  // `all`: with the skipped item's s too (the second phase's set).
-  const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}, bool all = false) {
-    return cached(st, events, skip_ >= 0 && all ? Set::All : Set::Safe);
+  // The safe set for one prediction in phase P: the G conjuncts and the
+  // G (q -> G s) whose s is kept in P (those outside P), then the next-step
+  // responses' fixpoint inside it.
+  const CellBits& safeFor(const PlanState& st, const std::vector<uint32_t>& events = {}) {
+    return cached(st, events, Set::Safe, mask_, 0);
   }
-  // Phase one: where the skipped item's trigger q may hold (some inputs),
-  // or must (all inputs).
-  const CellBits& triggerCells(const PlanState& st, const std::vector<uint32_t>& events, bool must) {
-    return cached(st, events, must ? Set::TriggerMust : Set::TriggerMay);
+  const CellBits& safeIn(uint32_t P, const PlanState& st, const std::vector<uint32_t>& events = {}) {
+    return cached(st, events, Set::Safe, P, 0);
   }
-  enum class Set { Safe, All, TriggerMay, TriggerMust };
-  const CellBits& cached(const PlanState& st, const std::vector<uint32_t>& events, Set what) {
+  // In phase P: the cells where, for some value of the inputs, exactly the
+  // conjuncts J (a subset of P) have their q hold (J = 0: none of them).
+  const CellBits& comboCells(uint32_t P, uint32_t J, const PlanState& st, const std::vector<uint32_t>& events = {}) {
+    return cached(st, events, Set::Combo, P, J);
+  }
+  // Whether some q of phase P may hold at c (before, or after, the step).
+  bool someMayHold(uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events = {}) {
+    for (uint32_t J = P; J; J = (J - 1) & P)
+      if (comboCells(P, J, st, events).test(c)) return true;
+    return false;
+  }
+  // The bit of spec item i among the conjuncts solved in phases, or 0.
+  uint32_t bitOf(size_t i) const {
+    if (!phases_) return 0;
+    for (size_t k = 0; k < phases_->items.size(); ++k)
+      if (phases_->items[k] == i) return uint32_t(1) << k;
+    return 0;
+  }
+  const MissionSpec::Item& phasedItem(size_t k) const { return spec_.items[phases_->items[k]]; }
+  // The conjuncts of J as the language writes them: "G (a -> G b)", or
+  // "G (a -> G b) and G (c -> G d)".
+  std::string phasedText(uint32_t J) const {
+    std::string out;
+    for (size_t k = 0; phases_ && k < phases_->items.size(); ++k)
+      if (J >> k & 1) out += (out.empty() ? "" : " and ") + phasedItem(k).text;
+    return out;
+  }
+  // The solution of phase P (this one's, or a later one's).
+  const WinningResult& resultOf(uint32_t P) const { return P == mask_ ? res_ : *phases_->solved.at(P); }
+  enum class Set { Safe, Combo };
+  const CellBits& cached(const PlanState& st, const std::vector<uint32_t>& events, Set what, uint32_t P, uint32_t J) {
     // The key holds only what the formulas read: predictions that differ
     // in facts, objects or events no G conjunct mentions share one set
     // (each costs passes over the whole grid).
@@ -210,16 +252,24 @@ class Solver {
       for (const auto& o : st.objects) key.objects.emplace_back(o.present, std::vector<CellIndex>(o.cells.begin(), o.cells.end()));
     if (readsEvents) key.events = events;
     key.what = int(what);
+    key.phase = P;
+    key.combo = J;
     auto it = safe_cache_.find(key);
     if (it != safe_cache_.end()) return it->second;
     auto t0 = Clock::now();
     const CellBits free = freeCells(g_);   // one copy, shared by every conjunct below
-    if (what == Set::TriggerMay || what == Set::TriggerMust) {
-      CellBits q = cellsWhereIn(g_, free, spec_.items[size_t(skip_)].trigger, st, what == Set::TriggerMust, events);
+    if (what == Set::Combo) {
+      StateFormula exactly;
+      for (size_t k = 0; k < phases_->items.size(); ++k)
+        if (P >> k & 1) {
+          const StateFormula& q = phasedItem(k).trigger;
+          exactly = StateFormula::both(exactly, (J >> k & 1) ? q : StateFormula::negation(q));
+        }
+      CellBits q = cellsWhereIn(g_, free, exactly, st, false, events);
       res_.safetyMs += msSince(t0);
       return safe_cache_.emplace(key, std::move(q)).first->second;
     }
-    CellBits x = safetyFixpoint(g_, goodCells(free, st, events, what == Set::All), &free);
+    CellBits x = safetyFixpoint(g_, goodCells(free, st, events, P), &free);
     std::vector<ResponseDemand> demands = responseDemands(free, x, st, events);
     if (!demands.empty()) x = responseFixpoint(g_, x, demands, &free);
     res_.safetyMs += msSince(t0);
@@ -227,12 +277,12 @@ class Solver {
   }
 
   // The free cells where the G conjuncts hold in `st` (and G (q -> G s),
-  // checked as G s; the skipped item's s only with `all`: the second phase).
-  CellBits goodCells(const CellBits& free, const PlanState& st, const std::vector<uint32_t>& events, bool all) {
+  // checked as G s, but for those in `notKept`: in a phase, s not kept yet).
+  CellBits goodCells(const CellBits& free, const PlanState& st, const std::vector<uint32_t>& events, uint32_t notKept) {
     CellBits good = free;
     for (size_t i = 0; i < spec_.items.size(); ++i) {
       const auto& item = spec_.items[i];
-      if (int(i) == skip_ && !all) continue;   // phase one: s not kept yet
+      if (bitOf(i) & notKept) continue;
       if (item.kind == ConjunctKind::Safety || item.kind == ConjunctKind::PersistResponse)
         good &= cellsWhereIn(g_, free, item.body, st, true, events);
     }
@@ -290,15 +340,18 @@ class Solver {
   std::string whyUnsafe(CellIndex c, const PlanState& st, const std::vector<uint32_t>& events) {
     for (const auto& item : spec_.items) {
       if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
+      if (bitOf(size_t(&item - spec_.items.data())) & mask_) continue;   // s not kept yet in this phase
       if (!cellsWhere(g_, item.body, st, true, events).test(c))
         return "outside the safe set of " + item.text +
-               (item.kind == ConjunctKind::PersistResponse ? " (checked as G s; docs/semantics.md)" : "");
+               (item.kind != ConjunctKind::PersistResponse ? ""
+                : bitOf(size_t(&item - spec_.items.data())) ? " (its q has held)"
+                                                            : " (checked as G s; docs/semantics.md)");
     }
     // The smallest set of responses that may be due together at c and that
     // no move (or staying) answers inside the safe set.
     const CellBits free = freeCells(g_);
-    const CellBits good = goodCells(free, st, events, false);
-    const CellBits& x = cached(st, events, Set::Safe);
+    const CellBits good = goodCells(free, st, events, mask_);
+    const CellBits& x = safeFor(st, events);
     std::vector<Items> who;
     std::vector<ResponseDemand> demands = responseDemands(free, good, st, events, &who);
     // The smallest set of responses due together at `at` that no move (or
@@ -349,11 +402,13 @@ class Solver {
       for (size_t i = 0; i < spec_.items.size() && who.empty(); ++i) {
         const auto& item = spec_.items[i];
         if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::PersistResponse) continue;
+        if (bitOf(i) & mask_) continue;
         if (!good[i]) good[i] = cellsWhere(g_, item.body, st, true, events);
         if (!good[i]->test(c)) who = ownerName(item);
       }
-      if (who.empty() && skip_ >= 0 && triggerCells(st, events, false).test(c))
-        who = "cells where " + spec_.items[size_t(skip_)].text + " may be triggered and s then cannot be kept";
+      for (uint32_t J = mask_; J && who.empty(); J = (J - 1) & mask_)
+        if (comboCells(mask_, J, st, events).test(c))
+          who = "cells where " + phasedText(J) + " may be triggered and s then cannot be kept";
       if (who.empty()) {
         // Not a G conjunct: the next-step responses' fixpoint took it out
         // (or, for a move that runs under several predictions, another's).
@@ -471,15 +526,13 @@ class Solver {
           if (!safe.test(c) && text.empty())
             text = a.label + " at " + cellName(grid_, c) + " would leave the robot " + whyUnsafe(c, step.after, a.emits);
         if (!text.empty()) break;
-        if (skip_ >= 0) {
-          const auto& item = spec_.items[size_t(skip_)];
+        for (uint32_t J = mask_; J && text.empty(); J = (J - 1) & mask_)
           for (CellIndex c : from)
-            if ((triggerCells(step.before, {}, false).test(c) || triggerCells(step.after, a.emits, false).test(c)) &&
-                !winsFrom(pos, c, true) && text.empty())
-              text = a.label + " at " + cellName(grid_, c) + ": " + item.text +
+            if ((comboCells(mask_, J, step.before).test(c) || comboCells(mask_, J, step.after, a.emits).test(c)) &&
+                !winsFrom(pos, c, mask_ & ~J) && text.empty())
+              text = a.label + " at " + cellName(grid_, c) + ": " + phasedText(J) +
                      " may be triggered there, and from there s cannot be kept to the end";
-          if (!text.empty()) break;
-        }
+        if (!text.empty()) break;
         auto next = nextInChain(pos);
         assert(next && "a chain of safe non-moving steps cannot fail");
         if (!next) { text = "the mission cannot be completed"; break; }
@@ -538,7 +591,7 @@ class Solver {
 
   // The result, with the start's safe set moved out of the cache.
   WinningResult finish() {
-    if (second_phase_ && !rank_.empty())
+    if (later_ && !rank_.empty())
       res_.counterRanks = std::make_shared<const std::map<uint32_t, std::vector<uint32_t>>>(std::move(rank_));
     // A mission refused before its attractors has an empty W, not none:
     // `show winning` and the snapshots read it (a fuzz regression).
@@ -622,25 +675,28 @@ class Solver {
   // Whether the rest of the mission, from chain position `pos` on, can be
   // won from c as far as the current attractors say: the non-moving steps
   // up to the next move must keep c safe, and c must be in that move's
-  // attractor.
-  // `second`: in the second phase of G (q -> G s) (after_'s attractors).
-  bool winsFrom(size_t pos, CellIndex c, bool second = false) {
+  // attractor. In phase P of G (q -> G s) (default: this one), with P's
+  // attractors; where some of P's q may hold before or after an action,
+  // the later phase must win from there too.
+  bool winsFrom(size_t pos, CellIndex c) { return winsFrom(pos, c, mask_); }
+  bool winsFrom(size_t pos, CellIndex c, uint32_t P) {
     for (size_t k = 0; k < chain_.size(); ++k) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
       if (a.isMotion()) {
-        const WinningResult& w = second ? *after_ : res_;
+        const WinningResult& w = resultOf(P);
         return w.attractors[w.attractorOf.at(step.action)].cells.test(c);
       }
-      if (!second && skip_ >= 0) {
-        // q may come before or with this action: from here on s must be
-        // kept, which the second phase must win.
-        if ((triggerCells(step.before, {}, false).test(c) || triggerCells(step.after, a.emits, false).test(c)) &&
-            !winsFrom(pos, c, true))
-          return false;
-        if (triggerCells(step.after, a.emits, true).test(c)) return true;   // it surely comes: the second phase goes on
+      if (P) {
+        // Some q may come before or with this action: from here on their s
+        // must be kept, which the later phase must win.
+        for (uint32_t J = P; J; J = (J - 1) & P)
+          if ((comboCells(P, J, step.before).test(c) || comboCells(P, J, step.after, a.emits).test(c)) &&
+              !winsFrom(pos, c, P & ~J))
+            return false;
+        if (!comboCells(P, 0, step.after, a.emits).test(c)) return true;   // one surely comes: a later phase goes on
       }
-      if (!safeFor(step.after, a.emits, second).test(c)) return false;
+      if (!safeIn(P, step.after, a.emits).test(c)) return false;
       auto next = nextInChain(pos);
       if (!next) return true;
       pos = *next;
@@ -648,10 +704,20 @@ class Solver {
     return true;   // a cycle that never moves: its actions keep c safe
   }
   // The same for every cell at once: the cells of `within` from which the
-  // mission can be won (`second`: in the second phase of G (q -> G s)).
-  CellBits regionAt(size_t pos, const CellBits& within, bool second = false) {
+  // mission can be won in phase P. Word-parallel in this phase (where it
+  // reads the safe sets only: the region shown) and in the last (which has
+  // no triggers); cell by cell in a later phase that still has some.
+  CellBits regionAt(size_t pos, const CellBits& within) { return regionAt(pos, within, mask_); }
+  CellBits regionAt(size_t pos, const CellBits& within, uint32_t P) {
+    if (P != mask_ && P != 0) {
+      CellBits out(g_.cellCount());
+      within.forEach([&](CellIndex c) {
+        if (winsFrom(pos, c, P)) out.set(c);
+      });
+      return out;
+    }
     CellBits out = within;
-    const WinningResult& w = second ? *after_ : res_;
+    const WinningResult& w = resultOf(P);
     for (size_t k = 0; k < chain_.size(); ++k) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
@@ -659,7 +725,7 @@ class Solver {
         out &= w.attractors[w.attractorOf.at(step.action)].cells;
         return out;
       }
-      out &= safeFor(step.after, a.emits, second);
+      out &= safeIn(P, step.after, a.emits);
       auto next = nextInChain(pos);
       if (!next) break;
       pos = *next;
@@ -682,40 +748,62 @@ class Solver {
       if (!live.empty()) return reachFixpointLimited(g_, within, seeds, live, control);
     }
     if (auto it = res_.firstPhaseLimits.find(action); it != res_.firstPhaseLimits.end())
-      return reachFixpointLimited(g_, within, seeds, {it->second}, control);
+      return reachFixpointLimited(g_, within, seeds, it->second, control);
     return reachFixpoint(g_, within, seeds, control);
   }
 
-  // Phase one: a move may not enter a cell where q may hold unless the
-  // second phase wins from there, and where q surely holds it may stop
-  // (an exit: the second phase takes over).
+  // A phase with conjuncts waiting for their q: a move may not enter a cell
+  // where some of them may hold unless the phase that follows wins from
+  // there, and where one surely holds it may stop (an exit: the later
+  // phase takes over).
   void limitFirstPhase() {
+    const CellBits free = freeCells(g_);
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       if (!m_.plan.actions[step.action].isMotion()) continue;
-      // The cells from which the second phase wins the rest from here.
-      const CellBits second = regionAt(pos, freeCells(g_), true);
-      CellBits lost = triggerCells(step.before, {}, false);
-      lost.subtract(second);
+      // Per set J of q that may hold together: the cells from which the
+      // phase after J wins the rest from here.
+      std::vector<std::pair<uint32_t, CellBits>> later;
+      CellBits lost(g_.cellCount()), some(g_.cellCount());
+      for (uint32_t J = mask_; J; J = (J - 1) & mask_) {
+        CellBits region = regionAt(pos, free, mask_ & ~J);
+        const CellBits& here = comboCells(mask_, J, step.before);
+        CellBits bad = here;
+        bad.subtract(region);
+        lost |= bad;
+        some |= here;
+        later.emplace_back(J, std::move(region));
+      }
       Within& w = within_.at(step.action);
       if (!w.own) {
         w.own = *w.set;
         w.set = &*w.own;
       }
       w.own->subtract(lost);
-      CellBits sure = triggerCells(step.before, {}, true);
-      // Where q may rise but need not hold (an input): the move from there
-      // must end where the second phase wins, q having risen on the way.
-      CellBits rising = triggerCells(step.before, {}, false);
-      rising.subtract(sure);
+      const CellBits& none = comboCells(mask_, 0, step.before);
+      // Where some q may rise but none need hold (an input): the move from
+      // there must end where the phase after it wins, q having risen on
+      // the way; one demand per set of later phases the cell may lead to.
+      CellBits rising = some;
+      rising &= none;
       if (rising.any()) {
-        auto [lim, fresh] = res_.firstPhaseLimits.try_emplace(step.action, ResponseDemand{rising, second});
-        if (!fresh) {
-          lim->second.trigger |= rising;
-          lim->second.answer &= second;
-        }
+        std::map<uint64_t, ResponseDemand> bySignature;
+        rising.forEach([&](CellIndex c) {
+          uint64_t sig = 0;
+          for (size_t i = 0; i < later.size(); ++i)
+            if (comboCells(mask_, later[i].first, step.before).test(c)) sig |= uint64_t(1) << i;
+          auto [it, fresh] = bySignature.try_emplace(sig, ResponseDemand{CellBits(g_.cellCount()), free});
+          if (fresh)
+            for (size_t i = 0; i < later.size(); ++i)
+              if (sig >> i & 1) it->second.answer &= later[i].second;
+          it->second.trigger.set(c);
+        });
+        auto& limits = res_.firstPhaseLimits[step.action];
+        for (auto& [sig, d] : bySignature) limits.push_back(std::move(d));
       }
-      sure &= second;
+      CellBits sure = free;
+      sure.subtract(none);
+      sure.subtract(lost);
       const CellSet cells = sure.toCellSet();
       auto [it, added] = exits_.try_emplace(step.action, cells);
       if (!added) it->second = it->second.intersect(cells);
@@ -737,7 +825,7 @@ class Solver {
     auto it = exits_.find(action);
     return it != exits_.end() && it->second.contains(c);
   }
-  bool walkFirstPhase(CellBits& visited);
+  bool walkPhases(CellBits& visited);
 
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
@@ -754,11 +842,11 @@ class Solver {
     bool responses = false;
     for (size_t i = 0; i < spec_.items.size(); ++i) {
       const auto& item = spec_.items[i];
-      // G (q -> G s) is played in two phases when it is solved so (skip_);
+      // G (q -> G s) is played in phases when it is solved so (phases_);
       // checked as G s, it may refuse a game the environment cannot win.
       // (One whose q held before a re-plan is not: the run would have to
       // show q first.)
-      if (item.kind == ConjunctKind::PersistResponse && int(i) != skip_ && !second_phase_) return false;
+      if (item.kind == ConjunctKind::PersistResponse && !bitOf(i)) return false;
       responses = responses || item.kind == ConjunctKind::NextResponse;
     }
     return (!responses && m_.reactions.empty()) ||
@@ -770,7 +858,7 @@ class Solver {
     std::vector<uint32_t> ids;
     for (const auto& item : spec_.items)
       if (item.kind == ConjunctKind::NextResponse || item.kind == ConjunctKind::Reaction ||
-          (item.kind == ConjunctKind::PersistResponse && &item - spec_.items.data() == skip_))
+          (item.kind == ConjunctKind::PersistResponse && bitOf(size_t(&item - spec_.items.data()))))
         for (const auto& a : item.trigger.atoms())
           if (a.kind == AtomRef::Kind::Input && std::find(ids.begin(), ids.end(), a.id) == ids.end()) ids.push_back(a.id);
     std::sort(ids.begin(), ids.end());
@@ -819,6 +907,7 @@ class Solver {
     std::vector<std::pair<bool, std::vector<CellIndex>>> objects;   // present, cells; by object id
     std::vector<uint32_t> events;
     int what = 0;   // Set
+    uint32_t phase = 0, combo = 0;
     friend auto operator<=>(const SafeKey&, const SafeKey&) = default;
   };
   std::map<SafeKey, CellBits> safe_cache_;
@@ -831,10 +920,10 @@ class Solver {
     std::optional<CellBits> own;
   };
   std::map<uint32_t, Within> within_;
-  const WinningResult* after_ = nullptr;   // the second phase, when this solves the first
-  int skip_ = -1;                          // the G (q -> G s) item whose s waits for q
-  bool second_phase_ = false;              // this solves G s as the second phase (ranks kept)
-  std::map<uint32_t, CellSet> exits_;      // phase one: per move, where q surely holds and phase two wins
+  const Phases* phases_ = nullptr;         // G (q -> G s) solved in phases: the later ones
+  uint32_t mask_ = 0;                      // this phase: the conjuncts whose s waits for q
+  bool later_ = false;                     // a phase after the first (ranks kept)
+  std::map<uint32_t, CellSet> exits_;      // per move, where some q surely holds and the later phase wins
   // Per move, its attractor's cells after each round of restrictEnds that
   // changed it (round 0: before any): the environment's ranks.
   // Per move and cell, the round of restrictEnds after which the cell was
@@ -843,7 +932,7 @@ class Solver {
   static constexpr uint32_t kInside = std::numeric_limits<uint32_t>::max();
   std::map<uint32_t, std::vector<uint32_t>> rank_;
   std::map<uint32_t, Attractor> noSlip_;   // counterPlay's robot: each move with slides ignored
-  std::map<uint32_t, Attractor> noSlipAfter_;   // ... in the second phase of G (q -> G s)
+  std::map<std::pair<uint32_t, uint32_t>, Attractor> noSlipLater_;   // ... in a later phase (mask, move)
   const CellBits* safe0_ = nullptr;   // the start's safe set, in safe_cache_
   bool start_refused_ = false;        // W is solved, the legs are not walked
 };
@@ -914,111 +1003,148 @@ bool Solver::restrictEnds(const SearchControl& control) {
   }
 }
 
-// Phase one's legs (docs/semantics.md, "G (q -> G s), exactly"): the robot
-// is in phase one (cur0) or, wherever q may have held, in phase two (cur1,
-// after_'s strategy). As walk() and the cycle loop after it, with both.
-bool Solver::walkFirstPhase(CellBits& visited) {
+// The legs of a phase with conjuncts waiting for their q (docs/semantics.md,
+// "G (q -> G s), exactly"): the robot is in this phase or, wherever some q
+// may have held, in a later one (the solution of the conjuncts still
+// waiting, resultOf). As walk() and the cycle loop after it, with the cells
+// of every phase at once; a phase only leads to its subsets, so the larger
+// masks go first and a step's cells that enter a later phase are taken on
+// by that phase in the same step.
+bool Solver::walkPhases(CellBits& visited) {
+  using ByPhase = std::map<uint32_t, CellSet, std::greater<uint32_t>>;
   const size_t n = g_.cellCount();
-  const auto& item = spec_.items[size_t(skip_)];
-  CellSet cur0, cur1;
-  {
-    const CellBits& may = triggerCells(req_.startState, {}, false);
-    const CellBits& must = triggerCells(req_.startState, {}, true);
-    std::vector<CellIndex> keep, second;
-    for (CellIndex c : req_.startCells) {
-      if (may.test(c)) second.push_back(c);
-      if (!must.test(c)) keep.push_back(c);
+  // Where the q of each set J of P hold at c in `st`: the phase goes on
+  // after J (J = 0: stays P).
+  auto split = [&](uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, auto&& to) {
+    if (!P) return to(0u);
+    for (uint32_t J = P;; J = (J - 1) & P) {
+      if (comboCells(P, J, st, events).test(c)) to(P & ~J);
+      if (!J) break;
     }
-    cur0 = CellSet(std::move(keep));
-    cur1 = CellSet(std::move(second));
+  };
+  auto add = [](std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>>& to, uint32_t P, CellIndex c) {
+    to[P].push_back(c);
+  };
+  auto cellsOf = [](std::vector<CellIndex>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return CellSet(std::move(v));
+  };
+  ByPhase cur;
+  {
+    std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in;
+    for (CellIndex c : req_.startCells) split(mask_, c, req_.startState, {}, [&](uint32_t P) { add(in, P, c); });
+    for (auto& [P, v] : in) cur[P] = cellsOf(v);
   }
-  for (CellIndex c : cur1)
-    if (chain_.empty() ? !safeFor(req_.startState, {}, true).test(c) : !winsFrom(0, c, true))
-      return counterThenFail("the robot starts in " + cellName(grid_, c) + ", where " + item.text +
-                  " may be triggered, and from there s cannot be kept to the end");
-  auto pass = [&](size_t begin, size_t end, CellSet& c0, CellSet& c1) {
+  for (const auto& [P, cells] : cur) {
+    if (P == mask_) continue;
+    for (CellIndex c : cells)
+      if (chain_.empty() ? !safeIn(P, req_.startState).test(c) : !winsFrom(0, c, P))
+        return counterThenFail("the robot starts in " + cellName(grid_, c) + ", where " + phasedText(mask_ & ~P) +
+                               " may be triggered, and from there s cannot be kept to the end");
+  }
+  // A later phase entered where it cannot win: limitFirstPhase and
+  // winsFrom keep the robot out of such cells.
+  auto laterLost = [&](size_t pos, uint32_t P) {
+    assert(false && "a later phase is entered only where it wins");
+    return counterThenFail(stepName(pos) + ": the phase after " + phasedText(mask_ & ~P) + " cannot go on");
+  };
+  auto pass = [&](size_t begin, size_t end, ByPhase& phases) {
     for (size_t pos = begin; pos < end; ++pos) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       const GroundAction& a = m_.plan.actions[step.action];
-      if (a.isMotion()) {
-        const Attractor& a0 = res_.attractors[res_.attractorOf.at(step.action)];
-        const Attractor& a1 = after_->attractors[after_->attractorOf.at(step.action)];
-        if (!a0.cells.containsAll(c0)) return failStep(pos, c0);
-        assert(a1.cells.containsAll(c1) && "phase two is entered only where it wins");
-        if (!a1.cells.containsAll(c1)) return counterThenFail(stepName(pos) + ": the second phase of " + item.text + " cannot go on");
-        CellBits leg(n);
-        const CellSet e0 = legEnds(g_, a0, c0, &leg);
-        const CellBits& may = triggerCells(step.before, {}, false);
-        const CellBits& must = triggerCells(step.before, {}, true);
-        std::vector<CellIndex> flips, stay;
-        leg.forEach([&](CellIndex c) { if (may.test(c)) flips.push_back(c); });
-        // q rising on the way from c: the move (one the limits allow)
-        // ends in the second phase, anywhere such a move may end.
-        if (auto lim = res_.firstPhaseLimits.find(step.action); lim != res_.firstPhaseLimits.end()) {
-          const size_t before = flips.size();
-          for (size_t i = 0; i < before; ++i) {
-            const CellIndex c = flips[i];
-            if (!lim->second.trigger.test(c) || a0.layerOf(c) == 0) continue;
+      std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in, out;
+      for (auto& [P, cells] : phases) in[P].assign(cells.begin(), cells.end());
+      // Inserting a smaller mask while iterating visits it later.
+      for (auto it = in.begin(); it != in.end(); ++it) {
+        const uint32_t P = it->first;
+        const CellSet cells = cellsOf(it->second);
+        if (a.isMotion()) {
+          const WinningResult& w = resultOf(P);
+          const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
+          if (!attr.cells.containsAll(cells)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
+          CellBits leg(n);
+          const CellSet ends = legEnds(g_, attr, cells, &leg);
+          visited |= leg;
+          for (CellIndex c : ends) split(P, c, step.before, {}, [&](uint32_t Q) { if (Q == P) add(out, P, c); });
+          if (!P) continue;
+          // Some q may hold on the way: a later phase takes the move on
+          // from there.
+          leg.forEach([&](CellIndex c) {
+            split(P, c, step.before, {}, [&](uint32_t Q) { if (Q != P) add(in, Q, c); });
+          });
+          // Some q rising on the way from c: the move (one the limits
+          // allow) ends in a later phase, anywhere such a move may end.
+          auto lim = w.firstPhaseLimits.find(step.action);
+          if (lim == w.firstPhaseLimits.end()) continue;
+          leg.forEach([&](CellIndex c) {
+            if (attr.layerOf(c) == 0) return;
+            const ResponseDemand* d = nullptr;
+            for (const ResponseDemand& x : lim->second)
+              if (x.trigger.test(c)) d = &x;
+            if (!d) return;
             const uint8_t mask = g_.moveMask(c);
-            for (int d = 0; d < g_.directions(); ++d) {
-              if (!(mask & (1u << d))) continue;
+            for (int dir = 0; dir < g_.directions(); ++dir) {
+              if (!(mask & (1u << dir))) continue;
               std::vector<CellIndex> outs;
-              g_.forEachOutcome(c, d, [&](CellIndex o) { outs.push_back(o); });
+              g_.forEachOutcome(c, dir, [&](CellIndex o) { outs.push_back(o); });
               bool allowed = true;
-              for (CellIndex o : outs) allowed = allowed && lim->second.answer.test(o);
-              if (allowed) flips.insert(flips.end(), outs.begin(), outs.end());
+              for (CellIndex o : outs) allowed = allowed && d->answer.test(o);
+              if (!allowed) continue;
+              split(P, c, step.before, {}, [&](uint32_t Q) {
+                if (Q != P)
+                  for (CellIndex o : outs) add(in, Q, o);
+              });
             }
+          });
+        } else {
+          const CellBits& safe = safeIn(P, step.after, a.emits);
+          for (CellIndex c : cells) {
+            visited.set(c);
+            bool stays = !P;
+            if (P) {
+              for (uint32_t J = P; J; J = (J - 1) & P)
+                if (comboCells(P, J, step.before).test(c) || comboCells(P, J, step.after, a.emits).test(c)) {
+                  if (!winsFrom(pos, c, P & ~J)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
+                  add(in, P & ~J, c);
+                }
+              stays = comboCells(P, 0, step.after, a.emits).test(c);
+            }
+            if (!stays) continue;
+            if (!safe.test(c))
+              return P == mask_ ? failStep(pos, cells)
+                                : counterThenFail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
+                                                  whyUnsafe(c, step.after, a.emits));
+            add(out, P, c);
           }
-          std::sort(flips.begin(), flips.end());
-          flips.erase(std::unique(flips.begin(), flips.end()), flips.end());
         }
-        for (CellIndex c : e0)
-          if (!must.test(c)) stay.push_back(c);
-        visited |= leg;
-        c1 = legEnds(g_, a1, c1.unite(CellSet(std::move(flips))), &visited);
-        c0 = CellSet(std::move(stay));
-      } else {
-        const CellBits& s0 = safeFor(step.after, a.emits);
-        const CellBits& s1 = safeFor(step.after, a.emits, true);
-        const CellBits& mayBefore = triggerCells(step.before, {}, false);
-        const CellBits& mayAfter = triggerCells(step.after, a.emits, false);
-        const CellBits& mustAfter = triggerCells(step.after, a.emits, true);
-        std::vector<CellIndex> keep, second;
-        for (CellIndex c : c0) {
-          if (mayBefore.test(c) || mayAfter.test(c)) {
-            if (!winsFrom(pos, c, true)) return failStep(pos, c0);
-            second.push_back(c);
-          }
-          if (mustAfter.test(c)) continue;
-          if (!s0.test(c)) return failStep(pos, c0);
-          keep.push_back(c);
-        }
-        c1 = c1.unite(CellSet(std::move(second)));
-        for (CellIndex c : c1)
-          if (!s1.test(c)) return counterThenFail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
-                                       whyUnsafe(c, step.after, a.emits));
-        c0 = CellSet(std::move(keep));
-        for (CellIndex c : c0) visited.set(c);
-        for (CellIndex c : c1) visited.set(c);
       }
+      phases.clear();
+      for (auto& [P, v] : out) phases[P] = cellsOf(v);
     }
     return true;
   };
-  if (!pass(0, cycleAt_, cur0, cur1)) return false;
+  if (!pass(0, cycleAt_, cur)) return false;
   if (cycleAt_ < chain_.size()) {
-    CellSet seen0 = cur0, seen1 = cur1;
+    // `seen` only grows, inside finitely many (phase, cell) pairs: this stops.
+    ByPhase seen = cur;
     for (;;) {
-      CellSet n0 = seen0, n1 = seen1;
-      if (!pass(cycleAt_, chain_.size(), n0, n1)) return false;
-      CellSet g0 = seen0.unite(n0), g1 = seen1.unite(n1);
-      if (g0 == seen0 && g1 == seen1) break;
-      seen0 = std::move(g0);
-      seen1 = std::move(g1);
+      ByPhase next = seen;
+      if (!pass(cycleAt_, chain_.size(), next)) return false;
+      bool grew = false;
+      for (auto& [P, cells] : next) {
+        CellSet& had = seen[P];
+        CellSet all = had.unite(cells);
+        grew = grew || !(all == had);
+        had = std::move(all);
+      }
+      if (!grew) break;
     }
-    cur0 = std::move(seen0);
-    cur1 = std::move(seen1);
+    cur = std::move(seen);
   }
-  res_.endCells = cur0.unite(cur1);
+  CellSet ends;
+  for (const auto& [P, cells] : cur) ends = ends.unite(cells);
+  res_.endCells = ends;
   return true;
 }
 
@@ -1044,7 +1170,7 @@ void Solver::counterResponses() {
   const size_t n = g_.cellCount();
   const CellBits free = freeCells(g_);
   for (const Response& r : responses_) env_.bodies.push_back(cellsWhereIn(g_, free, r.item->body, req_.startState, true, {}));
-  const CellBits good = goodCells(free, req_.startState, {}, false);
+  const CellBits good = goodCells(free, req_.startState, {}, mask_);
   env_.rank.assign(n, 0);
   free.forEach([&](CellIndex c) {
     if (!good.test(c)) env_.rank[c] = 1;
@@ -1097,20 +1223,23 @@ void Solver::counterPlay(const CellSet& from) {
   counterPlayOnce(from, true);
   // An input in q of G (q -> G s): raising it is the environment's choice;
   // where raising it at once finds no losing run, never raising it may.
-  if (!res_.counter && skip_ >= 0 && spec_.items[size_t(skip_)].trigger.mentions(AtomRef::Kind::Input) &&
-      res_.counterNote.find("found no losing run") != std::string::npos) {
+  bool inputs = false;
+  for (size_t k = 0; phases_ && k < phases_->items.size(); ++k)
+    inputs = inputs || ((mask_ >> k & 1) && phasedItem(k).trigger.mentions(AtomRef::Kind::Input));
+  if (!res_.counter && inputs && res_.counterNote.find("found no losing run") != std::string::npos) {
     res_.counterNote.clear();
     counterPlayOnce(from, false);
   }
 }
 
 void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
-  if (second_phase_) return;   // the first phase plays it, with this one's ranks
+  if (later_) return;   // the first phase plays it, with this one's ranks
   // A mission with nothing to do, refused because q of G (q -> G s) may
   // hold where it starts and s fails there: the environment makes q hold.
-  if (chain_.empty() && skip_ >= 0 && !from.empty()) {
+  for (size_t k = 0; chain_.empty() && !from.empty() && k < 32 && (mask_ >> k); ++k) {
+    if (!(mask_ >> k & 1)) continue;
     env_.inputs = responseInputs();
-    const auto& item = spec_.items[size_t(skip_)];
+    const auto& item = phasedItem(k);
     for (CellIndex c : from)
       for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v)
         if (holdsAt(item.trigger, c, req_.startState, v) && !holdsAt(item.body, c, req_.startState, v)) {
@@ -1166,14 +1295,16 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
       if (item.kind == ConjunctKind::Safety) all &= cellsWhere(g_, item.body, st, true, events);
     return goods.emplace(stepIndex, std::move(all)).first->second;
   };
-  // ... and in the second phase of G (q -> G s), where its s holds too.
-  std::map<size_t, CellBits> goodsS;   // by plan step
-  auto goodKeepingS = [&](size_t stepIndex) -> const CellBits& {
-    auto it = goodsS.find(stepIndex);
+  // ... and in a later phase `ph` of G (q -> G s), where the s of those
+  // whose q has held hold too.
+  std::map<std::pair<size_t, uint32_t>, CellBits> goodsS;   // by (plan step, phase)
+  auto goodKeeping = [&](size_t stepIndex, uint32_t ph) -> const CellBits& {
+    auto it = goodsS.find({stepIndex, ph});
     if (it != goodsS.end()) return it->second;
     CellBits all = good(stepIndex);
-    all &= cellsWhere(g_, spec_.items[size_t(skip_)].body, m_.plan.steps[stepIndex].before, true);
-    return goodsS.emplace(stepIndex, std::move(all)).first->second;
+    for (size_t k = 0; k < 32 && (mask_ >> k); ++k)
+      if ((mask_ & ~ph) >> k & 1) all &= cellsWhere(g_, phasedItem(k).body, m_.plan.steps[stepIndex].before, true);
+    return goodsS.emplace(std::pair{stepIndex, ph}, std::move(all)).first->second;
   };
   // Outside the attractor of the round in which c left the move's one: a
   // cell whose rank is at most c's (c inside the final attractor: the
@@ -1219,28 +1350,29 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   };
   // The robot's move for `action` from c: the strategy's, else the move
   // alone's, else slides ignored, else none (-1).
-  // In the second phase of G (q -> G s) (skip_, once q held) the robot
-  // follows the second phase's attractors (after_).
-  bool phase2 = false;
+  // In a later phase of G (q -> G s) (some q held: ph, the conjuncts
+  // still waiting) the robot follows that phase's attractors (resultOf).
+  uint32_t ph = mask_;
   auto strategyDir = [&](uint32_t action, CellIndex c) {
     const GroundAction& a = m_.plan.actions[action];
-    if (phase2) {
-      // The second phase's strategy, else its move alone, else (its best)
+    if (ph != mask_) {
+      // The later phase's strategy, else its move alone, else (its best)
       // slides ignored, s forgotten.
-      const auto it = after_->attractorOf.find(action);
-      if (it != after_->attractorOf.end()) {
-        const Attractor& second = after_->attractors[it->second];
+      const WinningResult& later = resultOf(ph);
+      const auto it = later.attractorOf.find(action);
+      if (it != later.attractorOf.end()) {
+        const Attractor& second = later.attractors[it->second];
         if (second.layerOf(c) != kNoLayer && second.layerOf(c) > 0) return strategyMove(g_, second, c);
       }
-      const auto whole = after_->unrestricted.find(action);
-      if (whole != after_->unrestricted.end() && whole->second.layerOf(c) != kNoLayer && whole->second.layerOf(c) > 0)
+      const auto whole = later.unrestricted.find(action);
+      if (whole != later.unrestricted.end() && whole->second.layerOf(c) != kNoLayer && whole->second.layerOf(c) > 0)
         return strategyMove(g_, whole->second, c);
-      auto plain = noSlipAfter_.find(action);
-      if (plain == noSlipAfter_.end()) {
+      auto plain = noSlipLater_.find({ph, action});
+      if (plain == noSlipLater_.end()) {
         CellBits within(g_.cellCount());
         for (size_t i = 0; i < chain_.size(); ++i)
-          if (m_.plan.steps[chain_[i]].action == action) within |= good(chain_[i]);
-        plain = noSlipAfter_.emplace(action, reachFixpoint(g_.withoutSlips(), within, *a.motionTarget)).first;
+          if (m_.plan.steps[chain_[i]].action == action) within |= goodKeeping(chain_[i], ph);
+        plain = noSlipLater_.emplace(std::pair{ph, action}, reachFixpoint(g_.withoutSlips(), within, *a.motionTarget)).first;
       }
       if (plain->second.layerOf(c) != kNoLayer && plain->second.layerOf(c) > 0)
         return strategyMove(g_.withoutSlips(), plain->second, c);
@@ -1391,24 +1523,33 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
     } else if (!going) {
       return done();
     }
-    // q of G (q -> G s) may hold here: the environment makes it hold (an
-    // input it reads is raised and stays so), and the second phase begins.
-    if (skip_ >= 0 && !phase2)
-      for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()) && !phase2; ++v)
-        if ((raisePersist || v == 0) && holdsAt(spec_.items[size_t(skip_)].trigger, c, m_.plan.steps[stepOf(w)].before, v)) {
-          phase2 = true;
-          heldValuation = v;
-        }
+    // Some q of G (q -> G s) may hold here: the environment makes them hold
+    // (an input they read is raised and stays so), and a later phase begins.
+    const PlanState& here = m_.plan.steps[stepOf(w)].before;
+    if (ph)
+      for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v) {
+        if ((v & heldValuation) != heldValuation || (!raisePersist && v != heldValuation)) continue;
+        uint32_t J = 0;
+        for (size_t k = 0; k < 32 && (ph >> k); ++k)
+          if ((ph >> k & 1) && holdsAt(phasedItem(k).trigger, c, here, v)) J |= uint32_t(1) << k;
+        if (!J) continue;
+        ph &= ~J;
+        heldValuation = v;
+        break;
+      }
     valuationNow |= heldValuation;
     // Once q has held, s at once: a cell where s fails ends the run (the
     // start, or where a move of the first phase ended).
-    if (phase2 && !holdsAt(spec_.items[size_t(skip_)].body, c, m_.plan.steps[stepOf(w)].before, heldValuation)) {
+    bool broken = false;
+    for (size_t k = 0; k < 32 && (mask_ >> k); ++k)
+      broken = broken || (((mask_ & ~ph) >> k & 1) && !holdsAt(phasedItem(k).body, c, here, heldValuation));
+    if (broken) {
       play.finalInputs.resize(env_.inputs.size());
       for (size_t k = 0; k < env_.inputs.size(); ++k) play.finalInputs[k] = heldValuation >> k & 1;
       play.breaksSafety = true;
       break;
     }
-    std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow, phase2};
+    std::vector<uint64_t> key{uint64_t(stepOf(w)) * n + c, raised, valuationNow, ph};
     for (const auto& [object, where] : placed) {
       key.push_back(object);
       key.push_back(where);
@@ -1470,15 +1611,16 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
       return best;
     };
     // In the second phase s is kept too.
-    const CellBits& safe = phase2 ? goodKeepingS(stepIndex) : good(stepIndex);
+    const CellBits& safe = ph != mask_ ? goodKeeping(stepIndex, ph) : good(stepIndex);
     auto outsideNow = [&](CellIndex o) {
-      if (!phase2) return outsideRank(action, c, o);
-      if (after_->counterRanks) {
-        const auto r = after_->counterRanks->find(action);
-        if (r != after_->counterRanks->end()) return r->second[o] <= r->second[c] && r->second[c] != kInside;
+      if (ph == mask_) return outsideRank(action, c, o);
+      const WinningResult& later = resultOf(ph);
+      if (later.counterRanks) {
+        const auto r = later.counterRanks->find(action);
+        if (r != later.counterRanks->end()) return r->second[o] <= r->second[c] && r->second[c] != kInside;
       }
-      const auto it = after_->attractorOf.find(action);
-      return it == after_->attractorOf.end() || !after_->attractors[it->second].cells.test(o);
+      const auto it = later.attractorOf.find(action);
+      return it == later.attractorOf.end() || !later.attractors[it->second].cells.test(o);
     };
     // How much an outcome o of the robot's move from c hurts it: a broken G
     // conjunct, a due response not answered, deeper into where the
@@ -1486,13 +1628,15 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
     // attractor away from the target, then outside it.
     auto harm = [&](CellIndex o, uint32_t due) {
       if (!safe.test(o)) return 5;
-      // In the first phase: where q may hold and s fails (the environment
-      // makes q hold there).
-      if (skip_ >= 0 && !phase2) {
-        const PlanState& before = m_.plan.steps[stepIndex].before;
-        if (!holdsAt(spec_.items[size_t(skip_)].body, o, before, 0))
-          for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v)
-            if ((raisePersist || v == 0) && holdsAt(spec_.items[size_t(skip_)].trigger, o, before, v)) return 5;
+      // Before some q has held: where it may hold and its s fails (the
+      // environment makes q hold there).
+      const PlanState& before = m_.plan.steps[stepIndex].before;
+      for (size_t k = 0; k < 32 && (ph >> k); ++k) {
+        if (!(ph >> k & 1) || holdsAt(phasedItem(k).body, o, before, heldValuation)) continue;
+        for (uint32_t v = 0; v < (uint32_t(1) << env_.inputs.size()); ++v)
+          if ((v & heldValuation) == heldValuation && (raisePersist || v == heldValuation) &&
+              holdsAt(phasedItem(k).trigger, o, before, v))
+            return 5;
       }
       for (size_t r = 0; r < responses_.size(); ++r)
         if ((due >> r & 1) && !env_.bodies[r].test(o)) return 4;
@@ -1620,7 +1764,7 @@ WinningResult Solver::run() {
       if (m_.plan.actions[m_.plan.steps[i].action].isMotion()) use(m_.plan.steps[i].action, *everySafe);
   // Moves that only a reaction's detour makes necessary can run any time.
   for (uint32_t action : m_.plan.standby) use(action, *everySafe);
-  if (skip_ >= 0) limitFirstPhase();
+  if (mask_) limitFirstPhase();
   // Next-step responses: the answers the shield reads, and where a q may
   // hold at any step of the mission (the moves there are limited).
   for (const auto& item : spec_.items) {
@@ -1731,9 +1875,9 @@ WinningResult Solver::run() {
   CellSet current = req_.startCells;
   CellBits visited(n);
   for (CellIndex c : current) visited.set(c);
-  if (skip_ >= 0) {
-    // Phase one has no reactions (getWinningRegion): its walk is its own.
-    walkFirstPhase(visited);
+  if (mask_) {
+    // A phase has no reactions (getWinningRegion): its walk is its own.
+    walkPhases(visited);
     return finish();
   }
   if (!walk(0, cycleAt_, current, &visited)) return finish();
@@ -1889,8 +2033,8 @@ WinningResult Solver::run() {
 
 namespace {
 
-WinningResult solveOnce(const WinningRequest& request, const WinningResult* after, int skip, bool secondPhase = false) {
-  Solver solver(request, after, skip, secondPhase);
+WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uint32_t mask, bool later) {
+  Solver solver(request, phases, mask, later);
   try {
     return solver.run();
   } catch (const InputSearchTooLarge& e) {
@@ -1908,22 +2052,18 @@ WinningResult solveOnce(const WinningRequest& request, const WinningResult* afte
   }
 }
 
-// The G (q -> G s) conjunct solved exactly in two phases, or -1: exactly
-// one, not yet triggered, whose q reads no input (q then changes only when
-// the robot arrives in a cell or an action's effects hold, at a decision
-// point), in a mission with no reactions and no next-step responses (the
-// others keep it as G s: sound, conservative; docs/semantics.md).
-int twoPhaseItem(const MissionSpec& spec) {
-  int found = -1;
+// The G (q -> G s) conjuncts solved exactly in phases: those not yet
+// triggered, in a mission with no reactions and no next-step responses (the
+// others keep them as G s: sound, conservative; docs/semantics.md). An
+// input in q can raise it while the robot is between cells, after the
+// phase chose its move: where it may rise, the phase's moves must end
+// where the later phase wins (Solver::limitFirstPhase, firstPhaseLimits).
+std::vector<size_t> phasedItems(const MissionSpec& spec) {
+  std::vector<size_t> found;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
-    if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return -1;
-    if (item.kind != ConjunctKind::PersistResponse || item.triggered) continue;
-    // An input can raise q while the robot is between cells, after phase
-    // one chose its move: where q may rise, phase one's moves must end
-    // where phase two wins (Solver::limitFirstPhase, firstPhaseLimits).
-    if (found >= 0) return -1;
-    found = int(i);
+    if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return {};
+    if (item.kind == ConjunctKind::PersistResponse && !item.triggered) found.push_back(i);
   }
   return found;
 }
@@ -1933,16 +2073,37 @@ int twoPhaseItem(const MissionSpec& spec) {
 WinningResult getWinningRegion(const WinningRequest& request) {
   // G (q -> G s) kept as G s from the start: when that wins, s is simply
   // always kept (one strategy, no memory).
-  const int item = request.exact ? twoPhaseItem(*request.spec) : -1;
-  WinningResult always = solveOnce(request, nullptr, -1, item >= 0);
-  if (always.realizable || always.cancelled || always.undecided || item < 0) return always;
-  // Otherwise the exact game: s is kept only once q has held, and until
-  // then the robot may go where s fails, as long as wherever q may come
-  // the second phase (`always`'s strategy) wins from there.
-  WinningResult first = solveOnce(request, &always, item);
-  if (first.cancelled || !first.realizable) return first;
-  first.triggerItem = size_t(item);
-  first.afterTrigger = std::make_shared<const WinningResult>(std::move(always));
+  Phases phases;
+  if (request.exact) phases.items = phasedItems(*request.spec);
+  const size_t k = phases.items.size();
+  WinningResult always = solveOnce(request, k ? &phases : nullptr, 0, k > 0);
+  if (always.realizable || always.cancelled || always.undecided || k == 0) return always;
+  if (k > kMaxPersistPhased) {
+    WinningResult r;
+    r.reason = std::to_string(k) + " G (q -> G s) conjuncts wait for their q: deciding them exactly takes 2^" +
+               std::to_string(k) + " phases, more than the limit of 2^" + std::to_string(kMaxPersistPhased) +
+               " (kMaxPersistPhased; checked as G s from the start, the mission is refused: " + always.reason + ")";
+    r.winning = CellBits(request.game->cellCount());
+    r.undecided = true;
+    return r;
+  }
+  // Otherwise the exact game: each conjunct's s is kept only once its q has
+  // held, and until then the robot may go where s fails, as long as
+  // wherever some q may come the phase that follows wins from there. Each
+  // phase is solved after its subsets (smaller masks), the last (every s
+  // kept) being `always`.
+  const uint32_t full = (uint32_t(1) << k) - 1;
+  phases.solved.emplace(0, std::make_shared<const WinningResult>(std::move(always)));
+  for (uint32_t mask = 1; mask < full; ++mask) {
+    WinningResult r = solveOnce(request, &phases, mask, true);
+    if (r.cancelled || r.undecided) return r;
+    phases.solved.emplace(mask, std::make_shared<const WinningResult>(std::move(r)));
+  }
+  WinningResult first = solveOnce(request, &phases, full, false);
+  if (first.cancelled || first.undecided || !first.realizable) return first;
+  first.persistItems = std::move(phases.items);
+  first.phaseMask = full;
+  first.laterPhases = std::move(phases.solved);
   return first;
 }
 

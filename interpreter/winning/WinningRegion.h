@@ -94,17 +94,28 @@ struct WinningResult {
   // put the robot (s ∩ the safe set).
   std::vector<CellBits> responseAnswers;
   double safetyMs = 0, reachMs = 0;           // for --timing
-  // G (q -> G s) solved exactly (docs/semantics.md): this is the first
-  // phase, and once spec item `triggerItem`'s q has held the executor
-  // follows `afterTrigger` (s kept from then on). Null: one phase.
-  std::shared_ptr<const WinningResult> afterTrigger;
-  size_t triggerItem = 0;
-  // First phase, q reading an input: per move, where q may rise while the
-  // robot is on its way (the move then ends in the second phase), and the
-  // cells the move must then end in (where the second phase wins). The
-  // executor keeps the move's outcomes there (Executor::startMove).
-  std::map<uint32_t, ResponseDemand> firstPhaseLimits;
-  // Of a second phase: per move, the round of the exact game in which each
+  // G (q -> G s) solved exactly (docs/semantics.md, "G (q -> G s),
+  // exactly"): the conjuncts whose q has not held yet (spec items; bit k of
+  // a phase's mask is persistItems[k]), this result's phase (the bits whose
+  // s is not kept yet), and, in the result the mission starts with, every
+  // later phase by its mask. Once q of some of them has held, the executor
+  // follows the phase of the rest (laterPhases; an empty map: one phase).
+  std::vector<size_t> persistItems;
+  uint32_t phaseMask = 0;
+  std::map<uint32_t, std::shared_ptr<const WinningResult>> laterPhases;
+  // The phase for the conjuncts whose q has held (`held`, a mask as above).
+  const WinningResult& phaseAfter(uint32_t held) const {
+    const uint32_t left = phaseMask & ~held;
+    if (left == phaseMask || laterPhases.empty()) return *this;
+    return *laterPhases.at(left);
+  }
+  // A phase in which some q may rise by an input while the robot is on its
+  // way: per move, the cells where that may happen and where the move must
+  // then end (where the later phase wins; one demand per set of later
+  // phases the inputs may lead to). The executor's shield keeps them
+  // (Executor::shieldAllows).
+  std::map<uint32_t, std::vector<ResponseDemand>> firstPhaseLimits;
+  // Of a later phase: per move, the round of the exact game in which each
   // cell left its attractor (the environment's ranks, for the first
   // phase's counter-run once q has held).
   std::shared_ptr<const std::map<uint32_t, std::vector<uint32_t>>> counterRanks;

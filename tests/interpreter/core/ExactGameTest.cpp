@@ -303,37 +303,58 @@ TEST(ExactGame, TheIcyEndOfALegIsAvoided) {
 
 // ---- G (q -> G s), exactly --------------------------------------------------
 
-// The product of the grid with one bit "q has held": a state is 2c + b.
-// The robot picks an action of c (stay or a move), the environment an
-// outcome c', and the bit becomes b | q(c'). Safe: free, outside Z, and
-// outside Y once the bit is set.
+// The product of the grid with one bit per G (q_k -> G s_k), "q_k has
+// held": a state is c * 2^K + bits. The robot picks an action of c (stay or
+// a move), the environment an outcome c', and the bits gain those whose q
+// holds at c'. Safe: free, outside Z, and outside Y_k once bit k is set.
 //
-// With q reading an input (`input`: q = Q & i), the environment may raise
-// it at rest (the bit is set before the robot decides), on the way (the
-// robot's move was chosen with the bit clear and ends with it set), or at
-// the arrival; `q` is then where q may hold (Q), and it surely holds nowhere.
-struct BitGame {
+// With q_k reading an input (`input[k]`: q_k = Q_k & i_k, one input each),
+// the environment may raise it at rest (the bit is set before the robot
+// decides), on the way (the robot's move was chosen with the bit clear and
+// ends with it set), or at the arrival, wherever Q_k holds; such a q
+// surely holds nowhere.
+struct MaskGame {
   const BruteGame& b;
-  Cells q, y, z;
-  bool input = false;
-  bool safe(uint32_t st) const {
-    const uint32_t c = st / 2;
-    return b.isFree(c) && !z[c] && (!(st & 1) || !y[c]);
+  std::vector<Cells> q, y;   // Q_k, Y_k
+  std::vector<bool> input;
+  Cells z;
+  uint32_t width() const { return uint32_t(1) << q.size(); }
+  uint32_t states() const { return uint32_t(b.size()) * width(); }
+  uint32_t bitsWhere(uint32_t c, bool inputs) const {
+    uint32_t out = 0;
+    for (size_t k = 0; k < q.size(); ++k)
+      if (q[k][c] && input[k] == inputs) out |= uint32_t(1) << k;
+    return out;
   }
-  uint32_t states() const { return uint32_t(b.size() * 2); }
+  uint32_t forced(uint32_t c) const { return bitsWhere(c, false); }
+  uint32_t raisable(uint32_t c) const { return bitsWhere(c, true); }
+  uint32_t start(uint32_t c) const { return c * width() + forced(c); }
+  bool safe(uint32_t st) const {
+    const uint32_t c = st / width(), bits = st % width();
+    if (!b.isFree(c) || z[c]) return false;
+    for (size_t k = 0; k < y.size(); ++k)
+      if ((bits >> k & 1) && y[k][c]) return false;
+    return true;
+  }
+  // Whether `ok` holds for bits | R, for every subset R of `free`.
+  template <class F> static bool everyRaise(uint32_t bits, uint32_t free, F&& ok) {
+    for (uint32_t r = free;; r = (r - 1) & free) {
+      if (!ok(bits | r)) return false;
+      if (!r) return true;
+    }
+  }
   Cells cpre(const Cells& x) const {
     Cells out(states(), false);
+    const uint32_t w = width();
     for (uint32_t st = 0; st < states(); ++st) {
-      const uint32_t c = st / 2;
-      const bool bit = st & 1;
-      if (input && !bit && q[c] && !x[2 * c + 1]) continue;   // raised at rest
+      const uint32_t c = st / w, bits = st % w;
+      // Raised at rest: the robot decides with those bits set.
+      if (!everyRaise(bits, raisable(c) & ~bits, [&](uint32_t v) { return v == bits || x[c * w + v]; })) continue;
       for (const auto& a : b.actions(c)) {
         bool all = true;
-        for (uint32_t n : a) {
-          if (bit) { all = all && x[2 * n + 1]; continue; }
-          if (!input) { all = all && x[2 * n + uint32_t(q[n])]; continue; }
-          all = all && x[2 * n] && ((!q[c] && !q[n]) || x[2 * n + 1]);   // raised on the way or at n
-        }
+        for (uint32_t n : a)
+          all = all && everyRaise(bits | forced(n), (raisable(c) | raisable(n)) & ~bits,
+                                  [&](uint32_t v) { return bool(x[n * w + v]); });
         if (all) { out[st] = true; break; }
       }
     }
@@ -350,7 +371,7 @@ struct BitGame {
         for (;;) {
           const Cells cy = cpre(yy);
           Cells grown(states());
-          for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && ((t[st / 2] && cz[st]) || cy[st]);
+          for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && ((t[st / width()] && cz[st]) || cy[st]);
           if (grown == yy) break;
           yy = std::move(grown);
         }
@@ -361,14 +382,17 @@ struct BitGame {
     }
   }
   Cells reach(const Cells& target) const {
+    const uint32_t w = width();
     Cells yy(states(), false);
     for (;;) {
       const Cells cy = cpre(yy);
       Cells grown(states());
       for (uint32_t st = 0; st < states(); ++st) {
-        // At the target the mission is done, but q may rise at that instant.
-        const bool raisable = input && !(st & 1) && q[st / 2];
-        grown[st] = safe(st) && ((target[st / 2] && (!raisable || safe(st | 1))) || cy[st]);
+        const uint32_t c = st / w, bits = st % w;
+        // At the target the mission is done, but some q may rise at that instant.
+        grown[st] = safe(st) && ((target[c] && everyRaise(bits, raisable(c) & ~bits,
+                                                           [&](uint32_t v) { return safe(c * w + v); })) ||
+                                 cy[st]);
       }
       if (grown == yy) return yy;
       yy = std::move(grown);
@@ -412,9 +436,9 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
     BruteGame b(*d.state.world());
-    BitGame g{b, Cells(n, false), Cells(n, false), Cells(n, false), input};
-    for (uint32_t c : q) g.q[c] = true;
-    for (uint32_t c : y) g.y[c] = true;
+    MaskGame g{b, {Cells(n, false)}, {Cells(n, false)}, {input}, Cells(n, false)};
+    for (uint32_t c : q) g.q[0][c] = true;
+    for (uint32_t c : y) g.y[0][c] = true;
     for (uint32_t c : s.zones[0]) g.z[c] = true;
     std::vector<Cells> targets;
     for (size_t k = 0; k < (recurring ? 2u : 1u); ++k) {
@@ -423,7 +447,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
       targets.push_back(std::move(t));
     }
     const Cells win = recurring ? g.buchi(targets) : g.reach(targets[0]);
-    const bool expect = win[2 * s.start + uint32_t(g.q[s.start] && !input)];
+    const bool expect = win[g.start(s.start)];
     ASSERT_EQ(m->winning.realizable, expect) << d.output();
     if (!expect) {
       ++unrealizable;
@@ -441,9 +465,9 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
       continue;
     }
     ++realizable;
-    twoPhase += m->winning.afterTrigger != nullptr;
+    twoPhase += !m->winning.laterPhases.empty();
     inputRealizable += input;
-    inputTwoPhase += input && m->winning.afterTrigger != nullptr;
+    inputTwoPhase += input && !m->winning.laterPhases.empty();
     std::string runOut;
     SessionOptions worst;
     worst.worstSlides = true;
@@ -467,6 +491,110 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
   EXPECT_GE(counters, unrealizable * 9 / 10);
   std::printf("G (q -> G s): %u worlds, %zu realizable (%zu needing two phases), %zu unrealizable\n", count,
               realizable, twoPhase, unrealizable);
+}
+
+// Random worlds with G !Z1, two or three G (Q_k -> G !Y_k) (each q reading
+// an input one time in three) and either F P1 or G F P1 & G F P2: btsynth's
+// verdict (solved in up to 2^3 phases) equals the product game's with a bit
+// per conjunct, every realizable mission is won against the worst slides
+// and the checker confirms it, and refusals replay as violated runs.
+TEST(ExactGame, PersistResponsesMatchTheMaskGame) {
+  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0, withInput = 0;
+  std::map<std::string, size_t> notes;
+  const uint32_t count = worldCount();
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 3000000);
+    std::mt19937 rng(seed * 7 + 1);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    auto cells = [&](unsigned most) {
+      std::vector<uint32_t> v;
+      for (unsigned k = 1 + rng() % most; k-- > 0;) v.push_back(uint32_t(rng() % n));
+      return v;
+    };
+    const size_t conjuncts = 2 + rng() % 2;
+    const bool recurring = rng() % 2;
+    std::vector<std::vector<uint32_t>> qs, ys;
+    std::vector<bool> inputs;
+    const auto at = s.declarations.find("robot R at");
+    std::string extra, mission = "G !Z1";
+    for (size_t k = 0; k < conjuncts; ++k) {
+      qs.push_back(cells(3));
+      ys.push_back(cells(4));
+      inputs.push_back(rng() % 3 == 0);
+      const std::string K = std::to_string(k + 1);
+      extra += "region Q" + K + " =";
+      for (uint32_t c : qs.back()) extra += " " + cellText(s.cols, c);
+      extra += "\nregion Y" + K + " =";
+      for (uint32_t c : ys.back()) extra += " " + cellText(s.cols, c);
+      extra += "\n";
+      if (inputs.back()) extra += "input i" + K + "\n";
+      mission += " & G (Q" + K + (inputs.back() ? " & i" + K : "") + " -> G !Y" + K + ")";
+    }
+    mission += recurring ? " & GF P1 & GF P2" : " & F P1";
+    const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
+    const std::string script = decl + "mission m: " + mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    BruteGame b(*d.state.world());
+    MaskGame g{b, {}, {}, inputs, Cells(n, false)};
+    for (size_t k = 0; k < conjuncts; ++k) {
+      g.q.emplace_back(n, false);
+      g.y.emplace_back(n, false);
+      for (uint32_t c : qs[k]) g.q[k][c] = true;
+      for (uint32_t c : ys[k]) g.y[k][c] = true;
+    }
+    for (uint32_t c : s.zones[0]) g.z[c] = true;
+    std::vector<Cells> targets;
+    for (size_t k = 0; k < (recurring ? 2u : 1u); ++k) {
+      Cells t(n, false);
+      for (uint32_t c : s.targets[k]) t[c] = true;
+      targets.push_back(std::move(t));
+    }
+    const Cells win = recurring ? g.buchi(targets) : g.reach(targets[0]);
+    const bool expect = win[g.start(s.start)];
+    ASSERT_FALSE(m->winning.undecided) << d.output();
+    ASSERT_EQ(m->winning.realizable, expect) << d.output();
+    if (!expect) {
+      ++unrealizable;
+      std::string why;
+      auto lines = d.state.counterTrace(*m, why);
+      if (!lines) {
+        noteMissing(notes, why, script, d.output());
+        continue;
+      }
+      expectViolated(*lines, d.output());
+      if (HasFatalFailure()) return;
+      ++counters;
+      continue;
+    }
+    ++realizable;
+    phased += !m->winning.laterPhases.empty();
+    const bool anyInput = std::find(inputs.begin(), inputs.end(), true) != inputs.end();
+    withInput += anyInput;
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    // Each input rises at seeded times, mid-move as likely as not.
+    std::string schedule;
+    std::mt19937 times(seed * 3 + 11);
+    for (size_t k = 0; k < conjuncts; ++k)
+      if (inputs[k])
+        for (int j = 0; j < 2; ++j)
+          schedule += "at " + std::to_string(times() % 20) + "." + std::to_string(times() % 10) + " s set i" +
+                      std::to_string(k + 1) + (j % 2 ? " false\n" : " true\n");
+    ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut, recurring)) << runOut;
+  }
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
+  std::printf("several G (q -> G s): %u worlds, %zu realizable (%zu in phases, %zu with an input), %zu unrealizable\n",
+              count, realizable, phased, withInput, unrealizable);
+  EXPECT_GE(realizable, count / 20);
+  EXPECT_GE(unrealizable, count / 10);
+  EXPECT_GE(phased, count / 200);
+  EXPECT_GE(counters, unrealizable * 9 / 10);
 }
 
 // ---- Next-step responses with inputs ---------------------------------------
