@@ -134,8 +134,11 @@ std::optional<std::vector<std::string>> SessionState::counterTrace(const Mission
   const auto parsed = check::parseTraceLines(lines);
   const check::CheckReport rep = check::checkMission(parsed.events, m.name);
   if (rep.verdict != check::MissionVerdict::Violated || !rep.gridViolations.empty()) {
-    why = "the environment's play found no run the checker finds violated (it raises a reaction's trigger at most "
-          "once: docs/semantics.md, \"Counter-strategies\")";
+    why = !m.synth.reactions.empty()
+              ? "the environment's play found no run the checker finds violated (it raises a reaction's trigger at "
+                "most once: docs/semantics.md, \"Counter-strategies\")"
+              : "the environment's play found no run the checker finds violated (it plays ranks, not a complete "
+                "strategy: docs/semantics.md, \"Counter-strategies\")";
     return std::nullopt;
   }
   return lines;

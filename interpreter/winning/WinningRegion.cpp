@@ -431,8 +431,9 @@ class Solver {
   // Why the move `a` cannot be forced from `starts` (all outside `u`, its
   // attractor towards its whole target inside `within`), in the cells that
   // cause it (Cut.h).
-  std::string whyUnreachable(const GroundAction& a, const CellSet& starts, const CellBits& within,
-                             const Attractor& u, const PlanState& st) {
+  std::string whyUnreachable(uint32_t action, const CellSet& starts, const CellBits& within, const Attractor& u,
+                             const PlanState& st) {
+    const GroundAction& a = m_.plan.actions[action];
     const std::string target = termText(a.motionTerm);
     CellBits freeTarget = CellBits::fromCellSet(g_.cellCount(), *a.motionTarget);
     freeTarget &= freeCells(g_);
@@ -443,7 +444,8 @@ class Solver {
       return target + " cannot be reached: every cell of it is outside the safe set (" +
              owners(freeTarget.toCellSet(), st, {}) + ")";
     CutRequest request{&g_, &within, &u, starts};
-    if (limits_) request.demands = &*limits_;
+    const std::vector<ResponseDemand> demands = demandsFor(action, within);
+    if (!demands.empty()) request.demands = &demands;
     const CutResult cut = cutOf(request);
     std::vector<std::string> parts;
     if (!cut.walled.empty()) {
@@ -549,7 +551,7 @@ class Solver {
           if (!attr.cells.test(c)) (u.cells.test(c) ? lost : unreachable).push_back(c);
         std::vector<std::string> parts;
         if (!unreachable.empty())
-          parts.push_back(whyUnreachable(a, CellSet(unreachable), *within_.at(step.action).set, u, step.before));
+          parts.push_back(whyUnreachable(step.action, CellSet(unreachable), *within_.at(step.action).set, u, step.before));
         if (!lost.empty()) {
           // Reachable, but only towards ends the rest of the mission cannot go on from.
           std::vector<CellIndex> badEnds;
@@ -737,19 +739,63 @@ class Solver {
   // A move's attractor: the word-parallel search, or with next-step
   // responses the one whose moves at trigger cells stay in the answer
   // (reachFixpointLimited: the shield then never stalls the robot).
-  std::optional<std::vector<ResponseDemand>> limits_;   // where sets of responses may be due, their answers
+  const std::vector<ResponseDemand>* limits_ = nullptr;   // where sets of responses may be due, their answers (in res_)
   Attractor attractor(uint32_t action, const CellBits& within, const CellSet& seeds, const SearchControl* control) const {
-    if (limits_) {
-      // A demand whose answer holds all over `within` limits no move that
-      // stays inside it; without any other the tiled search does.
-      std::vector<ResponseDemand> live;
-      for (const ResponseDemand& d : *limits_)
-        if (!within.subsetOf(d.answer)) live.push_back(d);
-      if (!live.empty()) return reachFixpointLimited(g_, within, seeds, live, control);
-    }
-    if (auto it = res_.firstPhaseLimits.find(action); it != res_.firstPhaseLimits.end())
-      return reachFixpointLimited(g_, within, seeds, it->second, control);
+    const std::vector<ResponseDemand> demands = demandsFor(action, within);
+    if (!demands.empty()) return reachFixpointLimited(g_, within, seeds, demands, control);
     return reachFixpoint(g_, within, seeds, control);
+  }
+  // What limits the move's steps inside `within`: the next-step responses'
+  // demands (the robot sees which are due before it moves: each may use
+  // its own move) and a phase's limits where a q may rise on the way (the
+  // robot does not know: every move must keep them; their triggers are
+  // disjoint, addLimit). Where both may apply, a due demand's move must
+  // keep the limit too: its answer is cut down there. A demand whose answer
+  // holds all over `within` limits no move that stays inside it.
+  std::vector<ResponseDemand> demandsFor(uint32_t action, const CellBits& within) const {
+    std::vector<ResponseDemand> out;
+    const auto lim = res_.firstPhaseLimits.find(action);
+    const std::vector<ResponseDemand>* phase = lim != res_.firstPhaseLimits.end() ? &lim->second : nullptr;
+    if (limits_)
+      for (const ResponseDemand& d : *limits_) {
+        if (within.subsetOf(d.answer)) continue;
+        ResponseDemand rest = d;
+        for (size_t i = 0; phase && i < phase->size(); ++i) {
+          const ResponseDemand& l = (*phase)[i];
+          CellBits both = d.trigger;
+          both &= l.trigger;
+          if (!both.any()) continue;
+          CellBits answer = d.answer;
+          answer &= l.answer;
+          rest.trigger.subtract(l.trigger);
+          out.push_back({std::move(both), std::move(answer)});
+        }
+        if (rest.trigger.any()) out.push_back(std::move(rest));
+      }
+    if (phase)
+      for (const ResponseDemand& l : *phase)
+        if (!within.subsetOf(l.answer)) out.push_back(l);
+    return out;
+  }
+  // Adds a phase's limit to a move's, keeping their triggers disjoint: the
+  // executor keeps every limit at once, so where two overlap (two steps of
+  // one move) the move must end in both answers.
+  static void addLimit(std::vector<ResponseDemand>& limits, ResponseDemand d) {
+    std::vector<ResponseDemand> out;
+    for (ResponseDemand& e : limits) {
+      CellBits both = e.trigger;
+      both &= d.trigger;
+      if (both.any()) {
+        CellBits answer = e.answer;
+        answer &= d.answer;
+        e.trigger.subtract(both);
+        d.trigger.subtract(both);
+        out.push_back({std::move(both), std::move(answer)});
+      }
+      if (e.trigger.any()) out.push_back(std::move(e));
+    }
+    if (d.trigger.any()) out.push_back(std::move(d));
+    limits = std::move(out);
   }
 
   // A phase with conjuncts waiting for their q: a move may not enter a cell
@@ -799,7 +845,7 @@ class Solver {
           it->second.trigger.set(c);
         });
         auto& limits = res_.firstPhaseLimits[step.action];
-        for (auto& [sig, d] : bySignature) limits.push_back(std::move(d));
+        for (auto& [sig, d] : bySignature) addLimit(limits, std::move(d));
       }
       CellBits sure = free;
       sure.subtract(none);
@@ -825,7 +871,10 @@ class Solver {
     auto it = exits_.find(action);
     return it != exits_.end() && it->second.contains(c);
   }
-  bool walkPhases(CellBits& visited);
+  // The legs in execution order, then the G F cycle to its fixpoint, then
+  // the reactions (run()'s walk for a mission in one phase).
+  bool walkAll(CellSet& current, CellBits& visited);
+  bool walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::greater<uint32_t>>& ends);
 
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
@@ -1010,7 +1059,7 @@ bool Solver::restrictEnds(const SearchControl& control) {
 // of every phase at once; a phase only leads to its subsets, so the larger
 // masks go first and a step's cells that enter a later phase are taken on
 // by that phase in the same step.
-bool Solver::walkPhases(CellBits& visited) {
+bool Solver::walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::greater<uint32_t>>& endsByPhase) {
   using ByPhase = std::map<uint32_t, CellSet, std::greater<uint32_t>>;
   const size_t n = g_.cellCount();
   // Where the q of each set J of P hold at c in `st`: the phase goes on
@@ -1064,7 +1113,8 @@ bool Solver::walkPhases(CellBits& visited) {
           const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
           if (!attr.cells.containsAll(cells)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
           CellBits leg(n);
-          const CellSet ends = legEnds(g_, attr, cells, &leg);
+          // With next-step responses the shield may take any allowed move to a lower layer.
+          const CellSet ends = legEnds(g_, attr, cells, &leg, /*anyLower=*/!responses_.empty());
           visited |= leg;
           for (CellIndex c : ends) split(P, c, step.before, {}, [&](uint32_t Q) { if (Q == P) add(out, P, c); });
           if (!P) continue;
@@ -1115,6 +1165,12 @@ bool Solver::walkPhases(CellBits& visited) {
               return P == mask_ ? failStep(pos, cells)
                                 : counterThenFail(a.label + " at " + cellName(grid_, c) + " would leave the robot " +
                                                   whyUnsafe(c, step.after, a.emits));
+            for (size_t r = 0; r < responses_.size(); ++r)
+              if (cellsWhere(g_, responses_[r].item->trigger, step.before, false).test(c) &&
+                  !resultOf(P).responseAnswers[r].test(c))
+                return fail(a.label + " at " + cellName(grid_, c) + ": " + responses_[r].item->text +
+                            " may be due there, and staying does not answer it (the shield would move the robot "
+                            "away; docs/semantics.md)");
             add(out, P, c);
           }
         }
@@ -1145,6 +1201,7 @@ bool Solver::walkPhases(CellBits& visited) {
   CellSet ends;
   for (const auto& [P, cells] : cur) ends = ends.unite(cells);
   res_.endCells = ends;
+  endsByPhase = std::move(cur);
   return true;
 }
 
@@ -1596,7 +1653,7 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
       auto answers = [&](int d) {
         for (CellIndex o : outcomesOf(d))
           for (size_t r = 0; r < responses_.size(); ++r)
-            if ((due >> r & 1) && !responses_[r].answer.test(o)) return false;
+            if ((due >> r & 1) && !resultOf(ph).responseAnswers[r].test(o)) return false;
         return true;
       };
       if (answers(dir)) return dir;
@@ -1701,6 +1758,74 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   res_.counter = std::move(play);
 }
 
+bool Solver::walkAll(CellSet& current, CellBits& visited) {
+  if (!walk(0, cycleAt_, current, &visited)) return false;
+  if (cycleAt_ < chain_.size()) {
+    // A G F mission gives way at the end of any cycle: where a cycle can end.
+    // `seen` only grows, inside the finitely many cells: this stops (no
+    // cap that could stop it short of the fixpoint).
+    CellSet seen = current;
+    for (;;) {
+      CellSet next = seen;
+      if (!walk(cycleAt_, chain_.size(), next, &visited)) return false;
+      CellSet grown = seen.unite(next);
+      if (grown == seen) break;
+      seen = std::move(grown);
+    }
+    current = std::move(seen);
+  }
+  res_.endCells = current;
+
+  // Reactions: from anywhere the robot may be, the answer must be
+  // winnable, and from where it ends, every leg must be resumable. An
+  // answer's end is again somewhere a trigger may come, so `reachable`
+  // grows to a fixpoint (monotone over finitely many cells: it stops).
+  CellSet reachable = visited.toCellSet();
+  while (!m_.reactions.empty()) {
+    CellSet grown = reachable;
+    for (const auto& r : m_.reactions) {
+      CellSet from = reachable;
+      const auto& item = spec_.items[r.item];
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+        const PlanStep& step = m_.plan.steps[i];
+        const GroundAction& a = m_.plan.actions[step.action];
+        if (!a.isMotion()) continue;
+        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
+        if (!attr.cells.containsAll(from)) {
+          for (CellIndex c : from)
+            if (!attr.cells.test(c)) {
+              if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+              fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
+                   ", where the robot may be when the trigger comes");
+              return false;
+            }
+        }
+        from = legEnds(g_, attr, from);
+      }
+      for (const auto& [action, idx] : res_.attractorOf) {
+        bool inReaction = false;
+        for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
+        if (inReaction) continue;
+        const Attractor& attr = res_.attractors[idx];
+        for (CellIndex c : from)
+          if (!attr.cells.test(c)) {
+            if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+            fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
+                 m_.plan.actions[action].label + " cannot resume from there");
+            return false;
+          }
+      }
+      grown = grown.unite(from);
+    }
+    if (grown == reachable) break;
+    reachable = std::move(grown);
+  }
+  // A mission of reactions only gives way whenever another is queued: the
+  // robot may then be anywhere an answer can leave it.
+  if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
+  return true;
+}
+
 WinningResult Solver::run() {
   res_.realizable = true;
   const size_t n = g_.cellCount();
@@ -1792,8 +1917,12 @@ WinningResult Solver::run() {
       for (const PlanState* st : states) t |= cellsWhere(g_, q, *st, false);
       return t;
     });
-    limits_.emplace(std::move(demands));
+    res_.responseLimits = std::move(demands);
+    limits_ = &res_.responseLimits;
   }
+  // Early: a later phase of G (q -> G s) is played by the shield even when
+  // its own walk from the start fails.
+  for (const Response& r : responses_) res_.responseAnswers.push_back(r.answer);
 
   auto t0 = Clock::now();
   // The attractors are independent: on a large grid two run at once (the
@@ -1875,75 +2004,16 @@ WinningResult Solver::run() {
   CellSet current = req_.startCells;
   CellBits visited(n);
   for (CellIndex c : current) visited.set(c);
+  // Where the robot may be when the mission gives way, by phase of
+  // G (q -> G s) (one phase: this one).
+  std::map<uint32_t, CellSet, std::greater<uint32_t>> ends;
   if (mask_) {
     // A phase has no reactions (getWinningRegion): its walk is its own.
-    walkPhases(visited);
-    return finish();
+    if (!walkPhases(visited, ends)) return finish();
+  } else {
+    if (!walkAll(current, visited)) return finish();
+    ends[0] = res_.endCells;
   }
-  if (!walk(0, cycleAt_, current, &visited)) return finish();
-  if (cycleAt_ < chain_.size()) {
-    // A G F mission gives way at the end of any cycle: where a cycle can end.
-    // `seen` only grows, inside the finitely many cells: this stops (no
-    // cap that could stop it short of the fixpoint).
-    CellSet seen = current;
-    for (;;) {
-      CellSet next = seen;
-      if (!walk(cycleAt_, chain_.size(), next, &visited)) return finish();
-      CellSet grown = seen.unite(next);
-      if (grown == seen) break;
-      seen = std::move(grown);
-    }
-    current = std::move(seen);
-  }
-  res_.endCells = current;
-
-  // Reactions: from anywhere the robot may be, the answer must be
-  // winnable, and from where it ends, every leg must be resumable. An
-  // answer's end is again somewhere a trigger may come, so `reachable`
-  // grows to a fixpoint (monotone over finitely many cells: it stops).
-  CellSet reachable = visited.toCellSet();
-  while (!m_.reactions.empty()) {
-    CellSet grown = reachable;
-    for (const auto& r : m_.reactions) {
-      CellSet from = reachable;
-      const auto& item = spec_.items[r.item];
-      for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
-        const PlanStep& step = m_.plan.steps[i];
-        const GroundAction& a = m_.plan.actions[step.action];
-        if (!a.isMotion()) continue;
-        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-        if (!attr.cells.containsAll(from)) {
-          for (CellIndex c : from)
-            if (!attr.cells.test(c)) {
-              if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-              fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
-                   ", where the robot may be when the trigger comes");
-              return finish();
-            }
-        }
-        from = legEnds(g_, attr, from);
-      }
-      for (const auto& [action, idx] : res_.attractorOf) {
-        bool inReaction = false;
-        for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
-        if (inReaction) continue;
-        const Attractor& attr = res_.attractors[idx];
-        for (CellIndex c : from)
-          if (!attr.cells.test(c)) {
-            if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-            fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
-                 m_.plan.actions[action].label + " cannot resume from there");
-            return finish();
-          }
-      }
-      grown = grown.unite(from);
-    }
-    if (grown == reachable) break;
-    reachable = std::move(grown);
-  }
-  // A mission of reactions only gives way whenever another is queued: the
-  // robot may then be anywhere an answer can leave it.
-  if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
 
   // Where a cycle ends the robot may wait a tick (the cycle starts again at
   // the next), or for ever when every place of the cycle holds there (the
@@ -1959,11 +2029,14 @@ WinningResult Solver::run() {
   for (const auto& item : spec_.items) recurring = recurring || item.kind == ConjunctKind::Recur;
   std::set<uint32_t> cycleMoves(m_.plan.standby.begin(), m_.plan.standby.end());
   for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) cycleMoves.insert(m_.plan.steps[i].action);
-  if (limits_ && recurring) {
-    {
-      for (CellIndex h : res_.endCells) {
-        for (size_t k = 0; k < limits_->size(); ++k) {
-          const ResponseDemand& d = (*limits_)[k];
+  // In each phase of G (q -> G s) the robot may end in, with that phase's
+  // demands, answers and attractors.
+  CellSet pushed;
+  for (const auto& [P, cells] : ends) {
+    const WinningResult& w = resultOf(P);
+    if (!w.responseLimits.empty() && recurring) {
+      for (CellIndex h : cells) {
+        for (const ResponseDemand& d : w.responseLimits) {
           if (!d.trigger.test(h) || d.answer.test(h)) continue;
           // The push the shield makes: the answering move of lowest layer in
           // the cycle's first move (Executor::enforceResponses), else the
@@ -1974,7 +2047,7 @@ WinningResult Solver::run() {
             return outs;
           };
           const std::optional<uint32_t> nextAction = m_.firstCycleMove();
-          const Attractor* next = nextAction ? &res_.attractors[res_.attractorOf.at(*nextAction)] : nullptr;
+          const Attractor* next = nextAction ? &w.attractors[w.attractorOf.at(*nextAction)] : nullptr;
           int best = -1;
           uint32_t bestLayer = kNoLayer;
           const uint8_t mask = g_.moveMask(h);
@@ -1990,39 +2063,48 @@ WinningResult Solver::run() {
           // From where it ends the cycle starts again: with its first move
           // when it has one (whose ends the rest of the cycle is won from),
           // else with the guard of a place that no longer holds.
+          // Where the push lands some q of the phase may hold: the cycle
+          // then starts again in the phase after them (found by
+          // ExactGame.PersistWithResponsesMatchesThePhasedInputGame).
+          const PlanState& again = cycleAt_ < chain_.size() ? m_.plan.steps[chain_[cycleAt_]].before : m_.endState;
           for (CellIndex o : outcomes(best))
-            for (const auto& [action, idx] : res_.attractorOf) {
-              const bool runs = nextAction ? action == *nextAction : cycleMoves.count(action) > 0;
-              if (runs && !res_.attractors[idx].cells.test(o)) {
-                if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-                fail("the cycle may end at " + cellName(grid_, h) +
-                     ", where a next-step response may push the robot to " + cellName(grid_, o) +
-                     " before the cycle starts again, and " + m_.plan.actions[action].label +
-                     " cannot be won from there");
-                return finish();
+            for (uint32_t J = P;; J = (J - 1) & P) {
+              if (!P || comboCells(P, J, again).test(o)) {
+                const uint32_t Q = P & ~J;
+                const WinningResult& wq = resultOf(Q);
+                for (const auto& [action, idx] : wq.attractorOf) {
+                  const bool runs = nextAction ? action == *nextAction : cycleMoves.count(action) > 0;
+                  if (runs && !wq.attractors[idx].cells.test(o)) {
+                    if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+                    fail("the cycle may end at " + cellName(grid_, h) +
+                         ", where a next-step response may push the robot to " + cellName(grid_, o) +
+                         " before the cycle starts again, and " + m_.plan.actions[action].label +
+                         " cannot be won from there" + (Q == mask_ ? "" : " (after " + phasedText(mask_ & ~Q) + ")"));
+                    return finish();
+                  }
+                }
               }
+              if (!J) break;
             }
         }
       }
     }
-  }
-  for (const Response& r : responses_) res_.responseAnswers.push_back(r.answer);
-  // A next-step response that is due where the mission gives way still
-  // moves the robot on its last tick (Executor::enforceResponses): the next
-  // mission may start from any cell that move can reach (found by the
-  // session property test: a mission planned from the target cell found
-  // the robot pushed off it).
-  size_t k = 0;
-  CellSet pushed;
-  for (const auto& item : spec_.items) {
-    if (item.kind != ConjunctKind::NextResponse) continue;
-    const CellBits& answer = res_.responseAnswers[k++];
-    const CellBits due = cellsWhere(g_, item.trigger, m_.endState, false);
-    for (CellIndex c : res_.endCells) {
-      if (!due.test(c) || answer.test(c)) continue;
-      g_.forEachSuccessor(c, [&](CellIndex d) {
-        if (answer.test(d)) pushed = pushed.unite(CellSet::single(d));
-      });
+    // A next-step response that is due where the mission gives way still
+    // moves the robot on its last tick (Executor::enforceResponses): the next
+    // mission may start from any cell that move can reach (found by the
+    // session property test: a mission planned from the target cell found
+    // the robot pushed off it).
+    size_t k = 0;
+    for (const auto& item : spec_.items) {
+      if (item.kind != ConjunctKind::NextResponse) continue;
+      const CellBits& answer = w.responseAnswers[k++];
+      const CellBits due = cellsWhere(g_, item.trigger, m_.endState, false);
+      for (CellIndex c : cells) {
+        if (!due.test(c) || answer.test(c)) continue;
+        g_.forEachSuccessor(c, [&](CellIndex d) {
+          if (answer.test(d)) pushed = pushed.unite(CellSet::single(d));
+        });
+      }
     }
   }
   if (!pushed.empty()) res_.endCells = res_.endCells.unite(pushed);
@@ -2053,8 +2135,8 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 }
 
 // The G (q -> G s) conjuncts solved exactly in phases: those not yet
-// triggered, in a mission with no reactions and no next-step responses (the
-// others keep them as G s: sound, conservative; docs/semantics.md). An
+// triggered, in a mission with no reactions (with reactions they stay G s:
+// sound, conservative; docs/semantics.md). An
 // input in q can raise it while the robot is between cells, after the
 // phase chose its move: where it may rise, the phase's moves must end
 // where the later phase wins (Solver::limitFirstPhase, firstPhaseLimits).
@@ -2062,7 +2144,7 @@ std::vector<size_t> phasedItems(const MissionSpec& spec) {
   std::vector<size_t> found;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
-    if (item.kind == ConjunctKind::Reaction || item.kind == ConjunctKind::NextResponse) return {};
+    if (item.kind == ConjunctKind::Reaction) return {};
     if (item.kind == ConjunctKind::PersistResponse && !item.triggered) found.push_back(i);
   }
   return found;

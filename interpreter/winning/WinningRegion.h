@@ -93,6 +93,9 @@ struct WinningResult {
   // Next-step responses, for the executor's shield: where each answer may
   // put the robot (s ∩ the safe set).
   std::vector<CellBits> responseAnswers;
+  // ... and each set of them that may be due together, with where and the
+  // intersection of their answers (Fixpoints.h: the push at a cycle's end).
+  std::vector<ResponseDemand> responseLimits;
   double safetyMs = 0, reachMs = 0;           // for --timing
   // G (q -> G s) solved exactly (docs/semantics.md, "G (q -> G s),
   // exactly"): the conjuncts whose q has not held yet (spec items; bit k of

@@ -791,6 +791,189 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
               count, realizable, unrealizable, together, safeSets);
 }
 
+// The input game with a bit per G (Q_k -> G !Y_k) (q reading no input): a
+// state is c * 2^K + bits, the bits gain those whose Q holds where the
+// robot arrives, and Y_k is unsafe once bit k is set.
+struct PhasedInputGame {
+  const InputGame& in;
+  std::vector<Cells> q, y;
+  uint32_t width() const { return uint32_t(1) << q.size(); }
+  uint32_t states() const { return uint32_t(in.b.size()) * width(); }
+  uint32_t forced(uint32_t c) const {
+    uint32_t out = 0;
+    for (size_t k = 0; k < q.size(); ++k)
+      if (q[k][c]) out |= uint32_t(1) << k;
+    return out;
+  }
+  uint32_t start(uint32_t c) const { return c * width() + forced(c); }
+  bool safe(const Cells& base, uint32_t st) const {
+    const uint32_t c = st / width(), bits = st % width();
+    if (!base[c] || !in.b.isFree(c)) return false;
+    for (size_t k = 0; k < y.size(); ++k)
+      if ((bits >> k & 1) && y[k][c]) return false;
+    return true;
+  }
+  Cells cpre(const Cells& x) const {
+    Cells out(states(), false);
+    for (uint32_t st = 0; st < states(); ++st) {
+      const uint32_t c = st / width(), bits = st % width();
+      if (!in.b.isFree(c)) continue;
+      bool every = true;
+      for (unsigned v = 0; v < 4 && every; ++v) {
+        bool some = false;
+        for (const auto& act : in.b.actions(c)) {
+          bool ok = true;
+          for (uint32_t n : act)
+            ok = ok && x[n * width() + (bits | forced(n))] && (!in.due(0, c, v) || in.answer[0][n]) &&
+                 (!in.due(1, c, v) || in.answer[1][n]);
+          some = some || ok;
+        }
+        every = some;
+      }
+      out[st] = every;
+    }
+    return out;
+  }
+  Cells buchi(const Cells& base, const std::vector<Cells>& targets) const {
+    Cells z(states());
+    for (uint32_t st = 0; st < states(); ++st) z[st] = safe(base, st);
+    for (;;) {
+      const Cells cz = cpre(z);
+      Cells next(states(), true);
+      for (const Cells& t : targets) {
+        Cells yy(states(), false);
+        for (;;) {
+          const Cells cy = cpre(yy);
+          Cells grown(states());
+          for (uint32_t st = 0; st < states(); ++st)
+            grown[st] = safe(base, st) && ((t[st / width()] && cz[st]) || cy[st]);
+          if (grown == yy) break;
+          yy = std::move(grown);
+        }
+        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && yy[st];
+      }
+      if (next == z) return z;
+      z = std::move(next);
+    }
+  }
+};
+
+// Random worlds with the scene's G !Z & G F P1 & ..., two next-step
+// responses over two inputs and one or two G (Q_k -> G !Y_k): btsynth's
+// verdict (the responses' demands limiting the moves of every phase) equals
+// the phased input game's, every realizable mission is won against the
+// worst slides and a seeded input schedule, and refusals replay as
+// violated runs.
+TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
+  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
+  std::map<std::string, size_t> notes;
+  const uint32_t count = worldCount() / 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 4000000);
+    std::mt19937 rng(seed * 5 + 3);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    auto cells = [&](unsigned most) {
+      std::vector<uint32_t> v;
+      for (unsigned k = 1 + rng() % most; k-- > 0;) v.push_back(uint32_t(rng() % n));
+      return v;
+    };
+    const auto at = s.declarations.find("robot R at");
+    std::string extra = "input a\ninput b\n";
+    auto region = [&](const std::string& name, const std::vector<uint32_t>& v) {
+      extra += "region " + name + " =";
+      for (uint32_t c : v) extra += " " + cellText(s.cols, c);
+      extra += "\n";
+    };
+    const std::vector<uint32_t> q = cells(4), a1 = cells(5), a2 = cells(5);
+    region("Q", q);
+    region("A1", a1);
+    region("A2", a2);
+    const size_t persists = 1 + rng() % 2;
+    std::vector<std::vector<uint32_t>> pq, py;
+    std::string mission = s.mission;
+    for (size_t k = 0; k < persists; ++k) {
+      pq.push_back(cells(3));
+      py.push_back(cells(4));
+      region("PQ" + std::to_string(k + 1), pq.back());
+      region("PY" + std::to_string(k + 1), py.back());
+      mission += " & G (PQ" + std::to_string(k + 1) + " -> G !PY" + std::to_string(k + 1) + ")";
+    }
+    const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
+    int form[2];
+    bool negated[2];
+    for (int r = 0; r < 2; ++r) {
+      form[r] = int(rng() % 6);
+      negated[r] = rng() % 3 != 0;
+      mission += std::string(" & G (") + InputGame::kForms[form[r]] + " -> X " + (negated[r] ? "!" : "") + "A" +
+                 std::to_string(r + 1) + ")";
+    }
+    const std::string script = decl + "mission m: " + mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    BruteGame real(*d.state.world());
+    InputGame game{real, Cells(n, false), {form[0], form[1]}, {}};
+    for (uint32_t c : q) game.q[c] = true;
+    for (int r = 0; r < 2; ++r) {
+      game.answer[r] = Cells(n, negated[r]);
+      for (uint32_t c : r == 0 ? a1 : a2) game.answer[r][c] = !negated[r];
+    }
+    PhasedInputGame phasedGame{game, {}, {}};
+    for (size_t k = 0; k < persists; ++k) {
+      phasedGame.q.emplace_back(n, false);
+      phasedGame.y.emplace_back(n, false);
+      for (uint32_t c : pq[k]) phasedGame.q[k][c] = true;
+      for (uint32_t c : py[k]) phasedGame.y[k][c] = true;
+    }
+    Cells safe(n, true);
+    for (const auto& z : s.zones)
+      for (uint32_t c : z) safe[c] = false;
+    std::vector<Cells> targets;
+    for (const auto& p : s.targets) {
+      Cells t(n, false);
+      for (uint32_t c : p) t[c] = true;
+      targets.push_back(std::move(t));
+    }
+    const bool expect = phasedGame.buchi(safe, targets)[phasedGame.start(s.start)];
+    ASSERT_FALSE(m->winning.undecided) << d.output();
+    ASSERT_EQ(m->winning.realizable, expect) << d.output();
+    if (!expect) {
+      ++unrealizable;
+      std::string why;
+      auto lines = d.state.counterTrace(*m, why);
+      if (!lines) {
+        noteMissing(notes, why, script, d.output());
+        continue;
+      }
+      expectViolated(*lines, d.output());
+      if (HasFatalFailure()) return;
+      ++counters;
+      continue;
+    }
+    ++realizable;
+    phased += !m->winning.laterPhases.empty();
+    std::string schedule;
+    std::mt19937 times(seed * 7 + 1);
+    for (int k = 0; k < 12; ++k)
+      schedule += "at " + std::to_string(1 + times() % 60) + "." + std::to_string(times() % 10) + " s set " +
+                  (times() % 2 ? "a" : "b") + (times() % 2 ? " true\n" : " false\n");
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut)) << runOut;
+  }
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
+  std::printf("G (q -> G s) with next-step responses: %u worlds, %zu realizable (%zu in phases), %zu unrealizable\n",
+              count, realizable, phased, unrealizable);
+  EXPECT_GE(realizable, count / 40);   // responses over two inputs refuse most (5.7 % won in the long mode)
+  EXPECT_GE(unrealizable, count / 10);
+  EXPECT_GE(phased, count / 200);
+  EXPECT_GE(counters, unrealizable * 9 / 10);
+}
+
 // Random worlds with the scene's mission and a reaction G (alarm -> F B):
 // every refused mission has a counter-run (the environment raises the
 // alarm where the answer or the leg it interrupts is lost, steering the
