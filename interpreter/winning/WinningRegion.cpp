@@ -802,17 +802,44 @@ class Solver {
   // where some of them may hold unless the phase that follows wins from
   // there, and where one surely holds it may stop (an exit: the later
   // phase takes over).
+  // A reaction's move is limited to where the later phase's attractor of
+  // the same move wins (its later legs and the resumption are checked by
+  // reactionsFixpoint, which refuses where they fail: sound).
   void limitFirstPhase() {
     const CellBits free = freeCells(g_);
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       if (!m_.plan.actions[step.action].isMotion()) continue;
+      limitMove(step, [&](uint32_t Q) { return regionAt(pos, free, Q); });
+    }
+    for (const auto& r : m_.reactions)
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+        const PlanStep& step = m_.plan.steps[i];
+        if (!m_.plan.actions[step.action].isMotion()) continue;
+        limitMove(step, [&](uint32_t Q) {
+          const WinningResult& w = resultOf(Q);
+          CellBits region = w.attractors[w.attractorOf.at(step.action)].cells;
+          region &= safeIn(Q, step.before);
+          return region;
+        });
+      }
+    for (auto& [action, cells] : exits_) {
+      std::vector<CellIndex> inside;
+      for (CellIndex c : cells)
+        if (within_.at(action).set->test(c)) inside.push_back(c);
+      cells = CellSet(std::move(inside));
+    }
+  }
+  template <class RegionOf>
+  void limitMove(const PlanStep& step, RegionOf&& regionOf) {
+    const CellBits free = freeCells(g_);
+    {
       // Per set J of q that may hold together: the cells from which the
       // phase after J wins the rest from here.
       std::vector<std::pair<uint32_t, CellBits>> later;
       CellBits lost(g_.cellCount()), some(g_.cellCount());
       for (uint32_t J = mask_; J; J = (J - 1) & mask_) {
-        CellBits region = regionAt(pos, free, mask_ & ~J);
+        CellBits region = regionOf(mask_ & ~J);
         const CellBits& here = comboCells(mask_, J, step.before);
         CellBits bad = here;
         bad.subtract(region);
@@ -854,12 +881,6 @@ class Solver {
       auto [it, added] = exits_.try_emplace(step.action, cells);
       if (!added) it->second = it->second.intersect(cells);
     }
-    for (auto& [action, cells] : exits_) {
-      std::vector<CellIndex> inside;
-      for (CellIndex c : cells)
-        if (within_.at(action).set->test(c)) inside.push_back(c);
-      cells = CellSet(std::move(inside));
-    }
   }
   // What a move's attractor is solved towards: its target (or the ends
   // left of it), and in phase one its exits.
@@ -874,7 +895,14 @@ class Solver {
   // The legs in execution order, then the G F cycle to its fixpoint, then
   // the reactions (run()'s walk for a mission in one phase).
   bool walkAll(CellSet& current, CellBits& visited);
-  bool walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::greater<uint32_t>>& ends);
+  using ByPhase = std::map<uint32_t, CellSet, std::greater<uint32_t>>;   // the larger masks first
+  bool walkPhases(CellBits& visited, ByPhase& ends);
+  template <class Later>
+  CellSet phaseMove(uint32_t P, uint32_t action, const PlanState& before, const Attractor& attr, const CellSet& cells,
+                    CellBits& leg, Later&& later);
+  // Reactions: from anywhere the robot may be (by phase), the answer must
+  // be winnable, and from where it ends every leg must be resumable.
+  bool reactionsFixpoint(ByPhase reachable, CellSet* ends);
 
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
@@ -1052,6 +1080,53 @@ bool Solver::restrictEnds(const SearchControl& control) {
   }
 }
 
+// One move of phase P from `cells` (all inside `attr`, the phase's
+// attractor of the move): the cells it passes go into `leg`, the ends at
+// which it is still in P are returned, and `later(Q, c)` gets the cells at
+// which the phase after some q takes the move on or ends it: where a q may
+// hold on the way or at the end, and where a q rising on the way (an
+// input) lets it end (any outcome of a move the limits allow).
+template <class Later>
+CellSet Solver::phaseMove(uint32_t P, uint32_t action, const PlanState& before, const Attractor& attr,
+                          const CellSet& cells, CellBits& leg, Later&& later) {
+  // With next-step responses the shield may take any allowed move to a lower layer.
+  const CellSet ends = legEnds(g_, attr, cells, &leg, /*anyLower=*/!responses_.empty());
+  if (!P) return ends;
+  auto split = [&](CellIndex c, auto&& to) {
+    for (uint32_t J = P;; J = (J - 1) & P) {
+      if (comboCells(P, J, before).test(c)) to(P & ~J);
+      if (!J) break;
+    }
+  };
+  std::vector<CellIndex> stay;
+  for (CellIndex c : ends) split(c, [&](uint32_t Q) { if (Q == P) stay.push_back(c); });
+  leg.forEach([&](CellIndex c) { split(c, [&](uint32_t Q) { if (Q != P) later(Q, c); }); });
+  const WinningResult& w = resultOf(P);
+  auto lim = w.firstPhaseLimits.find(action);
+  if (lim == w.firstPhaseLimits.end()) return CellSet(std::move(stay));
+  leg.forEach([&](CellIndex c) {
+    if (attr.layerOf(c) == 0) return;
+    const ResponseDemand* d = nullptr;
+    for (const ResponseDemand& x : lim->second)
+      if (x.trigger.test(c)) d = &x;
+    if (!d) return;
+    const uint8_t mask = g_.moveMask(c);
+    for (int dir = 0; dir < g_.directions(); ++dir) {
+      if (!(mask & (1u << dir))) continue;
+      std::vector<CellIndex> outs;
+      g_.forEachOutcome(c, dir, [&](CellIndex o) { outs.push_back(o); });
+      bool allowed = true;
+      for (CellIndex o : outs) allowed = allowed && d->answer.test(o);
+      if (!allowed) continue;
+      split(c, [&](uint32_t Q) {
+        if (Q != P)
+          for (CellIndex o : outs) later(Q, o);
+      });
+    }
+  });
+  return CellSet(std::move(stay));
+}
+
 // The legs of a phase with conjuncts waiting for their q (docs/semantics.md,
 // "G (q -> G s), exactly"): the robot is in this phase or, wherever some q
 // may have held, in a later one (the solution of the conjuncts still
@@ -1059,9 +1134,10 @@ bool Solver::restrictEnds(const SearchControl& control) {
 // of every phase at once; a phase only leads to its subsets, so the larger
 // masks go first and a step's cells that enter a later phase are taken on
 // by that phase in the same step.
-bool Solver::walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::greater<uint32_t>>& endsByPhase) {
-  using ByPhase = std::map<uint32_t, CellSet, std::greater<uint32_t>>;
+bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
   const size_t n = g_.cellCount();
+  std::map<uint32_t, CellBits> visitedIn;   // by phase: where the trigger of a reaction may come
+  auto seenIn = [&](uint32_t P) -> CellBits& { return visitedIn.try_emplace(P, CellBits(n)).first->second; };
   // Where the q of each set J of P hold at c in `st`: the phase goes on
   // after J (J = 0: stays P).
   auto split = [&](uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, auto&& to) {
@@ -1085,6 +1161,8 @@ bool Solver::walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::grea
     for (CellIndex c : req_.startCells) split(mask_, c, req_.startState, {}, [&](uint32_t P) { add(in, P, c); });
     for (auto& [P, v] : in) cur[P] = cellsOf(v);
   }
+  for (const auto& [P, cells] : cur)
+    for (CellIndex c : cells) seenIn(P).set(c);
   for (const auto& [P, cells] : cur) {
     if (P == mask_) continue;
     for (CellIndex c : cells)
@@ -1113,44 +1191,16 @@ bool Solver::walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::grea
           const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
           if (!attr.cells.containsAll(cells)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
           CellBits leg(n);
-          // With next-step responses the shield may take any allowed move to a lower layer.
-          const CellSet ends = legEnds(g_, attr, cells, &leg, /*anyLower=*/!responses_.empty());
+          const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
+                                         [&](uint32_t Q, CellIndex c) { add(in, Q, c); });
           visited |= leg;
-          for (CellIndex c : ends) split(P, c, step.before, {}, [&](uint32_t Q) { if (Q == P) add(out, P, c); });
-          if (!P) continue;
-          // Some q may hold on the way: a later phase takes the move on
-          // from there.
-          leg.forEach([&](CellIndex c) {
-            split(P, c, step.before, {}, [&](uint32_t Q) { if (Q != P) add(in, Q, c); });
-          });
-          // Some q rising on the way from c: the move (one the limits
-          // allow) ends in a later phase, anywhere such a move may end.
-          auto lim = w.firstPhaseLimits.find(step.action);
-          if (lim == w.firstPhaseLimits.end()) continue;
-          leg.forEach([&](CellIndex c) {
-            if (attr.layerOf(c) == 0) return;
-            const ResponseDemand* d = nullptr;
-            for (const ResponseDemand& x : lim->second)
-              if (x.trigger.test(c)) d = &x;
-            if (!d) return;
-            const uint8_t mask = g_.moveMask(c);
-            for (int dir = 0; dir < g_.directions(); ++dir) {
-              if (!(mask & (1u << dir))) continue;
-              std::vector<CellIndex> outs;
-              g_.forEachOutcome(c, dir, [&](CellIndex o) { outs.push_back(o); });
-              bool allowed = true;
-              for (CellIndex o : outs) allowed = allowed && d->answer.test(o);
-              if (!allowed) continue;
-              split(P, c, step.before, {}, [&](uint32_t Q) {
-                if (Q != P)
-                  for (CellIndex o : outs) add(in, Q, o);
-              });
-            }
-          });
+          seenIn(P) |= leg;
+          for (CellIndex c : ends) add(out, P, c);
         } else {
           const CellBits& safe = safeIn(P, step.after, a.emits);
           for (CellIndex c : cells) {
             visited.set(c);
+            seenIn(P).set(c);
             bool stays = !P;
             if (P) {
               for (uint32_t J = P; J; J = (J - 1) & P)
@@ -1202,6 +1252,16 @@ bool Solver::walkPhases(CellBits& visited, std::map<uint32_t, CellSet, std::grea
   for (const auto& [P, cells] : cur) ends = ends.unite(cells);
   res_.endCells = ends;
   endsByPhase = std::move(cur);
+  if (m_.reactions.empty()) return true;
+  ByPhase reachable;
+  for (auto& [P, bits] : visitedIn) reachable[P] = bits.toCellSet();
+  CellSet answered;
+  if (!reactionsFixpoint(std::move(reachable), &answered)) return false;
+  if (m_.goals.empty()) {
+    res_.endCells = answered;
+    endsByPhase.clear();
+    endsByPhase[mask_] = answered;   // a mission of reactions only: no cycle end to push from
+  }
   return true;
 }
 
@@ -1776,53 +1836,112 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   }
   res_.endCells = current;
 
-  // Reactions: from anywhere the robot may be, the answer must be
-  // winnable, and from where it ends, every leg must be resumable. An
-  // answer's end is again somewhere a trigger may come, so `reachable`
-  // grows to a fixpoint (monotone over finitely many cells: it stops).
-  CellSet reachable = visited.toCellSet();
-  while (!m_.reactions.empty()) {
-    CellSet grown = reachable;
+  if (m_.reactions.empty()) return true;
+  ByPhase reachable;
+  reachable[mask_] = visited.toCellSet();
+  CellSet answered;
+  if (!reactionsFixpoint(std::move(reachable), &answered)) return false;
+  // A mission of reactions only gives way whenever another is queued: the
+  // robot may then be anywhere an answer can leave it.
+  if (m_.goals.empty()) res_.endCells = answered;
+  return true;
+}
+
+// Reactions: from anywhere the robot may be, the answer must be winnable,
+// and from where it ends, every leg must be resumable. An answer's end is
+// again somewhere a trigger may come, so `reachable` grows to a fixpoint
+// (monotone over finitely many (phase, cell) pairs: it stops). In a phase
+// of G (q -> G s), a q that may hold on the answer's way hands it to the
+// later phase there, as in walkPhases. `ends`: every cell an answer may
+// leave the robot in (and where it was).
+bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
+  const size_t n = g_.cellCount();
+  auto cellsOf = [](std::vector<CellIndex>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return CellSet(std::move(v));
+  };
+  for (;;) {
+    ByPhase grown = reachable;
     for (const auto& r : m_.reactions) {
-      CellSet from = reachable;
       const auto& item = spec_.items[r.item];
+      ByPhase from = reachable;
       for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
         const PlanStep& step = m_.plan.steps[i];
         const GroundAction& a = m_.plan.actions[step.action];
         if (!a.isMotion()) continue;
-        const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
-        if (!attr.cells.containsAll(from)) {
-          for (CellIndex c : from)
+        std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in, out;
+        for (auto& [P, cells] : from) in[P].assign(cells.begin(), cells.end());
+        for (auto it = in.begin(); it != in.end(); ++it) {
+          const uint32_t P = it->first;
+          const CellSet cells = cellsOf(it->second);
+          const WinningResult& w = resultOf(P);
+          const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
+          for (CellIndex c : cells)
             if (!attr.cells.test(c)) {
               if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-              fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
-                   ", where the robot may be when the trigger comes");
-              return false;
+              return fail(item.text + ": " + a.label + " cannot be guaranteed from " + cellName(grid_, c) +
+                          ", where the robot may be when the trigger comes" +
+                          (P == mask_ ? "" : " (after " + phasedText(mask_ & ~P) + ")"));
+            }
+          CellBits leg(n);
+          const CellSet stay = phaseMove(P, step.action, step.before, attr, cells, leg,
+                                         [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
+          for (CellIndex c : stay) out[P].push_back(c);
+        }
+        from.clear();
+        for (auto& [P, v] : out) from[P] = cellsOf(v);
+      }
+      for (const auto& [P, cells] : from) {
+        const WinningResult& w = resultOf(P);
+        for (const auto& [action, idx] : w.attractorOf) {
+          bool inReaction = false;
+          for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
+          if (inReaction) continue;
+          const Attractor& attr = w.attractors[idx];
+          for (CellIndex c : cells)
+            if (!attr.cells.test(c)) {
+              if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+              return fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
+                          m_.plan.actions[action].label + " cannot resume from there" +
+                          (P == mask_ ? "" : " (after " + phasedText(mask_ & ~P) + ")"));
             }
         }
-        from = legEnds(g_, attr, from);
+        CellSet& g = grown[P];
+        g = g.unite(cells);
+        // From where the answer ends the interrupted leg resumes, and the
+        // legs after it: the trigger may come again anywhere on their way
+        // (those cells were not all walked before; a soundness fix, issue
+        // 15). One phase only: phases have no reactions (getWinningRegion).
+        assert(!mask_ && "a mission in phases has no reactions");
+        CellBits seen(n);
+        for (size_t pos = 0; pos < chain_.size(); ++pos) {
+          if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
+          CellSet cur = cells;
+          if (!walk(pos, chain_.size(), cur, &seen)) return false;
+          if (cycleAt_ < chain_.size())
+            for (CellSet loop = cur;;) {
+              CellSet next = loop;
+              if (!walk(cycleAt_, chain_.size(), next, &seen)) return false;
+              CellSet more = loop.unite(next);
+              if (more == loop) break;
+              loop = std::move(more);
+            }
+        }
+        g = g.unite(seen.toCellSet());
       }
-      for (const auto& [action, idx] : res_.attractorOf) {
-        bool inReaction = false;
-        for (size_t i = r.steps.begin; i < r.steps.end; ++i) inReaction |= m_.plan.steps[i].action == action;
-        if (inReaction) continue;
-        const Attractor& attr = res_.attractors[idx];
-        for (CellIndex c : from)
-          if (!attr.cells.test(c)) {
-            if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-            fail(item.text + ": after answering at " + cellName(grid_, c) + ", " +
-                 m_.plan.actions[action].label + " cannot resume from there");
-            return false;
-          }
-      }
-      grown = grown.unite(from);
     }
-    if (grown == reachable) break;
+    bool changed = false;
+    for (const auto& [P, cells] : grown) {
+      auto it = reachable.find(P);
+      changed = changed || it == reachable.end() || !(it->second == cells);
+    }
+    if (!changed) break;
     reachable = std::move(grown);
   }
-  // A mission of reactions only gives way whenever another is queued: the
-  // robot may then be anywhere an answer can leave it.
-  if (m_.goals.empty() && !m_.reactions.empty()) res_.endCells = reachable;
+  CellSet all;
+  for (const auto& [P, cells] : reachable) all = all.unite(cells);
+  *ends = std::move(all);
   return true;
 }
 
@@ -2008,7 +2127,7 @@ WinningResult Solver::run() {
   // G (q -> G s) (one phase: this one).
   std::map<uint32_t, CellSet, std::greater<uint32_t>> ends;
   if (mask_) {
-    // A phase has no reactions (getWinningRegion): its walk is its own.
+    // Its walk is its own, over every phase at once (reactions included).
     if (!walkPhases(visited, ends)) return finish();
   } else {
     if (!walkAll(current, visited)) return finish();
@@ -2136,7 +2255,8 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 
 // The G (q -> G s) conjuncts solved exactly in phases: those not yet
 // triggered, in a mission with no reactions (with reactions they stay G s:
-// sound, conservative; docs/semantics.md). An
+// sound, conservative; docs/semantics.md: a reaction's answer resumes the
+// legs from where it ends, which the phases' walk does not follow). An
 // input in q can raise it while the robot is between cells, after the
 // phase chose its move: where it may rise, the phase's moves must end
 // where the later phase wins (Solver::limitFirstPhase, firstPhaseLimits).

@@ -1043,6 +1043,90 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
   EXPECT_GE(counters, unrealizable * 95 / 100);
 }
 
+// Random worlds with the scene's mission, a reaction G (alarm -> F B) and
+// one or two G (PQ_k -> G !PY_k) (a third with a next-step response too):
+// G (q -> G s) is kept as G s there (sound, conservative: the phases do not
+// follow a reaction's resumed legs), every realizable mission is won under
+// the worst slides with the alarm raised at seeded times, as the checker
+// confirms, and refusals replay as violated runs.
+TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
+  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
+  std::map<std::string, size_t> notes;
+  const uint32_t count = worldCount() / 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 5000000);
+    std::mt19937 rng(seed * 11 + 5);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    auto cells = [&](unsigned most) {
+      std::string out;
+      for (unsigned k = 1 + rng() % most; k-- > 0;) out += " " + cellText(s.cols, uint32_t(rng() % n));
+      return out;
+    };
+    const auto at = s.declarations.find("robot R at");
+    std::string extra = "input alarm\nregion B =" + cells(2) + "\n";
+    std::string mission = s.mission + " & G (alarm -> F B)";
+    for (size_t k = 0, K = 1 + rng() % 2; k < K; ++k) {
+      const std::string id = std::to_string(k + 1);
+      extra += "region PQ" + id + " =" + cells(3) + "\nregion PY" + id + " =" + cells(3) + "\n";
+      mission += " & G (PQ" + id + " -> G !PY" + id + ")";
+    }
+    if (rng() % 3 == 0) {
+      extra += "input siren\n";
+      mission += " & G (siren -> X !Z1)";
+    }
+    const std::string script = s.declarations.substr(0, at) + extra + s.declarations.substr(at) + "mission m: " +
+                               mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    if (!m->synth.error.empty()) continue;
+    ASSERT_FALSE(m->winning.undecided) << d.output();
+    if (m->winning.realizable) {
+      ++realizable;
+      phased += !m->winning.laterPhases.empty();
+      std::string schedule;
+      std::mt19937 times(seed * 5 + 3);
+      for (int k = 0; k < 6; ++k)
+        schedule += "at " + std::to_string(1 + times() % 40) + "." + std::to_string(times() % 10) + " s set " +
+                    (times() % 3 ? "alarm " : "siren ") + (k % 2 ? "false\n" : "true\n");
+      if (schedule.find("siren") != std::string::npos && script.find("input siren") == std::string::npos) {
+        std::string kept;
+        std::istringstream lines(schedule);
+        for (std::string line; std::getline(lines, line);)
+          if (line.find("siren") == std::string::npos) kept += line + "\n";
+        schedule = kept;
+      }
+      std::string runOut;
+      SessionOptions worst;
+      worst.worstSlides = true;
+      ASSERT_TRUE(runsSatisfy(script + schedule, worst, runOut)) << runOut;
+      continue;
+    }
+    ++unrealizable;
+    std::string why;
+    auto lines = d.state.counterTrace(*m, why);
+    if (!lines) {
+      noteMissing(notes, why, script, d.output());
+      continue;
+    }
+    expectViolated(*lines, d.output());
+    if (HasFatalFailure()) return;
+    ++counters;
+  }
+  for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
+  std::printf("G (q -> G s) with a reaction: %u worlds, %zu realizable (%zu in phases), %zu unrealizable (%zu "
+              "counter-runs violated)\n",
+              count, realizable, phased, unrealizable, counters);
+  EXPECT_GE(realizable, count / 40);
+  // With a reaction, G (q -> G s) is still G s from the start (getWinningRegion),
+  // and such refusals get no counter-run (docs/semantics.md): the few made
+  // (another conjunct fails first) must replay violated.
+  EXPECT_EQ(phased, 0u);
+  EXPECT_GE(counters, unrealizable / 20);
+}
+
 // ---- The reasons' claims ---------------------------------------------------
 
 // The cells the robot walks to from `s` inside `safe`, slides ignored.
