@@ -50,6 +50,7 @@ struct Prepared {
   // Scenario 2 with two next-step responses over two inputs that may come
   // together (three demands; docs/semantics.md): declared on first use.
   std::optional<Scenario::Mission> responses;
+  std::optional<Scenario::Mission> persist;   // ... with two G (q -> G s) (kPersist)
 };
 
 constexpr const char* kResponses = " & G (alarm -> X !RZ1) & G (siren -> X !RZ2)";
@@ -61,6 +62,20 @@ const Scenario::Mission& responsesMission(Prepared& p) {
     if (!p.responses->error.empty()) checkFailed("the responses mission: " + p.responses->error);
   }
   return *p.responses;
+}
+
+// Scenario 2 with two G (q -> G s): once p2 has been imaged p1 is out of
+// bounds (so G s from the start refuses: p1 must be visited first), and
+// once p1 has, RZ2 (already out of bounds by G !RZ2: that conjunct only
+// adds its phases). Four phases, each a whole solve (docs/semantics.md).
+constexpr const char* kPersist = " & G (p2 -> G !p1) & G (p1 -> G !RZ2)";
+
+const Scenario::Mission& persistMission(Prepared& p) {
+  if (!p.persist) {
+    p.persist = p.s.scenario->mission(std::string(kPhi3) + kPersist);
+    if (!p.persist->error.empty()) checkFailed("the G (q -> G s) mission: " + p.persist->error);
+  }
+  return *p.persist;
 }
 
 Prepared& prepared(int32_t n, int variant) {
@@ -168,6 +183,23 @@ void BM_GetWinningRegionResponses(benchmark::State& state) {
     benchmark::DoNotOptimize(r.realizable);
   }
   if (!realizable) checkFailed("the responses mission is not realizable");
+  setScenarioCounters(state, p);
+}
+
+// With two G (q -> G s) (kPersist), solved in four phases; GetWinningRegion
+// of the plain mission, in the same run, is the baseline.
+void BM_GetWinningRegionPersist(benchmark::State& state) {
+  Prepared& p = prepared(int32_t(state.range(0)), int(state.range(1)));
+  const Scenario::Mission& m = persistMission(p);
+  const WinningRequest req = p.s.scenario->request(m);
+  bool realizable = false, phased = false;
+  for (auto _ : state) {
+    WinningResult r = getWinningRegion(req);
+    realizable = r.realizable;
+    phased = !r.laterPhases.empty();
+    benchmark::DoNotOptimize(r.realizable);
+  }
+  if (!realizable || !phased) checkFailed("the G (q -> G s) mission is not realizable in phases");
   setScenarioCounters(state, p);
 }
 
@@ -325,6 +357,7 @@ void registerAll() {
       medianOf5(reg("GetWinningRegionCold", BM_GetWinningRegionCold));
       medianOf5(reg("GetWinningRegionLegs", BM_GetWinningRegionLegs));
       if (n <= 4000 || hugeRun()) medianOf5(reg("GetWinningRegionResponses", BM_GetWinningRegionResponses));
+      if (n <= 4000 || hugeRun()) medianOf5(reg("GetWinningRegionPersist", BM_GetWinningRegionPersist));
       medianOf5(reg("Reach", BM_Reach));
       if (n <= 4000 || hugeRun()) medianOf5(reg("Worklist", BM_Worklist));
       if (n <= kLiteralMaxN) {
@@ -411,6 +444,8 @@ void summary(const Medians& m) {
                "GetWinningRegionLegs", false);
     ratioTable("| n×n | GetWinningRegion | with two next-step responses | ratio |", "GetWinningRegion",
                "GetWinningRegionResponses", true);
+    ratioTable("| n×n | GetWinningRegion | with two G (q -> G s), four phases | ratio |", "GetWinningRegion",
+               "GetWinningRegionPersist", true);
     std::printf("\n| n×n | product attractors | previous worklist | ratio | peak above abstraction |\n");
     std::printf("| --- | --- | --- | --- | --- |\n");
     for (int32_t n : sizes()) {

@@ -810,13 +810,13 @@ class Solver {
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const PlanStep& step = m_.plan.steps[chain_[pos]];
       if (!m_.plan.actions[step.action].isMotion()) continue;
-      limitMove(step, [&](uint32_t Q) { return regionAt(pos, free, Q); });
+      limitMove(step, [&](uint32_t Q, const CellBits& need) { return regionAt(pos, need, Q); });
     }
     for (const auto& r : m_.reactions)
       for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
         const PlanStep& step = m_.plan.steps[i];
         if (!m_.plan.actions[step.action].isMotion()) continue;
-        limitMove(step, [&](uint32_t Q) {
+        limitMove(step, [&](uint32_t Q, const CellBits&) {
           const WinningResult& w = resultOf(Q);
           CellBits region = w.attractors[w.attractorOf.at(step.action)].cells;
           region &= safeIn(Q, step.before);
@@ -836,11 +836,26 @@ class Solver {
     {
       // Per set J of q that may hold together: the cells from which the
       // phase after J wins the rest from here.
+      // The region is read only where J may hold and where a move from a
+      // cell where some q may rise can end (a later phase's region is
+      // solved a cell at a time: only there).
+      CellBits rise(g_.cellCount());
+      for (uint32_t J = mask_; J; J = (J - 1) & mask_) rise |= comboCells(mask_, J, step.before);
+      rise &= comboCells(mask_, 0, step.before);
+      CellBits ends(g_.cellCount());
+      rise.forEach([&](CellIndex c) {
+        const uint8_t dirs = g_.moveMask(c);
+        for (int d = 0; d < g_.directions(); ++d)
+          if (dirs & (1u << d)) g_.forEachOutcome(c, d, [&](CellIndex o) { ends.set(o); });
+      });
       std::vector<std::pair<uint32_t, CellBits>> later;
       CellBits lost(g_.cellCount()), some(g_.cellCount());
       for (uint32_t J = mask_; J; J = (J - 1) & mask_) {
-        CellBits region = regionOf(mask_ & ~J);
         const CellBits& here = comboCells(mask_, J, step.before);
+        CellBits need = here;
+        need |= ends;
+        need &= free;
+        CellBits region = regionOf(mask_ & ~J, need);
         CellBits bad = here;
         bad.subtract(region);
         lost |= bad;
