@@ -912,6 +912,7 @@ class Solver {
   bool walkAll(CellSet& current, CellBits& visited);
   using ByPhase = std::map<uint32_t, CellSet, std::greater<uint32_t>>;   // the larger masks first
   bool walkPhases(CellBits& visited, ByPhase& ends);
+  bool walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::map<uint32_t, CellBits>& visitedIn);
   template <class Later>
   CellSet phaseMove(uint32_t P, uint32_t action, const PlanState& before, const Attractor& attr, const CellSet& cells,
                     CellBits& leg, Later&& later);
@@ -1149,19 +1150,13 @@ CellSet Solver::phaseMove(uint32_t P, uint32_t action, const PlanState& before, 
 // of every phase at once; a phase only leads to its subsets, so the larger
 // masks go first and a step's cells that enter a later phase are taken on
 // by that phase in the same step.
-bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
+// The walk of every phase at once from chain position `begin` (the cells
+// of each phase in `cur`): to the end of the pass, then the cycle to its
+// fixpoint; `cur` ends as where the robot may be when the mission gives
+// way. `visitedIn`: by phase, every cell passed.
+bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::map<uint32_t, CellBits>& visitedIn) {
   const size_t n = g_.cellCount();
-  std::map<uint32_t, CellBits> visitedIn;   // by phase: where the trigger of a reaction may come
   auto seenIn = [&](uint32_t P) -> CellBits& { return visitedIn.try_emplace(P, CellBits(n)).first->second; };
-  // Where the q of each set J of P hold at c in `st`: the phase goes on
-  // after J (J = 0: stays P).
-  auto split = [&](uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, auto&& to) {
-    if (!P) return to(0u);
-    for (uint32_t J = P;; J = (J - 1) & P) {
-      if (comboCells(P, J, st, events).test(c)) to(P & ~J);
-      if (!J) break;
-    }
-  };
   auto add = [](std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>>& to, uint32_t P, CellIndex c) {
     to[P].push_back(c);
   };
@@ -1170,21 +1165,6 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
     v.erase(std::unique(v.begin(), v.end()), v.end());
     return CellSet(std::move(v));
   };
-  ByPhase cur;
-  {
-    std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in;
-    for (CellIndex c : req_.startCells) split(mask_, c, req_.startState, {}, [&](uint32_t P) { add(in, P, c); });
-    for (auto& [P, v] : in) cur[P] = cellsOf(v);
-  }
-  for (const auto& [P, cells] : cur)
-    for (CellIndex c : cells) seenIn(P).set(c);
-  for (const auto& [P, cells] : cur) {
-    if (P == mask_) continue;
-    for (CellIndex c : cells)
-      if (chain_.empty() ? !safeIn(P, req_.startState).test(c) : !winsFrom(0, c, P))
-        return counterThenFail("the robot starts in " + cellName(grid_, c) + ", where " + phasedText(mask_ & ~P) +
-                               " may be triggered, and from there s cannot be kept to the end");
-  }
   // A later phase entered where it cannot win: limitFirstPhase and
   // winsFrom keep the robot out of such cells.
   auto laterLost = [&](size_t pos, uint32_t P) {
@@ -1209,13 +1189,16 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
           const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
                                          [&](uint32_t Q, CellIndex c) { add(in, Q, c); });
           visited |= leg;
+          // Still in P only where none of its q need hold (elsewhere a later
+          // phase took the cell on, and saw it there).
+          if (P) leg &= comboCells(P, 0, step.before);
           seenIn(P) |= leg;
           for (CellIndex c : ends) add(out, P, c);
         } else {
           const CellBits& safe = safeIn(P, step.after, a.emits);
           for (CellIndex c : cells) {
             visited.set(c);
-            seenIn(P).set(c);
+            if (!P || comboCells(P, 0, step.before).test(c)) seenIn(P).set(c);
             bool stays = !P;
             if (P) {
               for (uint32_t J = P; J; J = (J - 1) & P)
@@ -1245,7 +1228,7 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
     }
     return true;
   };
-  if (!pass(0, cycleAt_, cur)) return false;
+  if (!pass(begin, begin < cycleAt_ ? cycleAt_ : chain_.size(), cur)) return false;
   if (cycleAt_ < chain_.size()) {
     // `seen` only grows, inside finitely many (phase, cell) pairs: this stops.
     ByPhase seen = cur;
@@ -1263,6 +1246,44 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
     }
     cur = std::move(seen);
   }
+  return true;
+}
+
+bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
+  const size_t n = g_.cellCount();
+  std::map<uint32_t, CellBits> visitedIn;   // by phase: where the trigger of a reaction may come
+  auto seenIn = [&](uint32_t P) -> CellBits& { return visitedIn.try_emplace(P, CellBits(n)).first->second; };
+  auto add = [](std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>>& to, uint32_t P, CellIndex c) {
+    to[P].push_back(c);
+  };
+  auto cellsOf = [](std::vector<CellIndex>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+    return CellSet(std::move(v));
+  };
+  auto split = [&](uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, auto&& to) {
+    if (!P) return to(0u);
+    for (uint32_t J = P;; J = (J - 1) & P) {
+      if (comboCells(P, J, st, events).test(c)) to(P & ~J);
+      if (!J) break;
+    }
+  };
+  ByPhase cur;
+  {
+    std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in;
+    for (CellIndex c : req_.startCells) split(mask_, c, req_.startState, {}, [&](uint32_t P) { add(in, P, c); });
+    for (auto& [P, v] : in) cur[P] = cellsOf(v);
+  }
+  for (const auto& [P, cells] : cur)
+    for (CellIndex c : cells) seenIn(P).set(c);
+  for (const auto& [P, cells] : cur) {
+    if (P == mask_) continue;
+    for (CellIndex c : cells)
+      if (chain_.empty() ? !safeIn(P, req_.startState).test(c) : !winsFrom(0, c, P))
+        return counterThenFail("the robot starts in " + cellName(grid_, c) + ", where " + phasedText(mask_ & ~P) +
+                               " may be triggered, and from there s cannot be kept to the end");
+  }
+  if (!walkPhasesFrom(0, cur, visited, visitedIn)) return false;
   CellSet ends;
   for (const auto& [P, cells] : cur) ends = ends.unite(cells);
   res_.endCells = ends;
@@ -1924,11 +1945,11 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
         }
         CellSet& g = grown[P];
         g = g.unite(cells);
+        if (mask_) continue;   // in phases: below, every phase at once
         // From where the answer ends the interrupted leg resumes, and the
         // legs after it: the trigger may come again anywhere on their way
         // (those cells were not all walked before; a soundness fix, issue
-        // 15). One phase only: phases have no reactions (getWinningRegion).
-        assert(!mask_ && "a mission in phases has no reactions");
+        // 15).
         CellBits seen(n);
         for (size_t pos = 0; pos < chain_.size(); ++pos) {
           if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
@@ -1944,6 +1965,20 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
             }
         }
         g = g.unite(seen.toCellSet());
+      }
+      if (mask_) {
+        // The same in phases: a q may hold on a resumed leg's way too.
+        std::map<uint32_t, CellBits> seenIn;
+        CellBits seen(n);
+        for (size_t pos = 0; pos < chain_.size(); ++pos) {
+          if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
+          ByPhase cur = from;
+          if (!walkPhasesFrom(pos, cur, seen, seenIn)) return false;
+        }
+        for (auto& [P, bits] : seenIn) {
+          CellSet& g = grown[P];
+          g = g.unite(bits.toCellSet());
+        }
       }
     }
     bool changed = false;
@@ -2269,9 +2304,7 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 }
 
 // The G (q -> G s) conjuncts solved exactly in phases: those not yet
-// triggered, in a mission with no reactions (with reactions they stay G s:
-// sound, conservative; docs/semantics.md: a reaction's answer resumes the
-// legs from where it ends, which the phases' walk does not follow). An
+// triggered (docs/semantics.md). An
 // input in q can raise it while the robot is between cells, after the
 // phase chose its move: where it may rise, the phase's moves must end
 // where the later phase wins (Solver::limitFirstPhase, firstPhaseLimits).
@@ -2279,7 +2312,6 @@ std::vector<size_t> phasedItems(const MissionSpec& spec) {
   std::vector<size_t> found;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
-    if (item.kind == ConjunctKind::Reaction) return {};
     if (item.kind == ConjunctKind::PersistResponse && !item.triggered) found.push_back(i);
   }
   return found;

@@ -1045,10 +1045,13 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
 
 // Random worlds with the scene's mission, a reaction G (alarm -> F B) and
 // one or two G (PQ_k -> G !PY_k) (a third with a next-step response too):
-// G (q -> G s) is kept as G s there (sound, conservative: the phases do not
-// follow a reaction's resumed legs), every realizable mission is won under
-// the worst slides with the alarm raised at seeded times, as the checker
-// confirms, and refusals replay as violated runs.
+// the phases' walk includes the reaction's answers and the legs resumed from
+// where they end (reactionsFixpoint, by phase), so some missions that G s
+// refuses are realizable, and every realizable one is won under the worst
+// slides with the alarm raised at seeded times, as the checker confirms;
+// refusals replay as violated runs. (No brute game plays a reaction's
+// interruption: this is the soundness half; the long mode found a resumed
+// leg through a q cell whose later phase could not answer the alarm.)
 TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
   size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
   std::map<std::string, size_t> notes;
@@ -1120,11 +1123,8 @@ TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
               "counter-runs violated)\n",
               count, realizable, phased, unrealizable, counters);
   EXPECT_GE(realizable, count / 40);
-  // With a reaction, G (q -> G s) is still G s from the start (getWinningRegion),
-  // and such refusals get no counter-run (docs/semantics.md): the few made
-  // (another conjunct fails first) must replay violated.
-  EXPECT_EQ(phased, 0u);
-  EXPECT_GE(counters, unrealizable / 20);
+  EXPECT_GE(phased, count / 400);
+  EXPECT_GE(counters, unrealizable * 9 / 10);
 }
 
 // ---- The reasons' claims ---------------------------------------------------
