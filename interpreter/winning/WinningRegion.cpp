@@ -345,7 +345,7 @@ class Solver {
         return "outside the safe set of " + item.text +
                (item.kind != ConjunctKind::PersistResponse ? ""
                 : bitOf(size_t(&item - spec_.items.data())) ? " (its q has held)"
-                                                            : " (checked as G s; docs/semantics.md)");
+                                                            : " (its q held before the re-plan)");
     }
     // The smallest set of responses that may be due together at c and that
     // no move (or staying) answers inside the safe set.
@@ -935,10 +935,8 @@ class Solver {
     bool responses = false;
     for (size_t i = 0; i < spec_.items.size(); ++i) {
       const auto& item = spec_.items[i];
-      // G (q -> G s) is played in phases when it is solved so (phases_);
-      // checked as G s, it may refuse a game the environment cannot win.
-      // (One whose q held before a re-plan is not: the run would have to
-      // show q first.)
+      // G (q -> G s) is played in phases (phases_); one whose q held before
+      // a re-plan is G s, and the run would have to show q first.
       if (item.kind == ConjunctKind::PersistResponse && !bitOf(i)) return false;
       responses = responses || item.kind == ConjunctKind::NextResponse;
     }
@@ -1420,8 +1418,8 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
                                         : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
                                                      " inputs, or the grid has more than " +
                                                      std::to_string(kCounterResponseCells) + " cells"
-                                        : "the counter-strategy is made for G (q -> G s) only where it is solved "
-                                          "in two phases (docs/semantics.md), not where it is checked as G s";
+                                        : "the counter-strategy is not made for a G (q -> G s) whose q held before a re-plan "
+                                          "(the run would have to show q first)";
     return;
   }
   if (from.empty()) return;
