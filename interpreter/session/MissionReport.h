@@ -18,11 +18,14 @@ inline constexpr std::string_view kCycle = "each cycle";
 inline constexpr std::string_view kOn = "on";                   // "  on TRIGGER: ..."
 inline constexpr std::string_view kWinning = "winning set";
 inline constexpr std::string_view kUnrealizable = "UNREALIZABLE";
+// Too costly to decide (WinningResult::undecided): neither verdict holds.
+inline constexpr std::string_view kUndecided = "UNDECIDED";
 inline constexpr std::string_view kTook = "took";
 inline constexpr std::string_view kQueued = "queued";           // "  queued: runs next", "  queued after N missions"
 inline constexpr std::string_view kNotQueued = "not queued";
 
 // Every label, in the order the lines come.
-inline constexpr std::array kLabels = {kTree, kPlan, kCycle, kOn, kWinning, kUnrealizable, kTook, kQueued, kNotQueued};
+inline constexpr std::array kLabels = {kTree,          kPlan,       kCycle, kOn,     kWinning,  kUnrealizable,
+                                       kUndecided,     kTook,       kQueued, kNotQueued};
 
 }  // namespace btsynth::interp::report

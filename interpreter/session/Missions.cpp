@@ -225,7 +225,8 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
     out_ << "  " << report::kWinning << ": " << record->winning.winning.count() << " of " << world_->freeCellCount()
          << " free cells; realizable from " << from << '\n';
   } else {
-    out_ << "  " << report::kUnrealizable << ": " << record->winning.reason << '\n';
+    out_ << "  " << (record->winning.undecided ? report::kUndecided : report::kUnrealizable) << ": "
+         << record->winning.reason << '\n';
   }
   if (options_.timing)
     out_ << "  " << report::kTook << ": synthesis " << ms(planned.synthMs) << ", safety " << ms(record->winning.safetyMs)

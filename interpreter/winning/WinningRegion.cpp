@@ -2329,7 +2329,7 @@ WinningResult getWinningRegion(const WinningRequest& request) {
     WinningResult r;
     r.reason = std::to_string(k) + " G (q -> G s) conjuncts wait for their q: deciding them exactly takes 2^" +
                std::to_string(k) + " phases, more than the limit of 2^" + std::to_string(kMaxPersistPhased) +
-               " (kMaxPersistPhased; checked as G s from the start, the mission is refused: " + always.reason + ")";
+               " (kMaxPersistPhased); checked as G s from the start it is refused, which may be conservative";
     r.winning = CellBits(request.game->cellCount());
     r.undecided = true;
     return r;
