@@ -2,7 +2,7 @@
 # Google Benchmark executables, one per area (bench/README.md). common/ is
 # the support library the interpreter benchmarks share (scenarios, the
 # literal baselines, memory probes).
-foreach(area common world winning synthesis tick render endtoend online)
+foreach(area common world winning agents synthesis tick render endtoend online)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
@@ -13,7 +13,7 @@ endforeach()
 # the benchmarks still build, run and agree. No timing is asserted.
 if(BTSYNTH_TESTS)
   set(_smoke "")
-  foreach(t bench_winning bench_synthesis bench_tick bench_endtoend bench_online)
+  foreach(t bench_winning bench_agents bench_synthesis bench_tick bench_endtoend bench_online)
     if(TARGET ${t})
       list(APPEND _smoke $<TARGET_FILE:${t}>)
     endif()

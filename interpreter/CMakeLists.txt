@@ -49,7 +49,8 @@ add_library(btsynth_winning STATIC
   winning/Game.cpp
   winning/Fixpoints.cpp
   winning/Cut.cpp
-  winning/WinningRegion.cpp)
+  winning/WinningRegion.cpp
+  winning/ProductGame.cpp)
 target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRIVATE Threads::Threads)
 
 add_library(btsynth_trace STATIC trace/TraceWriter.cpp)

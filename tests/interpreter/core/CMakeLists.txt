@@ -14,6 +14,7 @@ add_executable(core_tests
   ExecutionTest.cpp
   MissionPropertyTest.cpp
   ExactGameTest.cpp
+  ProductGameTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE

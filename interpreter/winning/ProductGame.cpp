@@ -1,0 +1,336 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "interpreter/winning/ProductGame.h"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <deque>
+#include <thread>
+
+namespace btsynth::interp {
+
+size_t ProductSet::count() const {
+  size_t k = 0;
+  for (uint64_t w : w_) k += size_t(std::popcount(w));
+  return k;
+}
+
+namespace {
+
+void setBit(uint64_t* w, size_t i) { w[i >> 6] |= uint64_t{1} << (i & 63); }
+void clearBit(uint64_t* w, size_t i) { w[i >> 6] &= ~(uint64_t{1} << (i & 63)); }
+
+// out[r] |= (in[r + o] & mask[r]) for every r of n words (bits past the
+// end read as 0): the cells r whose move by offset o lands in `in`.
+void pullInto(uint64_t* out, const uint64_t* in, const uint64_t* mask, size_t n, int64_t o) {
+  if (o == 0) {
+    for (size_t i = 0; i < n; ++i) out[i] |= in[i] & (mask ? mask[i] : ~uint64_t{0});
+    return;
+  }
+  const size_t q = size_t(o > 0 ? o : -o) >> 6;
+  const unsigned s = unsigned((o > 0 ? o : -o) & 63);
+  for (size_t i = 0; i < n; ++i) {
+    uint64_t v = 0;
+    if (o > 0) {
+      // bit j of word i reads bit i*64 + j + o.
+      const size_t lo = i + q;
+      if (lo < n) v = in[lo] >> s;
+      if (s && lo + 1 < n) v |= in[lo + 1] << (64 - s);
+    } else {
+      // bit j of word i reads bit i*64 + j - |o|.
+      if (i >= q) v = in[i - q] << s;
+      if (s && i >= q + 1) v |= in[i - q - 1] >> (64 - s);
+    }
+    out[i] |= v & (mask ? mask[i] : ~uint64_t{0});
+  }
+}
+
+}  // namespace
+
+ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
+  assert(spec_.rows > 0 && spec_.cols > 0 && spec_.every >= 1);
+  const size_t n = cells();
+  assert(spec_.robotFree.size() == n && spec_.agentFree.size() == n);
+  wpb_ = (n + 63) / 64;
+  robotFree_.assign(wpb_, 0);
+  notLastCol_.assign(wpb_, 0);
+  notFirstCol_.assign(wpb_, 0);
+  for (size_t c = 0; c < n; ++c) {
+    if (spec_.robotFree[c]) setBit(robotFree_.data(), c);
+    const int32_t col = int32_t(c % size_t(spec_.cols));
+    if (col + 1 < spec_.cols) setBit(notLastCol_.data(), c);
+    if (col > 0) setBit(notFirstCol_.data(), c);
+  }
+  // Per agent column and zone: the robot cells whose column is 2 or more
+  // before it, within 1, 2 or more after.
+  colZone_.assign(size_t(spec_.cols) * 3 * wpb_, 0);
+  for (int32_t ac = 0; ac < spec_.cols; ++ac)
+    for (size_t c = 0; c < n; ++c) {
+      const int32_t col = int32_t(c % size_t(spec_.cols));
+      const int zc = col <= ac - 2 ? 0 : col >= ac + 2 ? 2 : 1;
+      setBit(colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_, c);
+    }
+  // The chase zones' robot cells per agent cell, kept where they fit
+  // (kZoneCacheBytes); else made at each use.
+  if (spec_.behaviour == ProductSpec::Behaviour::Chase && n * 9 * wpb_ * 8 <= kZoneCacheBytes) {
+    zoneMasks_.assign(n * 9 * wpb_, 0);
+    for (uint32_t a = 0; a < n; ++a)
+      for (size_t r = 0; r < n; ++r)
+        if (spec_.robotFree[r]) setBit(zoneMasks_.data() + (size_t(a) * 9 + size_t(zoneOf(a, uint32_t(r)))) * wpb_, r);
+  }
+  // The agent's answers by zone.
+  answers_.assign(n, AgentAnswers{});
+  from_.assign(n, {});
+  const bool chase = spec_.behaviour == ProductSpec::Behaviour::Chase;
+  for (uint32_t a = 0; a < n; ++a) {
+    AgentAnswers& aa = answers_[a];
+    aa.zone[kWaitZone].count = 1;
+    aa.zone[kWaitZone].cell[0] = a;
+    if (!spec_.agentFree[a]) continue;
+    const int32_t ar = int32_t(a / uint32_t(spec_.cols)), ac = int32_t(a % uint32_t(spec_.cols));
+    struct Move { int dr, dc; uint32_t cell; };
+    std::vector<Move> valid;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (!spec_.agentMoves8 && dr != 0 && dc != 0) continue;
+        const int32_t r = ar + dr, c = ac + dc;
+        if (r < 0 || c < 0 || r >= spec_.rows || c >= spec_.cols) continue;
+        const uint32_t cell = uint32_t(r * spec_.cols + c);
+        if (spec_.agentFree[cell]) valid.push_back({dr, dc, cell});
+      }
+    for (int z = 0; z < 9; ++z) {
+      // Zone z: the robot 2 or more above (0), within 1 (1), 2 or more below (2), in rows (z / 3) and columns (z % 3).
+      const int fr = !chase ? 0 : z / 3 == 0 ? -1 : z / 3 == 2 ? 1 : 0;
+      const int fc = !chase ? 0 : z % 3 == 0 ? -1 : z % 3 == 2 ? 1 : 0;
+      Answers& out = aa.zone[z];
+      auto take = [&](auto&& keep) {
+        for (const Move& m : valid)
+          if (keep(m)) out.cell[out.count++] = m.cell;
+      };
+      take([&](const Move& m) { return (!fr || m.dr == fr) && (!fc || m.dc == fc); });
+      if (!out.count) take([&](const Move& m) { return (fr && m.dr == fr) || (fc && m.dc == fc); });
+      if (!out.count) out.cell[out.count++] = a;
+      for (uint8_t i = 0; i < out.count; ++i) {
+        auto& back = from_[out.cell[i]];
+        if (back.empty() || back.back() != a) back.push_back(a);
+      }
+    }
+  }
+}
+
+int ProductGame::zoneOf(uint32_t a, uint32_t r) const {
+  if (spec_.behaviour == ProductSpec::Behaviour::Free) return 4;
+  const int32_t ar = int32_t(a / uint32_t(spec_.cols)), ac = int32_t(a % uint32_t(spec_.cols));
+  const int32_t rr = int32_t(r / uint32_t(spec_.cols)), rc = int32_t(r % uint32_t(spec_.cols));
+  const int zr = rr <= ar - 2 ? 0 : rr >= ar + 2 ? 2 : 1;
+  const int zc = rc <= ac - 2 ? 0 : rc >= ac + 2 ? 2 : 1;
+  return zr * 3 + zc;
+}
+
+ProductSet ProductGame::safe() const {
+  ProductSet s(blocks(), wpb_);
+  for (uint32_t phase = 0; phase < spec_.every; ++phase)
+    for (uint32_t a = 0; a < cells(); ++a) {
+      if (!spec_.agentFree[a]) continue;
+      uint64_t* w = s.block(blockOf(a, phase));
+      for (size_t i = 0; i < wpb_; ++i) w[i] = robotFree_[i];
+      clearBit(w, a);
+    }
+  return s;
+}
+
+template <class F> void ProductGame::forEachReader(size_t b, F&& f) const {
+  const uint32_t phase2 = uint32_t(b / cells()), a2 = uint32_t(b % cells());
+  const uint32_t phase = (phase2 + spec_.every - 1) % spec_.every;
+  if (phase == 0)
+    for (uint32_t a : from_[a2]) f(blockOf(a, phase));
+  else
+    f(blockOf(a2, phase));
+}
+
+void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
+  const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
+  for (size_t i = 0; i < wpb_; ++i) out[i] = 0;
+  if (!spec_.agentFree[a]) return;
+  const uint32_t next = (phase + 1) % spec_.every;
+  uint64_t* good = scratch;   // where the robot may move to: every answer keeps it in x, none meets it
+  for (size_t i = 0; i < wpb_; ++i) good[i] = 0;
+  auto answerSet = [&](const Answers& z, const uint64_t* zoneMask) {
+    uint64_t* g = scratch + wpb_;
+    for (size_t i = 0; i < wpb_; ++i) g[i] = zoneMask ? zoneMask[i] : robotFree_[i];
+    for (uint8_t k = 0; k < z.count; ++k) {
+      const uint64_t* y = x.block(blockOf(z.cell[k], next));
+      for (size_t i = 0; i < wpb_; ++i) g[i] &= y[i];
+      clearBit(g, z.cell[k]);   // the agent would move onto the robot
+    }
+    for (size_t i = 0; i < wpb_; ++i) good[i] |= g[i];
+  };
+  if (phase != 0) {
+    answerSet(answers_[a].zone[kWaitZone], nullptr);
+  } else if (spec_.behaviour == ProductSpec::Behaviour::Free) {
+    answerSet(answers_[a].zone[4], nullptr);
+  } else {
+    // The zones around a: rows and columns 2 or more before, within 1, 2
+    // or more after; each a box of robot cells.
+    const int32_t ar = int32_t(a / uint32_t(spec_.cols)), ac = int32_t(a % uint32_t(spec_.cols));
+    const int32_t rlo[3] = {0, std::max(0, ar - 1), ar + 2}, rhi[3] = {ar - 2, std::min(spec_.rows - 1, ar + 1), spec_.rows - 1};
+    const int32_t clo[3] = {0, std::max(0, ac - 1), ac + 2}, chi[3] = {ac - 2, std::min(spec_.cols - 1, ac + 1), spec_.cols - 1};
+    uint64_t* mask = scratch + 2 * wpb_;
+    for (int z = 0; z < 9; ++z) {
+      const int zr = z / 3, zc = z % 3;
+      if (rlo[zr] > rhi[zr] || clo[zc] > chi[zc]) continue;
+      if (!zoneMasks_.empty()) {
+        answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_);
+        continue;
+      }
+      // Rows [rlo, rhi] are one run of bits; the columns a mask per (ac, zc).
+      const size_t from = size_t(rlo[zr]) * size_t(spec_.cols), to = size_t(rhi[zr] + 1) * size_t(spec_.cols);
+      const uint64_t* cm = colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_;
+      for (size_t i = 0; i < wpb_; ++i) {
+        const size_t lo = i * 64, hi = lo + 64;
+        uint64_t run = 0;
+        if (hi > from && lo < to) {
+          run = ~uint64_t{0};
+          if (from > lo) run &= ~uint64_t{0} << (from - lo);
+          if (to < hi) run &= ~uint64_t{0} >> (hi - to);
+        }
+        mask[i] = run & cm[i] & robotFree_[i];
+      }
+      answerSet(answers_[a].zone[z], mask);
+    }
+  }
+  clearBit(good, a);   // the robot would move onto the agent
+  // Pulled back through the robot's moves: staying, then each direction.
+  pullInto(out, good, nullptr, wpb_, 0);
+  const int64_t cols = spec_.cols;
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if ((dr == 0 && dc == 0) || (!spec_.robotMoves8 && dr != 0 && dc != 0)) continue;
+      const uint64_t* colMask = dc > 0 ? notLastCol_.data() : dc < 0 ? notFirstCol_.data() : nullptr;
+      pullInto(out, good, colMask, wpb_, dr * cols + dc);
+    }
+}
+
+ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
+  ProductSet out(blocks(), wpb_);
+  std::vector<uint64_t> scratch(3 * wpb_);
+  for (size_t b = 0; b < blocks(); ++b) cpreBlock(x, b, out.block(b), scratch.data());
+  if (stats) stats->blockUpdates += blocks();
+  return out;
+}
+
+ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& within, ProductStats* stats) const {
+  ProductSet y(blocks(), wpb_);
+  for (size_t b = 0; b < blocks(); ++b) {
+    const uint64_t* t = target.block(b);
+    const uint64_t* s = within.block(b);
+    uint64_t* w = y.block(b);
+    for (size_t i = 0; i < wpb_; ++i) w[i] = t[i] & s[i];
+  }
+  // Chaotic iteration from the target over a worklist of blocks: monotone,
+  // so it reaches the least fixpoint; a block is recomputed only after a
+  // block it reads grew.
+  std::vector<uint8_t> queued(blocks(), 1);
+  std::deque<size_t> work;
+  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
+  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
+  size_t updates = 0;
+  while (!work.empty()) {
+    const size_t b = work.front();
+    work.pop_front();
+    queued[b] = 0;
+    cpreBlock(y, b, next.data(), scratch.data());
+    ++updates;
+    uint64_t* w = y.block(b);
+    const uint64_t* s = within.block(b);
+    bool grew = false;
+    for (size_t i = 0; i < wpb_; ++i) {
+      const uint64_t v = w[i] | (next[i] & s[i]);
+      grew = grew || v != w[i];
+      w[i] = v;
+    }
+    if (!grew) continue;
+    forEachReader(b, [&](size_t r) {
+      if (!queued[r]) {
+        queued[r] = 1;
+        work.push_back(r);
+      }
+    });
+  }
+  if (stats) stats->blockUpdates += updates;
+  return y;
+}
+
+ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, ProductStats* stats) const {
+  const ProductSet safeSet = safe();
+  ProductSet z = safeSet;
+  std::vector<std::vector<uint64_t>> goalWords;
+  for (const auto& g : goals) {
+    assert(g.size() == cells());
+    std::vector<uint64_t> w(wpb_, 0);
+    for (size_t c = 0; c < cells(); ++c)
+      if (g[c]) setBit(w.data(), c);
+    goalWords.push_back(std::move(w));
+  }
+  for (;;) {
+    if (stats) ++stats->outerRounds;
+    const ProductSet cz = cpre(z, stats);
+    // Each goal's attractor inside z (the same greatest fixpoint as inside
+    // the safe set: the winning region is a fixpoint of both, and this one
+    // is below), their intersection the next z.
+    // The goals' attractors are independent: two threads (the machine's
+    // two cores) take every other goal, each into its own intersection;
+    // the result is the same in any order.
+    auto half = [&](size_t first, ProductSet& into, ProductStats& counts) {
+      for (size_t k = first; k < goalWords.size(); k += 2) {
+        const auto& g = goalWords[k];
+        ProductSet target(blocks(), wpb_);
+        for (size_t b = 0; b < blocks(); ++b) {
+          const uint64_t* c = cz.block(b);
+          const uint64_t* s = z.block(b);
+          uint64_t* t = target.block(b);
+          for (size_t i = 0; i < wpb_; ++i) t[i] = c[i] & s[i] & g[i];
+        }
+        const ProductSet y = attractor(target, z, &counts);
+        for (size_t b = 0; b < blocks(); ++b) {
+          uint64_t* w = into.block(b);
+          const uint64_t* v = y.block(b);
+          for (size_t i = 0; i < wpb_; ++i) w[i] &= v[i];
+        }
+      }
+    };
+    ProductSet next = z, other = z;
+    ProductStats mine, theirs;
+    if (goalWords.size() >= 2 && states() >= kParallelStates) {
+      std::thread helper([&] { half(1, other, theirs); });
+      half(0, next, mine);
+      helper.join();
+      for (size_t b = 0; b < blocks(); ++b) {
+        uint64_t* w = next.block(b);
+        const uint64_t* v = other.block(b);
+        for (size_t i = 0; i < wpb_; ++i) w[i] &= v[i];
+      }
+    } else {
+      half(0, next, mine);
+      half(1, next, mine);
+    }
+    if (stats) stats->blockUpdates += mine.blockUpdates + theirs.blockUpdates;
+    if (next == z) return z;
+    z = std::move(next);
+  }
+}
+
+ProductSet ProductGame::reach(const std::vector<uint8_t>& goal, ProductStats* stats) const {
+  const ProductSet safeSet = safe();
+  ProductSet target = safeSet;
+  std::vector<uint64_t> g(wpb_, 0);
+  for (size_t c = 0; c < cells(); ++c)
+    if (goal[c]) setBit(g.data(), c);
+  for (size_t b = 0; b < blocks(); ++b) {
+    uint64_t* t = target.block(b);
+    for (size_t i = 0; i < wpb_; ++i) t[i] &= g[i];
+  }
+  return attractor(target, safeSet, stats);
+}
+
+}  // namespace btsynth::interp

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The product game of the robot and one environment agent (issue 12): a
+// state is (robot cell r, agent cell a, wait phase φ). The robot moves
+// first (it stays or makes one of its moves), then the agent answers: in
+// its move phase (φ = 0) with any move of its set that its behaviour
+// allows, otherwise it stays; φ then advances modulo `every`. The robot
+// meets the agent, which is unsafe, if it moves into the agent's cell or
+// the agent moves into the robot's (docs/semantics.md, "Environment
+// agents": both move between cell centres in one step, the robot first).
+//
+// A set of states is stored as one block per (φ, a): the robot's cells as
+// row-major words, so CPre runs 64 robot cells at a time, and a block's
+// CPre reads only the blocks of the agent's answers (the robot's cell
+// inner, the agent's outer). The fixpoints iterate over blocks with a
+// worklist: a block is recomputed only when a block it reads changed.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace btsynth::interp {
+
+// FCL-style plain request: what the product is made of.
+struct ProductSpec {
+  int32_t rows = 0, cols = 0;
+  bool robotMoves8 = true;           // the robot's moves: 4 or 8 neighbours, and staying
+  bool agentMoves8 = true;           // the agent's
+  std::vector<uint8_t> robotFree;    // rows*cols, row-major: where the robot may stand (no hole, no obstacle)
+  std::vector<uint8_t> agentFree;    // where the agent may stand (its region; holes allowed)
+  uint32_t every = 1;                // the agent moves on one step in `every` (φ = 0), waits on the others
+  enum class Behaviour : uint8_t { Free, Chase };
+  // Free: any move of its set. Chase: in each coordinate that differs from
+  // the robot's (after the robot's move) by 2 or more it must step towards
+  // the robot; otherwise free. Where no move of its set (inside its region)
+  // keeps that rule, the moves that keep it in one such coordinate, else it
+  // stays (4 moves cannot close two coordinates at once).
+  Behaviour behaviour = Behaviour::Free;
+};
+
+// A set of product states, block (φ, a) after block.
+class ProductSet {
+ public:
+  ProductSet() = default;
+  ProductSet(size_t blocks, size_t wordsPerBlock, bool value = false)
+      : wpb_(wordsPerBlock), w_(blocks * wordsPerBlock, value ? ~uint64_t{0} : 0) {}
+  uint64_t* block(size_t b) { return w_.data() + b * wpb_; }
+  const uint64_t* block(size_t b) const { return w_.data() + b * wpb_; }
+  size_t wordsPerBlock() const { return wpb_; }
+  size_t blocks() const { return wpb_ ? w_.size() / wpb_ : 0; }
+  size_t count() const;
+  friend bool operator==(const ProductSet&, const ProductSet&) = default;
+
+ private:
+  size_t wpb_ = 0;
+  std::vector<uint64_t> w_;
+};
+
+struct ProductStats {
+  size_t outerRounds = 0;       // of the generalized Büchi game's greatest fixpoint
+  size_t blockUpdates = 0;      // block CPre computations, over all fixpoints
+};
+
+class ProductGame {
+ public:
+  explicit ProductGame(ProductSpec spec);
+
+  const ProductSpec& spec() const { return spec_; }
+  size_t cells() const { return size_t(spec_.rows) * size_t(spec_.cols); }
+  uint64_t states() const { return uint64_t(cells()) * cells() * spec_.every; }
+  size_t blockOf(uint32_t agent, uint32_t phase) const { return size_t(phase) * cells() + agent; }
+  bool test(const ProductSet& s, uint32_t robot, uint32_t agent, uint32_t phase) const {
+    return (s.block(blockOf(agent, phase))[robot >> 6] >> (robot & 63)) & 1;
+  }
+  ProductSet none() const { return ProductSet(blocks(), wpb_); }
+
+  // The robot on a free cell, not on the agent's (the agent on its region).
+  ProductSet safe() const;
+  // The states from which the robot can force the next state into x.
+  ProductSet cpre(const ProductSet& x, ProductStats* stats = nullptr) const;
+  // μY. within ∩ (target ∪ CPre(Y)).
+  ProductSet attractor(const ProductSet& target, const ProductSet& within, ProductStats* stats = nullptr) const;
+  // νZ. ∩_i μY. safe ∩ ((goal_i ∩ CPre(Z)) ∪ CPre(Y)): safe for ever and
+  // every goal (robot cells, each rows*cols) visited infinitely often.
+  ProductSet buchi(const std::vector<std::vector<uint8_t>>& goals, ProductStats* stats = nullptr) const;
+  // μY. safe ∩ (goal ∪ CPre(Y)).
+  ProductSet reach(const std::vector<uint8_t>& goal, ProductStats* stats = nullptr) const;
+
+  // The agent's answers from a in phase φ once the robot is at rAfter:
+  // f(a') for each (a' = a when it waits).
+  template <class F> void forEachAnswer(uint32_t a, uint32_t phase, uint32_t rAfter, F&& f) const {
+    const Answers& z = answers_[a].zone[phase == 0 ? zoneOf(a, rAfter) : kWaitZone];
+    for (uint8_t i = 0; i < z.count; ++i) f(z.cell[i]);
+  }
+
+ private:
+  // The agent's answers from a, by where the robot is after its move: for
+  // Chase, 3×3 zones (each coordinate: 2 or more below, within 1, 2 or more
+  // above); for Free, every zone the same. Zone 9: waiting.
+  static constexpr int kWaitZone = 9;
+  struct Answers {
+    uint8_t count = 0;
+    uint32_t cell[9] = {};
+  };
+  struct AgentAnswers {
+    Answers zone[10];
+  };
+  int zoneOf(uint32_t a, uint32_t r) const;
+  size_t blocks() const { return cells() * spec_.every; }
+  // CPre of block b into out (wpb_ words).
+  void cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
+  // The blocks whose CPre reads block b.
+  template <class F> void forEachReader(size_t b, F&& f) const;
+
+  ProductSpec spec_;
+  size_t wpb_ = 0;
+  std::vector<uint64_t> robotFree_;          // wpb_ words
+  std::vector<uint64_t> notLastCol_, notFirstCol_;   // masks for moves across a row's end
+  std::vector<uint64_t> colZone_;            // per (agent column, zone column): robot cells, wpb_ words
+  static constexpr size_t kZoneCacheBytes = size_t(64) << 20;
+  static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread
+  std::vector<uint64_t> zoneMasks_;          // per (agent cell, zone): its robot cells (free), if kept
+  std::vector<AgentAnswers> answers_;        // per agent cell
+  std::vector<std::vector<uint32_t>> from_;  // per agent cell: the cells whose answers may reach it
+};
+
+}  // namespace btsynth::interp

@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The product game of the robot and an environment agent (issue 12):
+// unit cases of its CPre, and its fixpoints against a plain explicit-state
+// solver written from the rules in ProductGame.h (states (r, a, φ), the
+// robot first, the agent's answers by its behaviour) on random small games:
+// 4 and 8 moves for either, waits, chase and free, holes, a region.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "interpreter/winning/ProductGame.h"
+
+namespace btsynth::interp::test {
+namespace {
+
+// ---- A plain explicit-state solver --------------------------------------------
+
+struct Brute {
+  ProductSpec s;
+  uint32_t n() const { return uint32_t(s.rows * s.cols); }
+  uint32_t states() const { return n() * n() * s.every; }
+  uint32_t id(uint32_t r, uint32_t a, uint32_t ph) const { return (ph * n() + a) * n() + r; }
+  std::vector<std::pair<int, int>> moves(bool eight) const {
+    std::vector<std::pair<int, int>> out;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc)
+        if (eight || dr == 0 || dc == 0) out.push_back({dr, dc});
+    return out;
+  }
+  int32_t rowOf(uint32_t c) const { return int32_t(c) / s.cols; }
+  int32_t colOf(uint32_t c) const { return int32_t(c) % s.cols; }
+  bool inside(int32_t r, int32_t c) const { return r >= 0 && c >= 0 && r < s.rows && c < s.cols; }
+  // The agent's answers from a (phase ph) once the robot is at r.
+  std::vector<uint32_t> answers(uint32_t a, uint32_t ph, uint32_t r) const {
+    if (ph != 0) return {a};
+    std::vector<std::pair<int, int>> valid;
+    for (auto [dr, dc] : moves(s.agentMoves8))
+      if (inside(rowOf(a) + dr, colOf(a) + dc) && s.agentFree[uint32_t((rowOf(a) + dr) * s.cols + colOf(a) + dc)])
+        valid.push_back({dr, dc});
+    int fr = 0, fc = 0;
+    if (s.behaviour == ProductSpec::Behaviour::Chase) {
+      const int dr = rowOf(r) - rowOf(a), dc = colOf(r) - colOf(a);
+      fr = dr >= 2 ? 1 : dr <= -2 ? -1 : 0;
+      fc = dc >= 2 ? 1 : dc <= -2 ? -1 : 0;
+    }
+    std::vector<uint32_t> out;
+    auto cell = [&](std::pair<int, int> m) { return uint32_t((rowOf(a) + m.first) * s.cols + colOf(a) + m.second); };
+    for (auto m : valid)
+      if ((!fr || m.first == fr) && (!fc || m.second == fc)) out.push_back(cell(m));
+    if (out.empty())
+      for (auto m : valid)
+        if ((fr && m.first == fr) || (fc && m.second == fc)) out.push_back(cell(m));
+    if (out.empty()) out.push_back(a);
+    return out;
+  }
+  bool safe(uint32_t st) const {
+    const uint32_t r = st % n(), a = (st / n()) % n();
+    return s.agentFree[a] && s.robotFree[r] && r != a;
+  }
+  std::vector<bool> cpre(const std::vector<bool>& x) const {
+    std::vector<bool> out(states(), false);
+    for (uint32_t ph = 0; ph < s.every; ++ph)
+      for (uint32_t a = 0; a < n(); ++a) {
+        if (!s.agentFree[a]) continue;
+        for (uint32_t r = 0; r < n(); ++r)
+          for (auto [dr, dc] : moves(s.robotMoves8)) {
+            if (!inside(rowOf(r) + dr, colOf(r) + dc)) continue;
+            const uint32_t r2 = uint32_t((rowOf(r) + dr) * s.cols + colOf(r) + dc);
+            if (!s.robotFree[r2] || r2 == a) continue;
+            bool all = true;
+            for (uint32_t a2 : answers(a, ph, r2)) all = all && a2 != r2 && x[id(r2, a2, (ph + 1) % s.every)];
+            if (all) { out[id(r, a, ph)] = true; break; }
+          }
+      }
+    return out;
+  }
+  std::vector<bool> attractor(const std::vector<bool>& target, const std::vector<bool>& within) const {
+    std::vector<bool> y(states(), false);
+    for (;;) {
+      const auto c = cpre(y);
+      std::vector<bool> next(states());
+      for (uint32_t st = 0; st < states(); ++st) next[st] = within[st] && (target[st] || c[st]);
+      if (next == y) return y;
+      y = std::move(next);
+    }
+  }
+  std::vector<bool> buchi(const std::vector<std::vector<uint8_t>>& goals) const {
+    std::vector<bool> sf(states());
+    for (uint32_t st = 0; st < states(); ++st) sf[st] = safe(st);
+    std::vector<bool> z = sf;
+    for (;;) {
+      const auto cz = cpre(z);
+      std::vector<bool> next(states(), true);
+      for (const auto& g : goals) {
+        std::vector<bool> t(states());
+        for (uint32_t st = 0; st < states(); ++st) t[st] = sf[st] && cz[st] && g[st % n()];
+        const auto y = attractor(t, sf);
+        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && y[st];
+      }
+      if (next == z) return z;
+      z = std::move(next);
+    }
+  }
+};
+
+std::vector<bool> flags(const ProductGame& g, const ProductSet& set) {
+  const uint32_t n = uint32_t(g.cells());
+  std::vector<bool> out(n * n * g.spec().every);
+  for (uint32_t ph = 0; ph < g.spec().every; ++ph)
+    for (uint32_t a = 0; a < n; ++a)
+      for (uint32_t r = 0; r < n; ++r) out[(ph * n + a) * n + r] = g.test(set, r, a, ph);
+  return out;
+}
+
+ProductSpec open(int32_t rows, int32_t cols) {
+  ProductSpec s;
+  s.rows = rows;
+  s.cols = cols;
+  s.robotFree.assign(size_t(rows * cols), 1);
+  s.agentFree.assign(size_t(rows * cols), 1);
+  return s;
+}
+
+// ---- Unit cases -----------------------------------------------------------------
+
+// Next to a free agent the robot cannot stay put for one step: the agent
+// may step onto it. Two cells away it can (the agent closes one).
+TEST(ProductGame, AFreeAgentNextToTheRobotCanMeetIt) {
+  ProductSpec s = open(1, 5);
+  s.robotMoves8 = s.agentMoves8 = false;
+  ProductGame g(s);
+  ProductSet all = g.safe();
+  const ProductSet c = g.cpre(all);
+  // Robot at 0, agent at 1: staying meets it if it steps left; moving right meets it where it is.
+  EXPECT_FALSE(g.test(c, 0, 1, 0));
+  // Robot at 0, agent at 2: stay; the agent reaches 1 at most.
+  EXPECT_TRUE(g.test(c, 0, 2, 0));
+  // Robot at 2, agent at 4 in a 1×5 corridor: it can stay or step left.
+  EXPECT_TRUE(g.test(c, 2, 4, 0));
+}
+
+// A waiting agent stays: the robot may pass right next to it.
+TEST(ProductGame, AWaitingAgentDoesNotMove) {
+  ProductSpec s = open(1, 4);
+  s.every = 2;
+  ProductGame g(s);
+  const ProductSet c = g.cpre(g.safe());
+  EXPECT_TRUE(g.test(c, 0, 1, 1));    // phase 1: it waits, the robot stays beside it
+  EXPECT_FALSE(g.test(c, 0, 1, 0));   // phase 0: it may step onto the robot
+}
+
+// A chasing agent two or more rows away must step towards the robot.
+TEST(ProductGame, AChasingAgentStepsTowardsTheRobot) {
+  ProductSpec s = open(5, 1);
+  s.behaviour = ProductSpec::Behaviour::Chase;
+  ProductGame g(s);
+  std::vector<uint32_t> seen;
+  g.forEachAnswer(4, 0, 0, [&](uint32_t a2) { seen.push_back(a2); });
+  EXPECT_EQ(seen, std::vector<uint32_t>{3});
+  seen.clear();
+  g.forEachAnswer(4, 0, 3, [&](uint32_t a2) { seen.push_back(a2); });   // within 1: free
+  EXPECT_EQ(seen.size(), 2u);
+}
+
+// An agent confined to the right half of a 4×6 field cannot stop a patrol
+// of the left half's two corners; in a 1×5 corridor with goals at both
+// ends, a free agent in the middle bars the way: lost everywhere.
+TEST(ProductGame, ARegionConfinesTheAgentAndACorridorIsBarred) {
+  ProductSpec s = open(4, 6);
+  for (int32_t r = 0; r < 4; ++r)
+    for (int32_t c = 0; c < 3; ++c) s.agentFree[size_t(r * 6 + c)] = 0;
+  ProductGame g(s);
+  std::vector<uint8_t> c1(24, 0), c2(24, 0);
+  c1[0] = 1;        // (1,1)
+  c2[3 * 6] = 1;    // (4,1)
+  ProductStats st;
+  const ProductSet w = g.buchi({c1, c2}, &st);
+  EXPECT_TRUE(g.test(w, 6, 5, 0));     // robot (2,1), agent (1,6)
+  EXPECT_TRUE(g.test(w, 2, 3, 0));     // robot (1,3), agent beside it at (1,4): the robot steps left, out of its reach
+  EXPECT_FALSE(g.test(w, 3, 3, 0));    // on the agent's cell: unsafe
+  EXPECT_GE(st.outerRounds, 1u);
+  ProductSpec corridor = open(1, 5);
+  ProductGame h(corridor);
+  std::vector<uint8_t> left(5, 0), right(5, 0);
+  left[0] = 1;
+  right[4] = 1;
+  EXPECT_EQ(h.buchi({left, right}).count(), 0u);
+}
+
+// ---- Against the explicit-state solver ----------------------------------------------
+
+uint32_t gameCount() {
+  if (const char* n = std::getenv("BTSYNTH_PRODUCT_GAMES")) return uint32_t(std::strtoul(n, nullptr, 10));
+  return 300;
+}
+
+TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
+  size_t winning = 0, states = 0, chase = 0, waits = 0;
+  for (uint32_t seed = 1; seed <= gameCount(); ++seed) {
+    std::mt19937 rng(seed);
+    ProductSpec s = open(int32_t(1 + rng() % 5), int32_t(2 + rng() % 4));
+    const size_t n = size_t(s.rows * s.cols);
+    s.robotMoves8 = rng() % 2;
+    s.agentMoves8 = rng() % 2;
+    s.every = 1 + rng() % 3;
+    s.behaviour = rng() % 2 ? ProductSpec::Behaviour::Chase : ProductSpec::Behaviour::Free;
+    for (size_t c = 0; c < n; ++c) {
+      s.robotFree[c] = rng() % 6 != 0;
+      s.agentFree[c] = rng() % 8 != 0;
+    }
+    std::vector<std::vector<uint8_t>> goals(1 + rng() % 3, std::vector<uint8_t>(n, 0));
+    for (auto& g : goals) g[rng() % n] = 1;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ProductGame game(s);
+    Brute brute{s};
+    // CPre of a random set, then the whole game.
+    ProductSet x = game.none();
+    std::vector<bool> xs(brute.states());
+    for (uint32_t ph = 0; ph < s.every; ++ph)
+      for (uint32_t a = 0; a < n; ++a)
+        for (uint32_t r = 0; r < n; ++r)
+          if (rng() % 3) {
+            x.block(game.blockOf(a, ph))[r >> 6] |= uint64_t{1} << (r & 63);
+            xs[brute.id(r, a, ph)] = true;
+          }
+    ASSERT_EQ(flags(game, game.cpre(x)), brute.cpre(xs));
+    const auto expect = brute.buchi(goals);
+    ASSERT_EQ(flags(game, game.buchi(goals)), expect);
+    ASSERT_EQ(flags(game, game.reach(goals[0])), brute.attractor([&] {
+      std::vector<bool> t(brute.states());
+      for (uint32_t st = 0; st < brute.states(); ++st) t[st] = brute.safe(st) && goals[0][st % n];
+      return t;
+    }(), [&] {
+      std::vector<bool> sf(brute.states());
+      for (uint32_t st = 0; st < brute.states(); ++st) sf[st] = brute.safe(st);
+      return sf;
+    }()));
+    for (bool b : expect) winning += b;
+    states += expect.size();
+    chase += s.behaviour == ProductSpec::Behaviour::Chase;
+    waits += s.every > 1;
+  }
+  std::printf("product games: %u compared (%zu chase, %zu with waits), %zu of %zu states winning\n", gameCount(),
+              chase, waits, winning, states);
+  EXPECT_GT(winning, states / 20);
+  EXPECT_LT(winning, states);
+}
+
+}  // namespace
+}  // namespace btsynth::interp::test
