@@ -21,28 +21,40 @@ void setBit(uint64_t* w, size_t i) { w[i >> 6] |= uint64_t{1} << (i & 63); }
 void clearBit(uint64_t* w, size_t i) { w[i >> 6] &= ~(uint64_t{1} << (i & 63)); }
 
 // out[r] |= (in[r + o] & mask[r]) for every r of n words (bits past the
-// end read as 0): the cells r whose move by offset o lands in `in`.
-void pullInto(uint64_t* out, const uint64_t* in, const uint64_t* mask, size_t n, int64_t o) {
-  if (o == 0) {
-    for (size_t i = 0; i < n; ++i) out[i] |= in[i] & (mask ? mask[i] : ~uint64_t{0});
-    return;
-  }
+// end read as 0): the cells r whose move by offset o lands in `in`. The
+// branches are outside the loops, so each loop is plain word arithmetic.
+void pullInto(uint64_t* __restrict out, const uint64_t* __restrict in, const uint64_t* __restrict mask, size_t n,
+              int64_t o) {
+  static constexpr uint64_t kAll = ~uint64_t{0};
   const size_t q = size_t(o > 0 ? o : -o) >> 6;
-  const unsigned s = unsigned((o > 0 ? o : -o) & 63);
-  for (size_t i = 0; i < n; ++i) {
-    uint64_t v = 0;
-    if (o > 0) {
-      // bit j of word i reads bit i*64 + j + o.
-      const size_t lo = i + q;
-      if (lo < n) v = in[lo] >> s;
-      if (s && lo + 1 < n) v |= in[lo + 1] << (64 - s);
-    } else {
-      // bit j of word i reads bit i*64 + j - |o|.
-      if (i >= q) v = in[i - q] << s;
-      if (s && i >= q + 1) v |= in[i - q - 1] >> (64 - s);
+  const unsigned sh = unsigned((o > 0 ? o : -o) & 63);
+  if (q >= n) return;
+  auto put = [&](size_t i, uint64_t v) { out[i] |= v & (mask ? mask[i] : kAll); };
+  if (o >= 0) {
+    // bit j of word i reads bit i*64 + j + o.
+    if (sh == 0) {
+      for (size_t i = 0; i + q < n; ++i) put(i, in[i + q]);
+      return;
     }
-    out[i] |= v & (mask ? mask[i] : ~uint64_t{0});
+    for (size_t i = 0; i + q + 1 < n; ++i) put(i, (in[i + q] >> sh) | (in[i + q + 1] << (64 - sh)));
+    put(n - q - 1, in[n - 1] >> sh);
+  } else {
+    // bit j of word i reads bit i*64 + j - |o|.
+    if (sh == 0) {
+      for (size_t i = q; i < n; ++i) put(i, in[i - q]);
+      return;
+    }
+    put(q, in[0] << sh);
+    for (size_t i = q + 1; i < n; ++i) put(i, (in[i - q] << sh) | (in[i - q - 1] >> (64 - sh)));
   }
+}
+
+// dst = a & b, word by word; dst |= src.
+void andInto(uint64_t* __restrict dst, const uint64_t* __restrict y, size_t n) {
+  for (size_t i = 0; i < n; ++i) dst[i] &= y[i];
+}
+void orInto(uint64_t* __restrict dst, const uint64_t* __restrict y, size_t n) {
+  for (size_t i = 0; i < n; ++i) dst[i] |= y[i];
 }
 
 }  // namespace
@@ -74,9 +86,14 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
   // (kZoneCacheBytes); else made at each use.
   if (spec_.behaviour == ProductSpec::Behaviour::Chase && n * 9 * wpb_ * 8 <= kZoneCacheBytes) {
     zoneMasks_.assign(n * 9 * wpb_, 0);
+    zoneUsed_.assign(n * 9, 0);
     for (uint32_t a = 0; a < n; ++a)
       for (size_t r = 0; r < n; ++r)
-        if (spec_.robotFree[r]) setBit(zoneMasks_.data() + (size_t(a) * 9 + size_t(zoneOf(a, uint32_t(r)))) * wpb_, r);
+        if (spec_.robotFree[r]) {
+          const size_t z = size_t(a) * 9 + size_t(zoneOf(a, uint32_t(r)));
+          setBit(zoneMasks_.data() + z * wpb_, r);
+          zoneUsed_[z] = 1;
+        }
   }
   // The agent's answers by zone.
   answers_.assign(n, AgentAnswers{});
@@ -157,13 +174,12 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   for (size_t i = 0; i < wpb_; ++i) good[i] = 0;
   auto answerSet = [&](const Answers& z, const uint64_t* zoneMask) {
     uint64_t* g = scratch + wpb_;
-    for (size_t i = 0; i < wpb_; ++i) g[i] = zoneMask ? zoneMask[i] : robotFree_[i];
+    std::copy(zoneMask ? zoneMask : robotFree_.data(), (zoneMask ? zoneMask : robotFree_.data()) + wpb_, g);
     for (uint8_t k = 0; k < z.count; ++k) {
-      const uint64_t* y = x.block(blockOf(z.cell[k], next));
-      for (size_t i = 0; i < wpb_; ++i) g[i] &= y[i];
+      andInto(g, x.block(blockOf(z.cell[k], next)), wpb_);
       clearBit(g, z.cell[k]);   // the agent would move onto the robot
     }
-    for (size_t i = 0; i < wpb_; ++i) good[i] |= g[i];
+    orInto(good, g, wpb_);
   };
   if (phase != 0) {
     answerSet(answers_[a].zone[kWaitZone], nullptr);
@@ -180,7 +196,8 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
       const int zr = z / 3, zc = z % 3;
       if (rlo[zr] > rhi[zr] || clo[zc] > chi[zc]) continue;
       if (!zoneMasks_.empty()) {
-        answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_);
+        if (zoneUsed_[size_t(a) * 9 + size_t(z)])
+          answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_);
         continue;
       }
       // Rows [rlo, rhi] are one run of bits; the columns a mask per (ac, zc).

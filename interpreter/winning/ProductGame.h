@@ -120,6 +120,7 @@ class ProductGame {
   static constexpr size_t kZoneCacheBytes = size_t(64) << 20;
   static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread
   std::vector<uint64_t> zoneMasks_;          // per (agent cell, zone): its robot cells (free), if kept
+  std::vector<uint8_t> zoneUsed_;            // ... and whether it has any
   std::vector<AgentAnswers> answers_;        // per agent cell
   std::vector<std::vector<uint32_t>> from_;  // per agent cell: the cells whose answers may reach it
 };
