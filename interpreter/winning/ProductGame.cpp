@@ -25,11 +25,10 @@ void clearBit(uint64_t* w, size_t i) { w[i >> 6] &= ~(uint64_t{1} << (i & 63)); 
 // branches are outside the loops, so each loop is plain word arithmetic.
 void pullInto(uint64_t* __restrict out, const uint64_t* __restrict in, const uint64_t* __restrict mask, size_t n,
               int64_t o) {
-  static constexpr uint64_t kAll = ~uint64_t{0};
   const size_t q = size_t(o > 0 ? o : -o) >> 6;
   const unsigned sh = unsigned((o > 0 ? o : -o) & 63);
   if (q >= n) return;
-  auto put = [&](size_t i, uint64_t v) { out[i] |= v & (mask ? mask[i] : kAll); };
+  auto put = [&](size_t i, uint64_t v) { out[i] |= v & mask[i]; };
   if (o >= 0) {
     // bit j of word i reads bit i*64 + j + o.
     if (sh == 0) {
@@ -67,6 +66,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
   robotFree_.assign(wpb_, 0);
   notLastCol_.assign(wpb_, 0);
   notFirstCol_.assign(wpb_, 0);
+  allCells_.assign(wpb_, ~uint64_t{0});
   for (size_t c = 0; c < n; ++c) {
     if (spec_.robotFree[c]) setBit(robotFree_.data(), c);
     const int32_t col = int32_t(c % size_t(spec_.cols));
@@ -172,14 +172,20 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   const uint32_t next = (phase + 1) % spec_.every;
   uint64_t* good = scratch;   // where the robot may move to: every answer keeps it in x, none meets it
   for (size_t i = 0; i < wpb_; ++i) good[i] = 0;
-  auto answerSet = [&](const Answers& z, const uint64_t* zoneMask) {
-    uint64_t* g = scratch + wpb_;
-    std::copy(zoneMask ? zoneMask : robotFree_.data(), (zoneMask ? zoneMask : robotFree_.data()) + wpb_, g);
+  // Words [lo, hi) only: a zone's robot cells lie in its rows' words.
+  auto answerSet = [&](const Answers& z, const uint64_t* zoneMask, size_t lo = 0, size_t hi = SIZE_MAX) {
+    hi = std::min(hi, wpb_);
+    if (lo >= hi) return;
+    const size_t n = hi - lo;
+    uint64_t* g = scratch + wpb_ + lo;
+    const uint64_t* m = (zoneMask ? zoneMask : robotFree_.data()) + lo;
+    std::copy(m, m + n, g);
     for (uint8_t k = 0; k < z.count; ++k) {
-      andInto(g, x.block(blockOf(z.cell[k], next)), wpb_);
-      clearBit(g, z.cell[k]);   // the agent would move onto the robot
+      andInto(g, x.block(blockOf(z.cell[k], next)) + lo, n);
+      const uint32_t c = z.cell[k];   // the agent would move onto the robot
+      if ((c >> 6) >= lo && (c >> 6) < hi) clearBit(g - lo, c);
     }
-    orInto(good, g, wpb_);
+    orInto(good + lo, g, n);
   };
   if (phase != 0) {
     answerSet(answers_[a].zone[kWaitZone], nullptr);
@@ -197,7 +203,8 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
       if (rlo[zr] > rhi[zr] || clo[zc] > chi[zc]) continue;
       if (!zoneMasks_.empty()) {
         if (zoneUsed_[size_t(a) * 9 + size_t(z)])
-          answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_);
+          answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_,
+                    size_t(rlo[zr]) * size_t(spec_.cols) / 64, (size_t(rhi[zr] + 1) * size_t(spec_.cols) + 63) / 64);
         continue;
       }
       // Rows [rlo, rhi] are one run of bits; the columns a mask per (ac, zc).
@@ -213,19 +220,29 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
         }
         mask[i] = run & cm[i] & robotFree_[i];
       }
-      answerSet(answers_[a].zone[z], mask);
+      answerSet(answers_[a].zone[z], mask, from / 64, (to + 63) / 64);
     }
   }
   clearBit(good, a);   // the robot would move onto the agent
-  // Pulled back through the robot's moves: staying, then each direction.
-  pullInto(out, good, nullptr, wpb_, 0);
+  // Pulled back through the robot's moves. With 8 the moves are a row's
+  // three cells then a column's three (the 3×3 box is their product): four
+  // shifts, not eight. With 4: staying and one shift per direction.
   const int64_t cols = spec_.cols;
-  for (int dr = -1; dr <= 1; ++dr)
-    for (int dc = -1; dc <= 1; ++dc) {
-      if ((dr == 0 && dc == 0) || (!spec_.robotMoves8 && dr != 0 && dc != 0)) continue;
-      const uint64_t* colMask = dc > 0 ? notLastCol_.data() : dc < 0 ? notFirstCol_.data() : nullptr;
-      pullInto(out, good, colMask, wpb_, dr * cols + dc);
-    }
+  if (spec_.robotMoves8) {
+    uint64_t* row = scratch + wpb_;
+    std::copy(good, good + wpb_, row);
+    pullInto(row, good, notLastCol_.data(), wpb_, 1);
+    pullInto(row, good, notFirstCol_.data(), wpb_, -1);
+    std::copy(row, row + wpb_, out);
+    pullInto(out, row, allCells_.data(), wpb_, cols);
+    pullInto(out, row, allCells_.data(), wpb_, -cols);
+    return;
+  }
+  std::copy(good, good + wpb_, out);
+  pullInto(out, good, notLastCol_.data(), wpb_, 1);
+  pullInto(out, good, notFirstCol_.data(), wpb_, -1);
+  pullInto(out, good, allCells_.data(), wpb_, cols);
+  pullInto(out, good, allCells_.data(), wpb_, -cols);
 }
 
 ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
@@ -256,10 +273,14 @@ ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& wi
     const size_t b = work.front();
     work.pop_front();
     queued[b] = 0;
-    cpreBlock(y, b, next.data(), scratch.data());
-    ++updates;
     uint64_t* w = y.block(b);
     const uint64_t* s = within.block(b);
+    // A block already holding all of `within` cannot grow.
+    bool full = true;
+    for (size_t i = 0; i < wpb_ && full; ++i) full = (s[i] & ~w[i]) == 0;
+    if (full) continue;
+    cpreBlock(y, b, next.data(), scratch.data());
+    ++updates;
     bool grew = false;
     for (size_t i = 0; i < wpb_; ++i) {
       const uint64_t v = w[i] | (next[i] & s[i]);
@@ -279,8 +300,12 @@ ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& wi
 }
 
 ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, ProductStats* stats) const {
-  const ProductSet safeSet = safe();
-  ProductSet z = safeSet;
+  // Start from the states where the robot can stay safe for ever (νX.
+  // safe ∩ CPre(X)), not from the safe set: the winning region is inside it,
+  // so the greatest fixpoint is the same, and where the goals are reachable
+  // from all of it one round of attractors confirms it (FrozenLake+: one
+  // round instead of two, half the time).
+  ProductSet z = safety(safe(), stats);
   std::vector<std::vector<uint64_t>> goalWords;
   for (const auto& g : goals) {
     assert(g.size() == cells());
@@ -335,6 +360,40 @@ ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, Pr
     if (next == z) return z;
     z = std::move(next);
   }
+}
+
+ProductSet ProductGame::safety(const ProductSet& good, ProductStats* stats) const {
+  // Over a worklist of blocks, as the attractor: a block shrinks only after
+  // a block it reads shrank.
+  ProductSet x = good;
+  std::vector<uint8_t> queued(blocks(), 1);
+  std::deque<size_t> work;
+  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
+  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
+  size_t updates = 0;
+  while (!work.empty()) {
+    const size_t b = work.front();
+    work.pop_front();
+    queued[b] = 0;
+    cpreBlock(x, b, next.data(), scratch.data());
+    ++updates;
+    uint64_t* w = x.block(b);
+    bool shrank = false;
+    for (size_t i = 0; i < wpb_; ++i) {
+      const uint64_t v = w[i] & next[i];
+      shrank = shrank || v != w[i];
+      w[i] = v;
+    }
+    if (!shrank) continue;
+    forEachReader(b, [&](size_t r) {
+      if (!queued[r]) {
+        queued[r] = 1;
+        work.push_back(r);
+      }
+    });
+  }
+  if (stats) stats->blockUpdates += updates;
+  return x;
 }
 
 ProductSet ProductGame::reach(const std::vector<uint8_t>& goal, ProductStats* stats) const {

@@ -83,6 +83,8 @@ class ProductGame {
   // νZ. ∩_i μY. safe ∩ ((goal_i ∩ CPre(Z)) ∪ CPre(Y)): safe for ever and
   // every goal (robot cells, each rows*cols) visited infinitely often.
   ProductSet buchi(const std::vector<std::vector<uint8_t>>& goals, ProductStats* stats = nullptr) const;
+  // νX. good ∩ CPre(X): where the robot can stay in `good` for ever.
+  ProductSet safety(const ProductSet& good, ProductStats* stats = nullptr) const;
   // μY. safe ∩ (goal ∪ CPre(Y)).
   ProductSet reach(const std::vector<uint8_t>& goal, ProductStats* stats = nullptr) const;
 
@@ -116,6 +118,7 @@ class ProductGame {
   size_t wpb_ = 0;
   std::vector<uint64_t> robotFree_;          // wpb_ words
   std::vector<uint64_t> notLastCol_, notFirstCol_;   // masks for moves across a row's end
+  std::vector<uint64_t> allCells_;           // every bit (the mask of a move along a column)
   std::vector<uint64_t> colZone_;            // per (agent column, zone column): robot cells, wpb_ words
   static constexpr size_t kZoneCacheBytes = size_t(64) << 20;
   static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread

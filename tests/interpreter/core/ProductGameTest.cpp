@@ -225,6 +225,19 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
             xs[brute.id(r, a, ph)] = true;
           }
     ASSERT_EQ(flags(game, game.cpre(x)), brute.cpre(xs));
+    {
+      // νX. safe ∩ CPre(X).
+      std::vector<bool> sx(brute.states());
+      for (uint32_t st = 0; st < brute.states(); ++st) sx[st] = brute.safe(st);
+      for (;;) {
+        const auto c = brute.cpre(sx);
+        std::vector<bool> next(brute.states());
+        for (uint32_t st = 0; st < brute.states(); ++st) next[st] = sx[st] && c[st];
+        if (next == sx) break;
+        sx = std::move(next);
+      }
+      ASSERT_EQ(flags(game, game.safety(game.safe())), sx);
+    }
     const auto expect = brute.buchi(goals);
     ASSERT_EQ(flags(game, game.buchi(goals)), expect);
     ASSERT_EQ(flags(game, game.reach(goals[0])), brute.attractor([&] {
