@@ -50,7 +50,8 @@ add_library(btsynth_winning STATIC
   winning/Fixpoints.cpp
   winning/Cut.cpp
   winning/WinningRegion.cpp
-  winning/ProductGame.cpp)
+  winning/ProductGame.cpp
+  winning/ProductStrategy.cpp)
 target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRIVATE Threads::Threads)
 
 add_library(btsynth_trace STATIC trace/TraceWriter.cpp)

@@ -15,9 +15,11 @@ add_executable(core_tests
   MissionPropertyTest.cpp
   ExactGameTest.cpp
   ProductGameTest.cpp
+  ProductStrategyTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE
   CORE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}"
-  CORE_TEST_SAMPLES="${PROJECT_SOURCE_DIR}/samples")
+  CORE_TEST_SAMPLES="${PROJECT_SOURCE_DIR}/samples"
+  BTSYNTH_BENCH_AGENTS_DIR="${PROJECT_SOURCE_DIR}/bench/agents")
 gtest_discover_tests(core_tests)
