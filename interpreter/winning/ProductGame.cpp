@@ -55,6 +55,32 @@ void andInto(uint64_t* __restrict dst, const uint64_t* __restrict y, size_t n) {
 void orInto(uint64_t* __restrict dst, const uint64_t* __restrict y, size_t n) {
   for (size_t i = 0; i < n; ++i) dst[i] |= y[i];
 }
+void andOf(uint64_t* __restrict dst, const uint64_t* __restrict a, const uint64_t* __restrict b, size_t n) {
+  for (size_t i = 0; i < n; ++i) dst[i] = a[i] & b[i];
+}
+// dst = src | src(r+1) where r is not a row's last | src(r-1) where not its
+// first: a row's three cells, in one pass (no copy; the edge words apart,
+// so the loop has no branch).
+void rowDilate(uint64_t* __restrict dst, const uint64_t* __restrict src, const uint64_t* __restrict notLast,
+               const uint64_t* __restrict notFirst, size_t n) {
+  auto at = [&](size_t i) {
+    const uint64_t next = i + 1 < n ? src[i + 1] : 0, prev = i > 0 ? src[i - 1] : 0;
+    return src[i] | (((src[i] >> 1) | (next << 63)) & notLast[i]) | (((src[i] << 1) | (prev >> 63)) & notFirst[i]);
+  };
+  if (n == 0) return;
+  dst[0] = at(0);
+  for (size_t i = 1; i + 1 < n; ++i)
+    dst[i] = src[i] | (((src[i] >> 1) | (src[i + 1] << 63)) & notLast[i]) |
+             (((src[i] << 1) | (src[i - 1] >> 63)) & notFirst[i]);
+  if (n > 1) dst[n - 1] = at(n - 1);
+}
+// dst = src | src(r+cols) | src(r-cols): a column's three cells.
+void colDilate(uint64_t* __restrict dst, const uint64_t* __restrict src, const uint64_t* __restrict all, int64_t cols,
+               size_t n) {
+  for (size_t i = 0; i < n; ++i) dst[i] = src[i];
+  pullInto(dst, src, all, n, cols);
+  pullInto(dst, src, all, n, -cols);
+}
 
 }  // namespace
 
@@ -167,8 +193,10 @@ template <class F> void ProductGame::forEachReader(size_t b, F&& f) const {
 
 void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
-  for (size_t i = 0; i < wpb_; ++i) out[i] = 0;
-  if (!spec_.agentFree[a]) return;
+  if (!spec_.agentFree[a]) {
+    for (size_t i = 0; i < wpb_; ++i) out[i] = 0;
+    return;
+  }
   const uint32_t next = (phase + 1) % spec_.every;
   uint64_t* good = scratch;   // where the robot may move to: every answer keeps it in x, none meets it
   for (size_t i = 0; i < wpb_; ++i) good[i] = 0;
@@ -179,9 +207,10 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
     const size_t n = hi - lo;
     uint64_t* g = scratch + wpb_ + lo;
     const uint64_t* m = (zoneMask ? zoneMask : robotFree_.data()) + lo;
-    std::copy(m, m + n, g);
+    // The first answer's block with the mask in one pass (no copy).
+    andOf(g, m, x.block(blockOf(z.cell[0], next)) + lo, n);
+    for (uint8_t k = 1; k < z.count; ++k) andInto(g, x.block(blockOf(z.cell[k], next)) + lo, n);
     for (uint8_t k = 0; k < z.count; ++k) {
-      andInto(g, x.block(blockOf(z.cell[k], next)) + lo, n);
       const uint32_t c = z.cell[k];   // the agent would move onto the robot
       if ((c >> 6) >= lo && (c >> 6) < hi) clearBit(g - lo, c);
     }
@@ -230,15 +259,11 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   const int64_t cols = spec_.cols;
   if (spec_.robotMoves8) {
     uint64_t* row = scratch + wpb_;
-    std::copy(good, good + wpb_, row);
-    pullInto(row, good, notLastCol_.data(), wpb_, 1);
-    pullInto(row, good, notFirstCol_.data(), wpb_, -1);
-    std::copy(row, row + wpb_, out);
-    pullInto(out, row, allCells_.data(), wpb_, cols);
-    pullInto(out, row, allCells_.data(), wpb_, -cols);
+    rowDilate(row, good, notLastCol_.data(), notFirstCol_.data(), wpb_);
+    colDilate(out, row, allCells_.data(), cols, wpb_);
     return;
   }
-  std::copy(good, good + wpb_, out);
+  for (size_t i = 0; i < wpb_; ++i) out[i] = good[i];
   pullInto(out, good, notLastCol_.data(), wpb_, 1);
   pullInto(out, good, notFirstCol_.data(), wpb_, -1);
   pullInto(out, good, allCells_.data(), wpb_, cols);
