@@ -92,9 +92,10 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
   robotFree_.assign(wpb_, 0);
   notLastCol_.assign(wpb_, 0);
   notFirstCol_.assign(wpb_, 0);
-  allCells_.assign(wpb_, ~uint64_t{0});
+  allCells_.assign(wpb_, 0);   // every cell's bit, none past the grid's end (a review finding)
   for (size_t c = 0; c < n; ++c) {
     if (spec_.robotFree[c]) setBit(robotFree_.data(), c);
+    setBit(allCells_.data(), c);
     const int32_t col = int32_t(c % size_t(spec_.cols));
     if (col + 1 < spec_.cols) setBit(notLastCol_.data(), c);
     if (col > 0) setBit(notFirstCol_.data(), c);

@@ -118,7 +118,7 @@ class ProductGame {
   size_t wpb_ = 0;
   std::vector<uint64_t> robotFree_;          // wpb_ words
   std::vector<uint64_t> notLastCol_, notFirstCol_;   // masks for moves across a row's end
-  std::vector<uint64_t> allCells_;           // every bit (the mask of a move along a column)
+  std::vector<uint64_t> allCells_;           // every cell's bit (the mask of a move along a column)
   std::vector<uint64_t> colZone_;            // per (agent column, zone column): robot cells, wpb_ words
   static constexpr size_t kZoneCacheBytes = size_t(64) << 20;
   static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread

@@ -206,11 +206,14 @@ class Solver {
   const CellBits& comboCells(uint32_t P, uint32_t J, const PlanState& st, const std::vector<uint32_t>& events = {}) {
     return cached(st, events, Set::Combo, P, J);
   }
-  // Whether some q of phase P may hold at c (before, or after, the step).
-  bool someMayHold(uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events = {}) {
-    for (uint32_t J = P; J; J = (J - 1) & P)
-      if (comboCells(P, J, st, events).test(c)) return true;
-    return false;
+  // Why a G (q -> G s) conjunct's s is kept now: its q has held (a later
+  // phase), it held before a re-plan, or it is checked as G s from the
+  // start (getWinningRegion's phasedItems).
+  std::string persistNote(const MissionSpec::Item& item) const {
+    if (bitOf(size_t(&item - spec_.items.data()))) return "its q has held";
+    if (item.triggered) return "its q held before the re-plan";
+    return "checked as G s from the start: with reactions, or with next-step responses and a q that reads an input, "
+           "G (q -> G s) is not solved in phases (docs/semantics.md)";
   }
   // The bit of spec item i among the conjuncts solved in phases, or 0.
   uint32_t bitOf(size_t i) const {
@@ -343,9 +346,7 @@ class Solver {
       if (bitOf(size_t(&item - spec_.items.data())) & mask_) continue;   // s not kept yet in this phase
       if (!cellsWhere(g_, item.body, st, true, events).test(c))
         return "outside the safe set of " + item.text +
-               (item.kind != ConjunctKind::PersistResponse ? ""
-                : bitOf(size_t(&item - spec_.items.data())) ? " (its q has held)"
-                                                            : " (its q held before the re-plan)");
+               (item.kind != ConjunctKind::PersistResponse ? "" : " (" + persistNote(item) + ")");
     }
     // The smallest set of responses that may be due together at c and that
     // no move (or staying) answers inside the safe set.
@@ -802,9 +803,6 @@ class Solver {
   // where some of them may hold unless the phase that follows wins from
   // there, and where one surely holds it may stop (an exit: the later
   // phase takes over).
-  // A reaction's move is limited to where the later phase's attractor of
-  // the same move wins (its later legs and the resumption are checked by
-  // reactionsFixpoint, which refuses where they fail: sound).
   void limitFirstPhase() {
     const CellBits free = freeCells(g_);
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
@@ -812,17 +810,6 @@ class Solver {
       if (!m_.plan.actions[step.action].isMotion()) continue;
       limitMove(step, [&](uint32_t Q, const CellBits& need) { return regionAt(pos, need, Q); });
     }
-    for (const auto& r : m_.reactions)
-      for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
-        const PlanStep& step = m_.plan.steps[i];
-        if (!m_.plan.actions[step.action].isMotion()) continue;
-        limitMove(step, [&](uint32_t Q, const CellBits&) {
-          const WinningResult& w = resultOf(Q);
-          CellBits region = w.attractors[w.attractorOf.at(step.action)].cells;
-          region &= safeIn(Q, step.before);
-          return region;
-        });
-      }
     for (auto& [action, cells] : exits_) {
       std::vector<CellIndex> inside;
       for (CellIndex c : cells)
@@ -1286,16 +1273,7 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
   for (const auto& [P, cells] : cur) ends = ends.unite(cells);
   res_.endCells = ends;
   endsByPhase = std::move(cur);
-  if (m_.reactions.empty()) return true;
-  ByPhase reachable;
-  for (auto& [P, bits] : visitedIn) reachable[P] = bits.toCellSet();
-  CellSet answered;
-  if (!reactionsFixpoint(std::move(reachable), &answered)) return false;
-  if (m_.goals.empty()) {
-    res_.endCells = answered;
-    endsByPhase.clear();
-    endsByPhase[mask_] = answered;   // a mission of reactions only: no cycle end to push from
-  }
+  assert(m_.reactions.empty() && "a mission solved in phases has no reactions (getWinningRegion)");
   return true;
 }
 
@@ -1405,6 +1383,9 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   bool moves = false;
   for (size_t pos : chain_) moves = moves || m_.plan.actions[m_.plan.steps[pos].action].isMotion();
   if (!counterPossible() || (moves && rank_.empty())) {
+    const MissionSpec::Item* asGs = nullptr;   // a G (q -> G s) kept as G s
+    for (size_t i = 0; i < spec_.items.size(); ++i)
+      if (spec_.items[i].kind == ConjunctKind::PersistResponse && !bitOf(i) && !asGs) asGs = &spec_.items[i];
     res_.counterNote = g_.cellCount() > kCounterCells
                            ? "the grid is too large for the counter-strategy (more than " + std::to_string(kCounterCells) + " cells)"
                        : !req_.exact ? "the counter-strategy needs the exact game (WinningRequest::exact)"
@@ -1415,11 +1396,12 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
                        : !responses_.empty() && responseInputs().size() > kCounterInputs
                            ? "the next-step responses read more than " + std::to_string(kCounterInputs) +
                                  " inputs: too many valuations for the counter-strategy"
-                                        : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
+                       : asGs ? "the counter-strategy is not made for " + asGs->text + ", " + persistNote(*asGs) +
+                                    " (its refusal may be conservative, or the run would have to show q first)"
+                       : !m_.reactions.empty() ? "the reactions read more than " + std::to_string(kCounterInputs) +
                                                      " inputs, or the grid has more than " +
                                                      std::to_string(kCounterResponseCells) + " cells"
-                                        : "the counter-strategy is not made for a G (q -> G s) whose q held before a re-plan "
-                                          "(the run would have to show q first)";
+                                               : "the counter-strategy cannot be made for this mission";
     return;
   }
   if (from.empty()) return;
@@ -1943,11 +1925,11 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
         }
         CellSet& g = grown[P];
         g = g.unite(cells);
-        if (mask_) continue;   // in phases: below, every phase at once
         // From where the answer ends the interrupted leg resumes, and the
         // legs after it: the trigger may come again anywhere on their way
         // (those cells were not all walked before; a soundness fix, issue
-        // 15).
+        // 15). A mission in phases has no reactions (getWinningRegion).
+        assert(!mask_ && "a mission solved in phases has no reactions");
         CellBits seen(n);
         for (size_t pos = 0; pos < chain_.size(); ++pos) {
           if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
@@ -1963,20 +1945,6 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
             }
         }
         g = g.unite(seen.toCellSet());
-      }
-      if (mask_) {
-        // The same in phases: a q may hold on a resumed leg's way too.
-        std::map<uint32_t, CellBits> seenIn;
-        CellBits seen(n);
-        for (size_t pos = 0; pos < chain_.size(); ++pos) {
-          if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
-          ByPhase cur = from;
-          if (!walkPhasesFrom(pos, cur, seen, seenIn)) return false;
-        }
-        for (auto& [P, bits] : seenIn) {
-          CellSet& g = grown[P];
-          g = g.unite(bits.toCellSet());
-        }
       }
     }
     bool changed = false;
@@ -2302,16 +2270,28 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 }
 
 // The G (q -> G s) conjuncts solved exactly in phases: those not yet
-// triggered (docs/semantics.md). An
-// input in q can raise it while the robot is between cells, after the
-// phase chose its move: where it may rise, the phase's moves must end
-// where the later phase wins (Solver::limitFirstPhase, firstPhaseLimits).
+// triggered, in a mission without reactions and, with next-step
+// responses, only when no q reads an input. An input in q can raise it
+// while the robot is between cells, after the phase chose its move: where
+// it may rise, the phase's moves must end where the later phase wins
+// (Solver::limitFirstPhase, firstPhaseLimits). The others are kept as G s
+// from the start (sound, conservative; docs/semantics.md says why: a
+// reaction's actions and the guards its detour sets going would have to be
+// walked in every phase, and the shield's push at a cycle's end would have
+// to keep a phase's limits; found in review).
 std::vector<size_t> phasedItems(const MissionSpec& spec) {
   std::vector<size_t> found;
+  bool responses = false, inputs = false;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
-    if (item.kind == ConjunctKind::PersistResponse && !item.triggered) found.push_back(i);
+    if (item.kind == ConjunctKind::Reaction) return {};
+    responses = responses || item.kind == ConjunctKind::NextResponse;
+    if (item.kind == ConjunctKind::PersistResponse && !item.triggered) {
+      found.push_back(i);
+      inputs = inputs || item.trigger.mentions(AtomRef::Kind::Input);
+    }
   }
+  if (responses && inputs) return {};
   return found;
 }
 

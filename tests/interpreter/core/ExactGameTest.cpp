@@ -1045,13 +1045,10 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
 
 // Random worlds with the scene's mission, a reaction G (alarm -> F B) and
 // one or two G (PQ_k -> G !PY_k) (a third with a next-step response too):
-// the phases' walk includes the reaction's answers and the legs resumed from
-// where they end (reactionsFixpoint, by phase), so some missions that G s
-// refuses are realizable, and every realizable one is won under the worst
-// slides with the alarm raised at seeded times, as the checker confirms;
-// refusals replay as violated runs. (No brute game plays a reaction's
-// interruption: this is the soundness half; the long mode found a resumed
-// leg through a q cell whose later phase could not answer the alarm.)
+// G (q -> G s) is kept as G s there (sound, conservative), every realizable
+// mission is won under the worst slides with the alarm raised at seeded
+// times, as the checker confirms, and the refusals' counter-runs that are
+// made replay violated.
 TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
   size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
   std::map<std::string, size_t> notes;
@@ -1123,8 +1120,13 @@ TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
               "counter-runs violated)\n",
               count, realizable, phased, unrealizable, counters);
   EXPECT_GE(realizable, count / 40);
-  EXPECT_GE(phased, count / 400);
-  EXPECT_GE(counters, unrealizable * 9 / 10);
+  // With a reaction, G (q -> G s) is G s from the start (getWinningRegion:
+  // solved in phases, a reaction's actions and the guards its detour sets
+  // going were not walked in every phase, and a review found runs that
+  // failed), and such refusals get no counter-run: the few made (another
+  // conjunct fails first) must replay violated.
+  EXPECT_EQ(phased, 0u);
+  EXPECT_GE(counters, unrealizable / 20);
 }
 
 // ---- The reasons' claims ---------------------------------------------------

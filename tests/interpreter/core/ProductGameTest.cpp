@@ -6,6 +6,7 @@
 // 4 and 8 moves for either, waits, chase and free, holes, a region.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 
@@ -199,7 +200,9 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
   size_t winning = 0, states = 0, chase = 0, waits = 0;
   for (uint32_t seed = 1; seed <= gameCount(); ++seed) {
     std::mt19937 rng(seed);
-    ProductSpec s = open(int32_t(1 + rng() % 5), int32_t(2 + rng() % 4));
+    // One game in 25 spans two words a block (8×9: 72 cells).
+    const bool wide = seed % 25 == 0;
+    ProductSpec s = wide ? open(8, 9) : open(int32_t(1 + rng() % 5), int32_t(2 + rng() % 4));
     const size_t n = size_t(s.rows * s.cols);
     s.robotMoves8 = rng() % 2;
     s.agentMoves8 = rng() % 2;
@@ -224,7 +227,11 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
             x.block(game.blockOf(a, ph))[r >> 6] |= uint64_t{1} << (r & 63);
             xs[brute.id(r, a, ph)] = true;
           }
-    ASSERT_EQ(flags(game, game.cpre(x)), brute.cpre(xs));
+    const ProductSet cx = game.cpre(x);
+    const auto cxs = brute.cpre(xs);
+    ASSERT_EQ(flags(game, cx), cxs);
+    // No bit past the grid's end either (a review finding: count and == read them).
+    ASSERT_EQ(cx.count(), size_t(std::count(cxs.begin(), cxs.end(), true)));
     {
       // νX. safe ∩ CPre(X).
       std::vector<bool> sx(brute.states());

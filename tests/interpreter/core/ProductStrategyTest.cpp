@@ -146,6 +146,46 @@ TEST(ProductStrategy, WinsAgainstAChasingBeastOnRandomLakes) {
   EXPECT_GE(lakes, 6u);
 }
 
+// Every winning state of small random lakes, towards every goal: the move
+// is to a neighbouring (or the same) free cell, never onto the beast, and
+// every answer of the beast stays winning and lands in a lower layer of
+// the goal the strategy now heads for (or, at its only goal, stays winning).
+TEST(ProductStrategy, EveryMoveMakesProgressWhateverTheBeastDoes) {
+  size_t checked = 0;
+  for (uint32_t seed = 1; seed <= 20; ++seed) {
+    const Lake lake = randomLake(6, seed);
+    const ProductGame game(lake.spec);
+    ProductSet win = game.buchi(lake.goals);
+    ProductStrategy strategy(game, lake.goals, win);
+    const uint32_t n = uint32_t(game.cells());
+    for (uint32_t ph = 0; ph < 2; ++ph)
+      for (uint32_t a = 0; a < n; ++a)
+        for (uint32_t r = 0; r < n; ++r) {
+          const ProductStrategy::State st{r, a, ph};
+          if (!strategy.wins(st)) continue;
+          for (size_t g0 = 0; g0 < lake.goals.size(); ++g0) {
+            size_t goal = g0;
+            const auto to = strategy.move(st, &goal);
+            ASSERT_TRUE(to.has_value());
+            const int dr = int(*to / 6) - int(r / 6), dc = int(*to % 6) - int(r % 6);
+            ASSERT_TRUE(std::abs(dr) <= 1 && std::abs(dc) <= 1 && lake.spec.robotFree[*to] && *to != a);
+            const uint16_t here = strategy.layer(goal, st);
+            game.forEachAnswer(a, ph, *to, [&](uint32_t a2) {
+              const ProductStrategy::State next{*to, a2, (ph + 1) % 2};
+              ASSERT_NE(a2, *to);
+              ASSERT_TRUE(strategy.wins(next));
+              if (here > 0) {
+                ASSERT_LT(strategy.layer(goal, next), here);
+              }
+            });
+            ++checked;
+          }
+        }
+  }
+  std::printf("product strategy: %zu (state, goal) moves checked\n", checked);
+  EXPECT_GT(checked, 1000u);
+}
+
 TEST(ProductStrategy, WinsEffBTsLake32Under20Seeds) {
   if (!std::getenv("BTSYNTH_FROZENLAKE_RUNS")) GTEST_SKIP() << "long mode: BTSYNTH_FROZENLAKE_RUNS=1";
   const Lake lake = effbtLake(std::string(BTSYNTH_BENCH_AGENTS_DIR) + "/frozenlake_32.txt");
