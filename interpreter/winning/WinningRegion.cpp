@@ -1931,9 +1931,34 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
         // 15). A mission in phases has no reactions (getWinningRegion).
         assert(!mask_ && "a mission solved in phases has no reactions");
         CellBits seen(n);
+        // The tree ticks again from its root: a guard of a place the plan
+        // found held (plan.standby) whose place no longer holds moves the
+        // robot first, from where the answer ends, and the next guard from
+        // there (their paths too are where the trigger may come again; a
+        // review finding).
+        CellSet starts = cells;
+        for (bool more = true; more;) {
+          more = false;
+          for (uint32_t guard : m_.plan.standby) {
+            const auto at = w.attractorOf.find(guard);
+            if (at == w.attractorOf.end()) continue;
+            const Attractor& attr = w.attractors[at->second];
+            for (CellIndex c : starts)
+              if (!attr.cells.test(c)) {
+                if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+                return fail(item.text + ": after answering, " + m_.plan.actions[guard].label +
+                            " (the guard of a place the answer may leave) cannot be won from " + cellName(grid_, c));
+              }
+            CellSet grown2 = starts.unite(legEnds(g_, attr, starts, &seen));
+            if (!(grown2 == starts)) {
+              starts = std::move(grown2);
+              more = true;
+            }
+          }
+        }
         for (size_t pos = 0; pos < chain_.size(); ++pos) {
           if (!m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) continue;
-          CellSet cur = cells;
+          CellSet cur = starts;
           if (!walk(pos, chain_.size(), cur, &seen)) return false;
           if (cycleAt_ < chain_.size())
             for (CellSet loop = cur;;) {
