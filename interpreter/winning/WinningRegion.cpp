@@ -2352,6 +2352,11 @@ WinningResult getWinningRegion(const WinningRequest& request) {
     phases.solved.emplace(mask, std::make_shared<const WinningResult>(std::move(r)));
   }
   WinningResult first = solveOnce(request, &phases, full, false);
+  // --timing reports what the whole decision cost: every phase's solve.
+  for (const auto& [mask, later] : phases.solved) {
+    first.safetyMs += later->safetyMs;
+    first.reachMs += later->reachMs;
+  }
   if (first.cancelled || first.undecided || !first.realizable) return first;
   first.persistItems = std::move(phases.items);
   first.phaseMask = full;
