@@ -192,6 +192,26 @@ template <class F> void ProductGame::forEachReader(size_t b, F&& f) const {
     f(blockOf(a2, phase));
 }
 
+// A worklist of blocks, every block at first: `step(b)` recomputes block b
+// and says whether it changed; then the blocks that read it come again.
+template <class Step> void ProductGame::untilStable(Step&& step) const {
+  std::vector<uint8_t> queued(blocks(), 1);
+  std::deque<size_t> work;
+  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
+  while (!work.empty()) {
+    const size_t b = work.front();
+    work.pop_front();
+    queued[b] = 0;
+    if (!step(b)) continue;
+    forEachReader(b, [&](size_t r) {
+      if (!queued[r]) {
+        queued[r] = 1;
+        work.push_back(r);
+      }
+    });
+  }
+}
+
 void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
   if (!spec_.agentFree[a]) {
@@ -287,24 +307,16 @@ ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& wi
     uint64_t* w = y.block(b);
     for (size_t i = 0; i < wpb_; ++i) w[i] = t[i] & s[i];
   }
-  // Chaotic iteration from the target over a worklist of blocks: monotone,
-  // so it reaches the least fixpoint; a block is recomputed only after a
-  // block it reads grew.
-  std::vector<uint8_t> queued(blocks(), 1);
-  std::deque<size_t> work;
-  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
+  // Chaotic iteration from the target: monotone, so it reaches the least
+  // fixpoint. A block already holding all of `within` cannot grow.
   std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
   size_t updates = 0;
-  while (!work.empty()) {
-    const size_t b = work.front();
-    work.pop_front();
-    queued[b] = 0;
+  untilStable([&](size_t b) {
     uint64_t* w = y.block(b);
     const uint64_t* s = within.block(b);
-    // A block already holding all of `within` cannot grow.
     bool full = true;
     for (size_t i = 0; i < wpb_ && full; ++i) full = (s[i] & ~w[i]) == 0;
-    if (full) continue;
+    if (full) return false;
     cpreBlock(y, b, next.data(), scratch.data());
     ++updates;
     bool grew = false;
@@ -313,14 +325,8 @@ ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& wi
       grew = grew || v != w[i];
       w[i] = v;
     }
-    if (!grew) continue;
-    forEachReader(b, [&](size_t r) {
-      if (!queued[r]) {
-        queued[r] = 1;
-        work.push_back(r);
-      }
-    });
-  }
+    return grew;
+  });
   if (stats) stats->blockUpdates += updates;
   return y;
 }
@@ -389,18 +395,12 @@ ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, Pr
 }
 
 ProductSet ProductGame::safety(const ProductSet& good, ProductStats* stats) const {
-  // Over a worklist of blocks, as the attractor: a block shrinks only after
-  // a block it reads shrank.
+  // As the attractor, from above: a block shrinks only after a block it
+  // reads shrank.
   ProductSet x = good;
-  std::vector<uint8_t> queued(blocks(), 1);
-  std::deque<size_t> work;
-  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
   std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
   size_t updates = 0;
-  while (!work.empty()) {
-    const size_t b = work.front();
-    work.pop_front();
-    queued[b] = 0;
+  untilStable([&](size_t b) {
     cpreBlock(x, b, next.data(), scratch.data());
     ++updates;
     uint64_t* w = x.block(b);
@@ -410,14 +410,8 @@ ProductSet ProductGame::safety(const ProductSet& good, ProductStats* stats) cons
       shrank = shrank || v != w[i];
       w[i] = v;
     }
-    if (!shrank) continue;
-    forEachReader(b, [&](size_t r) {
-      if (!queued[r]) {
-        queued[r] = 1;
-        work.push_back(r);
-      }
-    });
-  }
+    return shrank;
+  });
   if (stats) stats->blockUpdates += updates;
   return x;
 }

@@ -113,6 +113,8 @@ class ProductGame {
   void cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
   // The blocks whose CPre reads block b.
   template <class F> void forEachReader(size_t b, F&& f) const;
+  // Runs `step` over a worklist of blocks until no block changes.
+  template <class Step> void untilStable(Step&& step) const;
 
   ProductSpec spec_;
   size_t wpb_ = 0;
