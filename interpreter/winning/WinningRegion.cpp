@@ -215,6 +215,17 @@ class Solver {
     return "checked as G s from the start: with reactions, or with next-step responses and a q that reads an input, "
            "G (q -> G s) is not solved in phases (docs/semantics.md)";
   }
+  // f(P & ~J) for every set J of phase P's conjuncts (none included) whose
+  // q may hold exactly, the others not, at c in `st`: the phases the robot
+  // may be in there (P itself where none need hold).
+  template <class F>
+  void forEachPhaseAt(uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, F&& f) {
+    if (!P) return f(0u);
+    for (uint32_t J = P;; J = (J - 1) & P) {
+      if (comboCells(P, J, st, events).test(c)) f(P & ~J);
+      if (!J) break;
+    }
+  }
   // The bit of spec item i among the conjuncts solved in phases, or 0.
   uint32_t bitOf(size_t i) const {
     if (!phases_) return 0;
@@ -1093,12 +1104,7 @@ CellSet Solver::phaseMove(uint32_t P, uint32_t action, const PlanState& before, 
   // With next-step responses the shield may take any allowed move to a lower layer.
   const CellSet ends = legEnds(g_, attr, cells, &leg, /*anyLower=*/!responses_.empty());
   if (!P) return ends;
-  auto split = [&](CellIndex c, auto&& to) {
-    for (uint32_t J = P;; J = (J - 1) & P) {
-      if (comboCells(P, J, before).test(c)) to(P & ~J);
-      if (!J) break;
-    }
-  };
+  auto split = [&](CellIndex c, auto&& to) { forEachPhaseAt(P, c, before, {}, to); };
   std::vector<CellIndex> stay;
   for (CellIndex c : ends) split(c, [&](uint32_t Q) { if (Q == P) stay.push_back(c); });
   leg.forEach([&](CellIndex c) { split(c, [&](uint32_t Q) { if (Q != P) later(Q, c); }); });
@@ -1142,14 +1148,6 @@ CellSet Solver::phaseMove(uint32_t P, uint32_t action, const PlanState& before, 
 bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::map<uint32_t, CellBits>& visitedIn) {
   const size_t n = g_.cellCount();
   auto seenIn = [&](uint32_t P) -> CellBits& { return visitedIn.try_emplace(P, CellBits(n)).first->second; };
-  auto add = [](std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>>& to, uint32_t P, CellIndex c) {
-    to[P].push_back(c);
-  };
-  auto cellsOf = [](std::vector<CellIndex>& v) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    return CellSet(std::move(v));
-  };
   // A later phase entered where it cannot win: limitFirstPhase and
   // winsFrom keep the robot out of such cells.
   auto laterLost = [&](size_t pos, uint32_t P) {
@@ -1165,20 +1163,20 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
       // Inserting a smaller mask while iterating visits it later.
       for (auto it = in.begin(); it != in.end(); ++it) {
         const uint32_t P = it->first;
-        const CellSet cells = cellsOf(it->second);
+        const CellSet cells = CellSet(std::move(it->second));
         if (a.isMotion()) {
           const WinningResult& w = resultOf(P);
           const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
           if (!attr.cells.containsAll(cells)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
           CellBits leg(n);
           const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
-                                         [&](uint32_t Q, CellIndex c) { add(in, Q, c); });
+                                         [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
           visited |= leg;
           // Still in P only where none of its q need hold (elsewhere a later
           // phase took the cell on, and saw it there).
           if (P) leg &= comboCells(P, 0, step.before);
           seenIn(P) |= leg;
-          for (CellIndex c : ends) add(out, P, c);
+          for (CellIndex c : ends) out[P].push_back(c);
         } else {
           const CellBits& safe = safeIn(P, step.after, a.emits);
           for (CellIndex c : cells) {
@@ -1189,7 +1187,7 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
               for (uint32_t J = P; J; J = (J - 1) & P)
                 if (comboCells(P, J, step.before).test(c) || comboCells(P, J, step.after, a.emits).test(c)) {
                   if (!winsFrom(pos, c, P & ~J)) return P == mask_ ? failStep(pos, cells) : laterLost(pos, P);
-                  add(in, P & ~J, c);
+                  in[P & ~J].push_back(c);
                 }
               stays = comboCells(P, 0, step.after, a.emits).test(c);
             }
@@ -1204,12 +1202,12 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
                 return fail(a.label + " at " + cellName(grid_, c) + ": " + responses_[r].item->text +
                             " may be due there, and staying does not answer it (the shield would move the robot "
                             "away; docs/semantics.md)");
-            add(out, P, c);
+            out[P].push_back(c);
           }
         }
       }
       phases.clear();
-      for (auto& [P, v] : out) phases[P] = cellsOf(v);
+      for (auto& [P, v] : out) phases[P] = CellSet(std::move(v));
     }
     return true;
   };
@@ -1238,26 +1236,11 @@ bool Solver::walkPhases(CellBits& visited, ByPhase& endsByPhase) {
   const size_t n = g_.cellCount();
   std::map<uint32_t, CellBits> visitedIn;   // by phase: where the trigger of a reaction may come
   auto seenIn = [&](uint32_t P) -> CellBits& { return visitedIn.try_emplace(P, CellBits(n)).first->second; };
-  auto add = [](std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>>& to, uint32_t P, CellIndex c) {
-    to[P].push_back(c);
-  };
-  auto cellsOf = [](std::vector<CellIndex>& v) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    return CellSet(std::move(v));
-  };
-  auto split = [&](uint32_t P, CellIndex c, const PlanState& st, const std::vector<uint32_t>& events, auto&& to) {
-    if (!P) return to(0u);
-    for (uint32_t J = P;; J = (J - 1) & P) {
-      if (comboCells(P, J, st, events).test(c)) to(P & ~J);
-      if (!J) break;
-    }
-  };
   ByPhase cur;
   {
     std::map<uint32_t, std::vector<CellIndex>, std::greater<uint32_t>> in;
-    for (CellIndex c : req_.startCells) split(mask_, c, req_.startState, {}, [&](uint32_t P) { add(in, P, c); });
-    for (auto& [P, v] : in) cur[P] = cellsOf(v);
+    for (CellIndex c : req_.startCells) forEachPhaseAt(mask_, c, req_.startState, {}, [&](uint32_t P) { in[P].push_back(c); });
+    for (auto& [P, v] : in) cur[P] = CellSet(std::move(v));
   }
   for (const auto& [P, cells] : cur)
     for (CellIndex c : cells) seenIn(P).set(c);
@@ -1872,11 +1855,6 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
 // leave the robot in (and where it was).
 bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
   const size_t n = g_.cellCount();
-  auto cellsOf = [](std::vector<CellIndex>& v) {
-    std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-    return CellSet(std::move(v));
-  };
   for (;;) {
     ByPhase grown = reachable;
     for (const auto& r : m_.reactions) {
@@ -1890,7 +1868,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
         for (auto& [P, cells] : from) in[P].assign(cells.begin(), cells.end());
         for (auto it = in.begin(); it != in.end(); ++it) {
           const uint32_t P = it->first;
-          const CellSet cells = cellsOf(it->second);
+          const CellSet cells = CellSet(std::move(it->second));
           const WinningResult& w = resultOf(P);
           const Attractor& attr = w.attractors[w.attractorOf.at(step.action)];
           for (CellIndex c : cells)
@@ -1906,7 +1884,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
           for (CellIndex c : stay) out[P].push_back(c);
         }
         from.clear();
-        for (auto& [P, v] : out) from[P] = cellsOf(v);
+        for (auto& [P, v] : out) from[P] = CellSet(std::move(v));
       }
       for (const auto& [P, cells] : from) {
         const WinningResult& w = resultOf(P);
