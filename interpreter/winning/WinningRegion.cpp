@@ -212,8 +212,7 @@ class Solver {
   std::string persistNote(const MissionSpec::Item& item) const {
     if (bitOf(size_t(&item - spec_.items.data()))) return "its q has held";
     if (item.triggered) return "its q held before the re-plan";
-    return "checked as G s from the start: with reactions, or with next-step responses and a q that reads an input, "
-           "G (q -> G s) is not solved in phases (docs/semantics.md)";
+    return "kept as G s from the start";
   }
   // f(P & ~J) for every set J of phase P's conjuncts (none included) whose
   // q may hold exactly, the others not, at c in `st`: the phases the robot
@@ -2298,6 +2297,42 @@ std::vector<size_t> phasedItems(const MissionSpec& spec) {
   return found;
 }
 
+// A mission whose G (q -> G s) are kept as G s from the start (phasedItems
+// left them out) and refused that way: the refusal may be conservative.
+// It stands only if the mission is refused without those conjuncts too
+// (a strategy for the mission wins the mission without them); then the
+// reason and counter-run are that solve's, true of the mission as well.
+// Otherwise neither verdict is proved: UNDECIDED, with G s's W (a part of
+// the true one) and why.
+WinningResult refuseOrUndecide(const WinningRequest& request, WinningResult asGs, const std::string& notPhased) {
+  MissionSpec relaxed = *request.spec;
+  std::string texts;
+  for (auto& item : relaxed.items)
+    if (item.kind == ConjunctKind::PersistResponse && !item.triggered) {
+      texts += (texts.empty() ? "" : ", ") + item.text;
+      item.body = StateFormula{};   // G (q -> G true): no constraint
+    }
+  if (texts.empty()) return asGs;
+  WinningRequest without = request;
+  without.spec = &relaxed;
+  WinningResult r = solveOnce(without, nullptr, 0, false);
+  if (r.cancelled || r.undecided) return r;
+  if (!r.realizable) {
+    r.safetyMs += asGs.safetyMs;
+    r.reachMs += asGs.reachMs;
+    r.reason += " (even without " + texts + ")";
+    return r;
+  }
+  asGs.undecided = true;
+  asGs.counter.reset();
+  asGs.reason = "with " + texts + " kept as G s from the start the mission is refused (" + asGs.reason +
+                ") and realizable without " + (texts.find(", ") == std::string::npos ? "it" : "them") + "; " +
+                notPhased + ": neither verdict is proved";
+  asGs.safetyMs += r.safetyMs;
+  asGs.reachMs += r.reachMs;
+  return asGs;
+}
+
 }  // namespace
 
 WinningResult getWinningRegion(const WinningRequest& request) {
@@ -2305,18 +2340,21 @@ WinningResult getWinningRegion(const WinningRequest& request) {
   // always kept (one strategy, no memory).
   Phases phases;
   if (request.exact) phases.items = phasedItems(*request.spec);
+  const size_t wanted = phases.items.size();
+  if (wanted > kMaxPersistPhased) phases.items.clear();
   const size_t k = phases.items.size();
   WinningResult always = solveOnce(request, k ? &phases : nullptr, 0, k > 0);
-  if (always.realizable || always.cancelled || always.undecided || k == 0) return always;
-  if (k > kMaxPersistPhased) {
-    WinningResult r;
-    r.reason = std::to_string(k) + " G (q -> G s) conjuncts wait for their q: deciding them exactly takes 2^" +
-               std::to_string(k) + " phases, more than the limit of 2^" + std::to_string(kMaxPersistPhased) +
-               " (kMaxPersistPhased); checked as G s from the start it is refused, which may be conservative";
-    r.winning = CellBits(request.game->cellCount());
-    r.undecided = true;
-    return r;
-  }
+  if (always.realizable || always.cancelled || always.undecided) return always;
+  if (k == 0 && !request.exact) return always;
+  if (wanted > kMaxPersistPhased)
+    return refuseOrUndecide(request, std::move(always),
+                            "deciding " + std::to_string(wanted) + " G (q -> G s) exactly takes 2^" +
+                                std::to_string(wanted) + " phases, more than the limit of 2^" +
+                                std::to_string(kMaxPersistPhased) + " (kMaxPersistPhased)");
+  if (k == 0)
+    return refuseOrUndecide(request, std::move(always),
+                            "with reactions, or with next-step responses and a q that reads an input, "
+                            "G (q -> G s) is not solved in phases (docs/semantics.md)");
   // Otherwise the exact game: each conjunct's s is kept only once its q has
   // held, and until then the robot may go where s fails, as long as
   // wherever some q may come the phase that follows wins from there. Each

@@ -1045,12 +1045,13 @@ TEST(ExactGame, ReactionCounterRunsAreViolated) {
 
 // Random worlds with the scene's mission, a reaction G (alarm -> F B) and
 // one or two G (PQ_k -> G !PY_k) (a third with a next-step response too):
-// G (q -> G s) is kept as G s there (sound, conservative), every realizable
-// mission is won under the worst slides with the alarm raised at seeded
-// times, as the checker confirms, and the refusals' counter-runs that are
-// made replay violated.
+// G (q -> G s) is kept as G s there (sound), every realizable mission is
+// won under the worst slides with the alarm raised at seeded times, as the
+// checker confirms; refused so but realizable without the G (q -> G s),
+// it reads UNDECIDED and is not run; the refusals' counter-runs that are
+// made (those of the mission without them) replay violated.
 TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
-  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
+  size_t realizable = 0, unrealizable = 0, undecided = 0, phased = 0, counters = 0;
   std::map<std::string, size_t> notes;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -1082,7 +1083,14 @@ TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
     const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
     if (!m->synth.error.empty()) continue;
-    ASSERT_FALSE(m->winning.undecided) << d.output();
+    if (m->winning.undecided) {
+      // Refused as G s, realizable without the G (q -> G s): neither
+      // verdict is claimed, and the mission is not run.
+      EXPECT_NE(d.output().find("UNDECIDED: with G (PQ"), std::string::npos) << d.output();
+      EXPECT_NE(d.output().find("not queued"), std::string::npos) << d.output();
+      ++undecided;
+      continue;
+    }
     if (m->winning.realizable) {
       ++realizable;
       phased += !m->winning.laterPhases.empty();
@@ -1117,8 +1125,8 @@ TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
   }
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
   std::printf("G (q -> G s) with a reaction: %u worlds, %zu realizable (%zu in phases), %zu unrealizable (%zu "
-              "counter-runs violated)\n",
-              count, realizable, phased, unrealizable, counters);
+              "counter-runs violated), %zu undecided\n",
+              count, realizable, phased, unrealizable, counters, undecided);
   EXPECT_GE(realizable, count / 40);
   // With a reaction, G (q -> G s) is G s from the start (getWinningRegion:
   // solved in phases, a reaction's actions and the guards its detour sets
