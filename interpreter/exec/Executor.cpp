@@ -383,10 +383,15 @@ void Executor::tickOnce() {
       // the cycle's first move: a push the shield makes now must follow that
       // move's strategy, not the finished leg's (found by ExactGame's long
       // mode: the push left the next leg's attractor).
-      const Attractor* next = nullptr;
-      if (s == bt::Status::Success && active_->recurring())
-        if (auto first = active_->synth.firstCycleMove()) next = strategyFor(*first);
-      enforceResponses(moving_, next);
+      std::vector<const Attractor*> next;
+      const bool cycleEnd = s == bt::Status::Success && active_->recurring();
+      if (cycleEnd) {
+        if (auto first = active_->synth.firstCycleMove()) next.push_back(strategyFor(*first));
+        else
+          for (uint32_t guard : active_->synth.plan.standby) next.push_back(strategyFor(guard));
+        std::erase(next, nullptr);
+      }
+      enforceResponses(moving_, cycleEnd, next);
     }
     if (!stale) noteWitnessed();
     if (s != bt::Status::Running && active_) finishPass(s);
@@ -522,7 +527,7 @@ void Executor::applyEffects(const GroundAction& a) {
 
 // ---- Motion -------------------------------------------------------------------
 
-bool Executor::shieldAllows(CellIndex from, int dir) const {
+bool Executor::shieldAllows(CellIndex from, int dir, bool limits) const {
   if (!active_) return true;
   const auto& items = active_->spec.items;
   auto endsIn = [&](const CellBits& cells) {
@@ -532,9 +537,9 @@ bool Executor::shieldAllows(CellIndex from, int dir) const {
   };
   // A phase of G (q -> G s) whose q reads an input: where q may rise on
   // the way, the move must end where the phase after it wins.
-  if (current_motion_ >= 0) {
-    const auto& limits = phase().firstPhaseLimits;
-    if (auto it = limits.find(uint32_t(current_motion_)); it != limits.end())
+  if (current_motion_ >= 0 && limits) {
+    const auto& phaseLimits = phase().firstPhaseLimits;
+    if (auto it = phaseLimits.find(uint32_t(current_motion_)); it != phaseLimits.end())
       for (const ResponseDemand& d : it->second)
         if (d.trigger.test(from) && !endsIn(d.answer)) return false;
   }
@@ -547,8 +552,8 @@ bool Executor::shieldAllows(CellIndex from, int dir) const {
   return true;
 }
 
-void Executor::startMove(int dir) {
-  if (!shieldAllows(robot_cell_, dir)) {
+void Executor::startMove(int dir, bool limits) {
+  if (!shieldAllows(robot_cell_, dir, limits)) {
     // A next-step response is due: take the allowed move that the current
     // strategy likes best, or stay if staying answers it.
     int best = -1;
@@ -556,7 +561,7 @@ void Executor::startMove(int dir) {
     const Attractor* attr = current_motion_ >= 0 ? strategyFor(uint32_t(current_motion_)) : nullptr;
     const uint8_t mask = game_->moveMask(robot_cell_);
     for (int d = 0; d < game_->directions(); ++d) {
-      if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
+      if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d, limits)) continue;
       uint32_t l = attr ? attr->layerOf(game_->step(robot_cell_, d)) : 0;
       if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
     }
@@ -610,27 +615,30 @@ bool Executor::stayingAnswersResponses() const {
   return true;
 }
 
-void Executor::enforceResponses(bool movedThisTick, const Attractor* next) {
+void Executor::enforceResponses(bool movedThisTick, bool cycleEnd, const std::vector<const Attractor*>& next) {
   if (movedThisTick) return;
   // The robot stays this step: that answers a due response only if its
   // cell already satisfies it; otherwise it must move now, by the allowed
-  // move of lowest layer of the strategy that goes on (`next`, else the
-  // current move's).
+  // move of lowest layer of the strategies that go on (at a cycle's end
+  // `next`, else the current move's).
   if (stayingAnswersResponses()) return;
   for (size_t id = 0; id < runs_.size(); ++id)
     if (runs_[id].started && !active_->synth.plan.actions[id].isMotion()) halt(static_cast<uint32_t>(id));
-  const Attractor* attr = next ? next : current_motion_ >= 0 ? strategyFor(uint32_t(current_motion_)) : nullptr;
+  std::vector<const Attractor*> goOn = next;
+  if (!cycleEnd && current_motion_ >= 0)
+    if (const Attractor* a = strategyFor(uint32_t(current_motion_))) goOn.push_back(a);
   const uint8_t mask = game_->moveMask(robot_cell_);
   int best = -1;
   uint32_t bestLayer = kNoLayer;
+  const bool limits = !cycleEnd;
   for (int d = 0; d < game_->directions(); ++d) {
-    if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d)) continue;
-    const uint32_t l = attr ? attr->layerOf(game_->step(robot_cell_, d)) : 0;
+    if (!(mask & (1u << d)) || !shieldAllows(robot_cell_, d, limits)) continue;
+    const uint32_t l = worstLayerOf(goOn, game_->step(robot_cell_, d));
     if (best < 0 || l < bestLayer) { best = d; bestLayer = l; }
   }
   if (best < 0) return;
   say("a next-step response moves " + robotName() + " now");
-  startMove(best);
+  startMove(best, limits);
 }
 
 void Executor::advanceMotion() {

@@ -120,9 +120,15 @@ class Executor final : private bt::Host, private WorldView {
   void startNextMission();
   void finishPass(bt::Status s);
   void advanceMotion();
-  void startMove(int dir);
-  bool shieldAllows(CellIndex from, int dir) const;
-  void enforceResponses(bool movedThisTick, const Attractor* next = nullptr);
+  // `limits`: whether the current move's phase limits apply (not at the
+  // push that starts a G F cycle again: the solver checks that push in every
+  // phase it may lead to, WinningRegion.cpp's run()).
+  void startMove(int dir, bool limits = true);
+  bool shieldAllows(CellIndex from, int dir, bool limits = true) const;
+  // At a G F cycle's end (`cycleEnd`) the push follows what runs next: the
+  // cycle's first move, or without one the guards of held places
+  // (`next`, worstLayerOf), as the solver plays it.
+  void enforceResponses(bool movedThisTick, bool cycleEnd = false, const std::vector<const Attractor*>& next = {});
   // Every next-step response due now is answered if the robot stays put.
   bool stayingAnswersResponses() const;
   void applyEffects(const GroundAction& a);

@@ -135,6 +135,15 @@ struct Attractor {
   // The Γ layer of c, kNoLayer outside: what callers read.
   uint32_t layerOf(CellIndex c) const { return cells.test(c) ? layers.get(c) : kNoLayer; }
 };
+// The highest of c's layers in `strategies` (kNoLayer outside any; 0 with
+// none): how the shield ranks a push that every one of them must go on
+// from (the push at a G F cycle's end, WinningRegion.cpp's run() and
+// Executor::enforceResponses).
+inline uint32_t worstLayerOf(const std::vector<const Attractor*>& strategies, CellIndex c) {
+  uint32_t worst = 0;
+  for (const Attractor* a : strategies) worst = std::max(worst, a->layerOf(c));
+  return worst;
+}
 // How a long search is watched and stopped: progress on a terminal after
 // half a second, Ctrl-C at the prompt (docs/cli.md). Both are optional and
 // looked at every 64 rounds (about 5 ms on a 10^4×10^4 grid).

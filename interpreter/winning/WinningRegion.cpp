@@ -2176,15 +2176,21 @@ WinningResult Solver::run() {
         for (const ResponseDemand& d : w.responseLimits) {
           if (!d.trigger.test(h) || d.answer.test(h)) continue;
           // The push the shield makes: the answering move of lowest layer in
-          // the cycle's first move (Executor::enforceResponses), else the
-          // first answering move.
+          // the cycle's first move (Executor::enforceResponses), else in
+          // the guards of held places.
           auto outcomes = [&](int dir) {
             std::vector<CellIndex> outs;
             g_.forEachOutcome(h, dir, [&](CellIndex o) { outs.push_back(o); });
             return outs;
           };
+          // Without a first move, the guards of held places go on (the
+          // highest of their layers ranks the push: worstLayerOf).
           const std::optional<uint32_t> nextAction = m_.firstCycleMove();
-          const Attractor* next = nextAction ? &w.attractors[w.attractorOf.at(*nextAction)] : nullptr;
+          std::vector<const Attractor*> next;
+          if (nextAction) next.push_back(&w.attractors[w.attractorOf.at(*nextAction)]);
+          else
+            for (uint32_t guard : m_.plan.standby)
+              if (auto it = w.attractorOf.find(guard); it != w.attractorOf.end()) next.push_back(&w.attractors[it->second]);
           int best = -1;
           uint32_t bestLayer = kNoLayer;
           const uint8_t mask = g_.moveMask(h);
@@ -2193,7 +2199,7 @@ WinningResult Solver::run() {
             bool answers = true;
             for (CellIndex o : outcomes(dir)) answers = answers && d.answer.test(o);
             if (!answers) continue;
-            const uint32_t l = next ? next->layerOf(g_.step(h, dir)) : 0;
+            const uint32_t l = worstLayerOf(next, g_.step(h, dir));
             if (best < 0 || l < bestLayer) { best = dir; bestLayer = l; }
           }
           if (best < 0) continue;   // no answering move: h is not in the safe set
@@ -2203,26 +2209,31 @@ WinningResult Solver::run() {
           // Where the push lands some q of the phase may hold: the cycle
           // then starts again in the phase after them (found by
           // ExactGame.PersistWithResponsesMatchesThePhasedInputGame).
+          // An input may also raise some q at h while the push is on its
+          // way (the shield keeps no phase limits here: this check is the
+          // push's); the phases it may then be in at o are those from the
+          // phases it may be in at h.
           const PlanState& again = cycleAt_ < chain_.size() ? m_.plan.steps[chain_[cycleAt_]].before : m_.endState;
-          for (CellIndex o : outcomes(best))
-            for (uint32_t J = P;; J = (J - 1) & P) {
-              if (!P || comboCells(P, J, again).test(o)) {
-                const uint32_t Q = P & ~J;
-                const WinningResult& wq = resultOf(Q);
-                for (const auto& [action, idx] : wq.attractorOf) {
-                  const bool runs = nextAction ? action == *nextAction : cycleMoves.count(action) > 0;
-                  if (runs && !wq.attractors[idx].cells.test(o)) {
-                    if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
-                    fail("the cycle may end at " + cellName(grid_, h) +
-                         ", where a next-step response may push the robot to " + cellName(grid_, o) +
-                         " before the cycle starts again, and " + m_.plan.actions[action].label +
-                         " cannot be won from there" + (Q == mask_ ? "" : " (after " + phasedText(mask_ & ~Q) + ")"));
-                    return finish();
-                  }
+          std::set<uint32_t> atH{P};
+          forEachPhaseAt(P, h, again, {}, [&](uint32_t X) { atH.insert(X); });
+          for (CellIndex o : outcomes(best)) {
+            std::set<uint32_t> atO;
+            for (uint32_t X : atH) forEachPhaseAt(X, o, again, {}, [&](uint32_t Q) { atO.insert(Q); });
+            for (uint32_t Q : atO) {
+              const WinningResult& wq = resultOf(Q);
+              for (const auto& [action, idx] : wq.attractorOf) {
+                const bool runs = nextAction ? action == *nextAction : cycleMoves.count(action) > 0;
+                if (runs && !wq.attractors[idx].cells.test(o)) {
+                  if (!res_.counter && res_.counterNote.empty()) counterPlay(req_.startCells);
+                  fail("the cycle may end at " + cellName(grid_, h) +
+                       ", where a next-step response may push the robot to " + cellName(grid_, o) +
+                       " before the cycle starts again, and " + m_.plan.actions[action].label +
+                       " cannot be won from there" + (Q == mask_ ? "" : " (after " + phasedText(mask_ & ~Q) + ")"));
+                  return finish();
                 }
               }
-              if (!J) break;
             }
+          }
         }
       }
     }
@@ -2272,16 +2283,18 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 }
 
 // The G (q -> G s) conjuncts solved exactly in phases: those not yet
-// triggered, in a mission without reactions and, with next-step
-// responses, only when no q reads an input. An input in q can raise it
-// while the robot is between cells, after the phase chose its move: where
-// it may rise, the phase's moves must end where the later phase wins
-// (Solver::limitFirstPhase, firstPhaseLimits). The others are kept as G s
-// from the start (sound, conservative; docs/semantics.md says why: a
-// reaction's actions and the guards its detour sets going would have to be
-// walked in every phase, and the shield's push at a cycle's end would have
-// to keep a phase's limits; found in review).
-std::vector<size_t> phasedItems(const MissionSpec& spec) {
+// triggered, in a mission without reactions and, with next-step responses
+// and a q that reads an input, only when every action is a move. An input
+// in q can raise it while the robot is between cells, after the phase
+// chose its move: where it may rise, the phase's moves must end where the
+// later phase wins (Solver::limitFirstPhase, firstPhaseLimits), and the
+// push at a cycle's end is checked in every phase it may lead to (run()).
+// The others are kept as G s from the start (refuseOrUndecide;
+// docs/semantics.md says why: a reaction's actions and the guards its
+// detour sets going would have to be walked in every phase, found in
+// review; and the pushes made while another action runs are not checked
+// against the phases).
+std::vector<size_t> phasedItems(const MissionSpec& spec, const SynthesizedMission& mission) {
   std::vector<size_t> found;
   bool responses = false, inputs = false;
   for (size_t i = 0; i < spec.items.size(); ++i) {
@@ -2293,7 +2306,9 @@ std::vector<size_t> phasedItems(const MissionSpec& spec) {
       inputs = inputs || item.trigger.mentions(AtomRef::Kind::Input);
     }
   }
-  if (responses && inputs) return {};
+  if (responses && inputs)
+    for (const auto& a : mission.plan.actions)
+      if (!a.isMotion()) return {};
   return found;
 }
 
@@ -2339,7 +2354,7 @@ WinningResult getWinningRegion(const WinningRequest& request) {
   // G (q -> G s) kept as G s from the start: when that wins, s is simply
   // always kept (one strategy, no memory).
   Phases phases;
-  if (request.exact) phases.items = phasedItems(*request.spec);
+  if (request.exact) phases.items = phasedItems(*request.spec, *request.mission);
   const size_t wanted = phases.items.size();
   if (wanted > kMaxPersistPhased) phases.items.clear();
   const size_t k = phases.items.size();
@@ -2353,8 +2368,8 @@ WinningResult getWinningRegion(const WinningRequest& request) {
                                 std::to_string(kMaxPersistPhased) + " (kMaxPersistPhased)");
   if (k == 0)
     return refuseOrUndecide(request, std::move(always),
-                            "with reactions, or with next-step responses and a q that reads an input, "
-                            "G (q -> G s) is not solved in phases (docs/semantics.md)");
+                            "with reactions, or with next-step responses, a q that reads an input and actions "
+                            "other than moves, G (q -> G s) is not solved in phases (docs/semantics.md)");
   // Otherwise the exact game: each conjunct's s is kept only once its q has
   // held, and until then the robot may go where s fails, as long as
   // wherever some q may come the phase that follows wins from there. Each

@@ -791,20 +791,26 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
               count, realizable, unrealizable, together, safeSets);
 }
 
-// The input game with a bit per G (Q_k -> G !Y_k) (q reading no input): a
-// state is c * 2^K + bits, the bits gain those whose Q holds where the
-// robot arrives, and Y_k is unsafe once bit k is set.
+// The input game with a bit per G (Q_k -> G !Y_k), or G (Q_k & i_k ->
+// G !Y_k) where input[k] (i_k an input of its own): a state is c * 2^K +
+// bits, the bits gain those whose Q holds where the robot arrives (for an
+// input, those the environment raises there, at rest, where the robot sees
+// it, or while the robot is on its way from or to a Q_k cell, where it does
+// not: MaskGame), and Y_k is unsafe once bit k is set.
 struct PhasedInputGame {
   const InputGame& in;
   std::vector<Cells> q, y;
+  std::vector<bool> input;
   uint32_t width() const { return uint32_t(1) << q.size(); }
   uint32_t states() const { return uint32_t(in.b.size()) * width(); }
-  uint32_t forced(uint32_t c) const {
+  uint32_t bitsWhere(uint32_t c, bool inputs) const {
     uint32_t out = 0;
     for (size_t k = 0; k < q.size(); ++k)
-      if (q[k][c]) out |= uint32_t(1) << k;
+      if (q[k][c] && input[k] == inputs) out |= uint32_t(1) << k;
     return out;
   }
+  uint32_t forced(uint32_t c) const { return bitsWhere(c, false); }
+  uint32_t raisable(uint32_t c) const { return bitsWhere(c, true); }
   uint32_t start(uint32_t c) const { return c * width() + forced(c); }
   bool safe(const Cells& base, uint32_t st) const {
     const uint32_t c = st / width(), bits = st % width();
@@ -818,14 +824,19 @@ struct PhasedInputGame {
     for (uint32_t st = 0; st < states(); ++st) {
       const uint32_t c = st / width(), bits = st % width();
       if (!in.b.isFree(c)) continue;
+      const uint32_t w = width();
+      if (!MaskGame::everyRaise(bits, raisable(c) & ~bits, [&](uint32_t v) { return v == bits || x[c * w + v]; }))
+        continue;
       bool every = true;
       for (unsigned v = 0; v < 4 && every; ++v) {
         bool some = false;
         for (const auto& act : in.b.actions(c)) {
           bool ok = true;
           for (uint32_t n : act)
-            ok = ok && x[n * width() + (bits | forced(n))] && (!in.due(0, c, v) || in.answer[0][n]) &&
-                 (!in.due(1, c, v) || in.answer[1][n]);
+            ok = ok &&
+                 MaskGame::everyRaise(bits | forced(n), (raisable(c) | raisable(n)) & ~bits,
+                                      [&](uint32_t r) { return bool(x[n * w + r]); }) &&
+                 (!in.due(0, c, v) || in.answer[0][n]) && (!in.due(1, c, v) || in.answer[1][n]);
           some = some || ok;
         }
         every = some;
@@ -859,13 +870,14 @@ struct PhasedInputGame {
 };
 
 // Random worlds with the scene's G !Z & G F P1 & ..., two next-step
-// responses over two inputs and one or two G (Q_k -> G !Y_k): btsynth's
+// responses over two inputs and one or two G (Q_k -> G !Y_k), a third of
+// the q reading an input of its own (Q_k & i_k): btsynth's
 // verdict (the responses' demands limiting the moves of every phase) equals
 // the phased input game's, every realizable mission is won against the
 // worst slides and a seeded input schedule, and refusals replay as
 // violated runs.
 TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
-  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0;
+  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0, withInput = 0, phasedWithInput = 0;
   std::map<std::string, size_t> notes;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -890,13 +902,17 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
     region("A2", a2);
     const size_t persists = 1 + rng() % 2;
     std::vector<std::vector<uint32_t>> pq, py;
+    std::vector<bool> inputs;
     std::string mission = s.mission;
     for (size_t k = 0; k < persists; ++k) {
+      const std::string K = std::to_string(k + 1);
       pq.push_back(cells(3));
       py.push_back(cells(4));
-      region("PQ" + std::to_string(k + 1), pq.back());
-      region("PY" + std::to_string(k + 1), py.back());
-      mission += " & G (PQ" + std::to_string(k + 1) + " -> G !PY" + std::to_string(k + 1) + ")";
+      inputs.push_back(rng() % 3 == 0);
+      region("PQ" + K, pq.back());
+      region("PY" + K, py.back());
+      if (inputs.back()) extra += "input i" + K + "\n";
+      mission += " & G (PQ" + K + (inputs.back() ? " & i" + K : "") + " -> G !PY" + K + ")";
     }
     const std::string decl = s.declarations.substr(0, at) + extra + s.declarations.substr(at);
     int form[2];
@@ -920,7 +936,7 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
       game.answer[r] = Cells(n, negated[r]);
       for (uint32_t c : r == 0 ? a1 : a2) game.answer[r][c] = !negated[r];
     }
-    PhasedInputGame phasedGame{game, {}, {}};
+    PhasedInputGame phasedGame{game, {}, {}, inputs};
     for (size_t k = 0; k < persists; ++k) {
       phasedGame.q.emplace_back(n, false);
       phasedGame.y.emplace_back(n, false);
@@ -954,11 +970,20 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
     }
     ++realizable;
     phased += !m->winning.laterPhases.empty();
+    const bool anyInput = std::find(inputs.begin(), inputs.end(), true) != inputs.end();
+    withInput += anyInput;
+    phasedWithInput += anyInput && !m->winning.laterPhases.empty();
     std::string schedule;
     std::mt19937 times(seed * 7 + 1);
     for (int k = 0; k < 12; ++k)
       schedule += "at " + std::to_string(1 + times() % 60) + "." + std::to_string(times() % 10) + " s set " +
                   (times() % 2 ? "a" : "b") + (times() % 2 ? " true\n" : " false\n");
+    // Each q's input rises at seeded times, mid-move as likely as not.
+    for (size_t k = 0; k < persists; ++k)
+      if (inputs[k])
+        for (int j = 0; j < 2; ++j)
+          schedule += "at " + std::to_string(times() % 20) + "." + std::to_string(times() % 10) + " s set i" +
+                      std::to_string(k + 1) + (j % 2 ? " false\n" : " true\n");
     std::string runOut;
     SessionOptions worst;
     worst.worstSlides = true;
@@ -966,8 +991,9 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
   }
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
   std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
-  std::printf("G (q -> G s) with next-step responses: %u worlds, %zu realizable (%zu in phases), %zu unrealizable\n",
-              count, realizable, phased, unrealizable);
+  std::printf("G (q -> G s) with next-step responses: %u worlds, %zu realizable (%zu in phases; %zu with a q that "
+              "reads an input, %zu of them in phases), %zu unrealizable\n",
+              count, realizable, phased, withInput, phasedWithInput, unrealizable);
   EXPECT_GE(realizable, count / 40);   // responses over two inputs refuse most (5.7 % won in the long mode)
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(phased, count / 200);
