@@ -51,7 +51,8 @@ add_library(btsynth_winning STATIC
   winning/Cut.cpp
   winning/WinningRegion.cpp
   winning/ProductGame.cpp
-  winning/ProductStrategy.cpp)
+  winning/ProductStrategy.cpp
+  winning/VisitGame.cpp)
 target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRIVATE Threads::Threads)
 
 add_library(btsynth_trace STATIC trace/TraceWriter.cpp)

@@ -16,6 +16,8 @@ inline constexpr std::string_view kTree = "behavior tree";
 inline constexpr std::string_view kPlan = "plan";
 inline constexpr std::string_view kCycle = "each cycle";
 inline constexpr std::string_view kOn = "on";                   // "  on TRIGGER: ..."
+// F goals planned in another order than written (SessionState::planMission).
+inline constexpr std::string_view kGoalOrder = "goal order";
 inline constexpr std::string_view kWinning = "winning set";
 inline constexpr std::string_view kUnrealizable = "UNREALIZABLE";
 // Too costly to decide (WinningResult::undecided): neither verdict holds.
@@ -25,7 +27,7 @@ inline constexpr std::string_view kQueued = "queued";           // "  queued: ru
 inline constexpr std::string_view kNotQueued = "not queued";
 
 // Every label, in the order the lines come.
-inline constexpr std::array kLabels = {kTree,          kPlan,       kCycle, kOn,     kWinning,  kUnrealizable,
-                                       kUndecided,     kTook,       kQueued, kNotQueued};
+inline constexpr std::array kLabels = {kTree,      kPlan,     kCycle, kOn,     kGoalOrder, kWinning,
+                                       kUnrealizable, kUndecided, kTook, kQueued, kNotQueued};
 
 }  // namespace btsynth::interp::report

@@ -13,6 +13,7 @@
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
+#include "interpreter/winning/VisitGame.h"
 #include "interpreter/winning/WinningRegion.h"
 #include "lang/Classifier.h"
 #include "lang/Parser.h"
@@ -104,8 +105,110 @@ std::variant<MissionSpec, Diagnostic> SessionState::resolveSpec(const lang::Clas
   return spec;
 }
 
+namespace {
+// Orders of the F goals tried for a refused mission, the written one
+// included: every order of up to four goals (4! = 24).
+constexpr size_t kMaxGoalOrders = 24;
+}  // namespace
+
 SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
                                                 const PlanState& start, const CellSet& startCells) {
+  Planned p = planOnce(name, spec, start, startCells);
+  if (p.cancelled || !p.synth.ok() || p.winning.realizable || p.winning.undecided) return p;
+  std::vector<size_t> goals;   // the F conjuncts, by position in spec.items
+  for (size_t i = 0; i < spec.items.size(); ++i)
+    if (spec.items[i].kind == lang::ConjunctKind::Reach) goals.push_back(i);
+  if (goals.size() < 2) return p;
+  auto goalTexts = [&](const MissionSpec& s) {
+    std::string out;
+    for (size_t i : goals) out += (out.empty() ? "" : ", ") + s.items[i].text;
+    return out;
+  };
+  // Every other order of the goals, in lexicographic order of positions
+  // (the written one is the first), while they are at most kMaxGoalOrders.
+  size_t orders = 1;
+  for (size_t k = 2; k <= goals.size(); ++k) orders *= k;
+  if (orders <= kMaxGoalOrders) {
+    std::vector<size_t> perm(goals.size());
+    for (size_t k = 0; k < perm.size(); ++k) perm[k] = k;
+    while (std::next_permutation(perm.begin(), perm.end())) {
+      MissionSpec other = spec;
+      for (size_t k = 0; k < goals.size(); ++k) other.items[goals[k]] = spec.items[goals[perm[k]]];
+      Planned q = planOnce(name, other, start, startCells);
+      if (q.cancelled) return q;
+      if (q.synth.ok() && q.winning.realizable) return q;
+    }
+  }
+  // No order wins (or too many to try). A strategy may still choose the
+  // next goal as the run goes. Where the mission is G conjuncts and F goals
+  // of places, with moves only, the game of the goals visited decides it.
+  if (auto visit = visitGame(spec, p.synth, start, startCells)) {
+    if (visit->wins) {
+      p.winning.undecided = true;
+      p.winning.counter.reset();
+      p.winning.reason = "a strategy that chooses the next F goal as the run goes wins (the game of the goals "
+                         "visited), but no order of them does, and the tree visits its goals in one order " +
+                         std::string(orders <= kMaxGoalOrders ? "(all " + std::to_string(orders) + " tried" : "(the written one tried") +
+                         "; docs/semantics.md). In the written order: " + p.winning.reason;
+    } else {
+      p.winning.reason += "; no order of " + goalTexts(spec) + " wins, fixed or chosen as the run goes (from " +
+                          cellText(*visit->lostFrom) + ")";
+    }
+    return p;
+  }
+  // Otherwise the refusal is true only if the mission is refused with one
+  // F goal alone (the others as F true).
+  for (size_t keep : goals) {
+    MissionSpec alone = spec;
+    for (size_t i : goals)
+      if (i != keep) alone.items[i].body = StateFormula{};
+    Planned q = planOnce(name, alone, start, startCells);
+    if (q.cancelled) return q;
+    if (q.synth.ok() && !q.winning.realizable && !q.winning.undecided) {
+      // Its reason first: it holds whatever the order.
+      p.winning.reason = "with " + spec.items[keep].text + " alone: " + q.winning.reason + " (in the written order: " +
+                         p.winning.reason + ")";
+      return p;
+    }
+  }
+  p.winning.undecided = true;
+  p.winning.counter.reset();
+  p.winning.reason = (orders <= kMaxGoalOrders ? "refused in each of the " + std::to_string(orders) +
+                                                     " orders of its F goals (" + goalTexts(spec) + ")"
+                                               : "refused with its " + std::to_string(goals.size()) +
+                                                     " F goals in the written order (more than " +
+                                                     std::to_string(kMaxGoalOrders) + " orders: not tried)") +
+                     ", and each goal alone is realizable: a strategy that chooses the next goal as the run goes "
+                     "may win (not tried; docs/semantics.md). In the written order: " + p.winning.reason;
+  return p;
+}
+
+std::optional<VisitGameResult> SessionState::visitGame(const MissionSpec& spec, const SynthesizedMission& synth,
+                                                      const PlanState& start, const CellSet& startCells) const {
+  for (const auto& a : synth.plan.actions)
+    if (!a.isMotion()) return std::nullopt;
+  auto onlyCells = [](const StateFormula& f) {
+    for (const auto& atom : f.atoms())
+      if (atom.kind != AtomRef::Kind::RobotIn && atom.kind != AtomRef::Kind::True && atom.kind != AtomRef::Kind::False)
+        return false;
+    return true;
+  };
+  VisitGameRequest req;
+  req.game = game_.get();
+  req.good = freeCells(*game_);
+  req.start = startCells;
+  for (const auto& item : spec.items) {
+    if (!onlyCells(item.body)) return std::nullopt;
+    if (item.kind == lang::ConjunctKind::Safety) req.good &= cellsWhere(*game_, item.body, start, true);
+    else if (item.kind == lang::ConjunctKind::Reach) req.goals.push_back(cellsWhere(*game_, item.body, start, true));
+    else return std::nullopt;
+  }
+  if (req.goals.size() > kMaxVisitGoals) return std::nullopt;
+  return solveVisitGame(req);
+}
+
+SessionState::Planned SessionState::planOnce(const std::string& name, const MissionSpec& spec,
+                                             const PlanState& start, const CellSet& startCells) {
   Planned p;
   p.spec = spec;
   const auto t0 = std::chrono::steady_clock::now();
@@ -219,6 +322,18 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
     out_ << "  " << report::kCycle << ": " << planText(record->synth.cycleSteps) << '\n';
   for (const auto& r : record->synth.reactions)
     out_ << "  " << report::kOn << " " << record->spec.items[r.item].trigger.text << ": " << planText(r.steps) << '\n';
+  {
+    std::string order;
+    size_t last = 0;
+    bool written = true;
+    for (const auto& item : record->spec.items)
+      if (item.kind == lang::ConjunctKind::Reach) {
+        written = written && (order.empty() || item.conjunct > last);
+        last = item.conjunct;
+        order += (order.empty() ? "" : ", ") + item.text;
+      }
+    if (!written) out_ << "  " << report::kGoalOrder << ": " << order << " (the written order is refused)\n";
+  }
   if (record->winning.realizable) {
     std::string from;
     for (CellIndex c : record->startCells) from += (from.empty() ? "" : ", ") + cellText(c);

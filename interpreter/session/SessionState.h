@@ -21,6 +21,7 @@
 #include "interpreter/session/Session.h"
 #include "interpreter/trace/TraceWriter.h"
 #include "interpreter/winning/Game.h"
+#include "interpreter/winning/VisitGame.h"
 #include "lang/Ast.h"
 #include "lang/Diagnostic.h"
 #include "world/GridWorld.h"
@@ -183,9 +184,19 @@ class SessionState {
     double synthMs = 0;
   };
   std::variant<MissionSpec, lang::Diagnostic> resolveSpec(const lang::ClassifiedMission& c);
-  // Synthesis and the winning set from `start` (Ctrl-C and progress included).
+  // Synthesis and the winning set from `start` (Ctrl-C and progress
+  // included). A mission refused with its F goals in the written order is
+  // planned in the other orders (up to kMaxGoalOrders), and the first order
+  // that wins is taken; refused in every one, the refusal stands only if
+  // some F goal alone is refused, else it reads UNDECIDED (docs/semantics.md,
+  // "The order of F goals").
   Planned planMission(const std::string& name, const MissionSpec& spec, const PlanState& start,
                       const CellSet& startCells);
+  Planned planOnce(const std::string& name, const MissionSpec& spec, const PlanState& start, const CellSet& startCells);
+  // The game of the goals visited for a mission of G conjuncts and F goals
+  // of places with moves only (winning/VisitGame.h); none for any other.
+  std::optional<VisitGameResult> visitGame(const MissionSpec& spec, const SynthesizedMission& synth,
+                                           const PlanState& start, const CellSet& startCells) const;
   // Where `m` gives way: its (re-)plan's predicted end.
   PlanState predictionAfter(const MissionRecord& m) const;
   void runAndReport(const RunLimit& limit);

@@ -2290,16 +2290,19 @@ WinningResult solveOnce(const WinningRequest& request, const Phases* phases, uin
 // later phase wins (Solver::limitFirstPhase, firstPhaseLimits), and the
 // push at a cycle's end is checked in every phase it may lead to (run()).
 // The others are kept as G s from the start (refuseOrUndecide;
-// docs/semantics.md says why: a reaction's actions and the guards its
-// detour sets going would have to be walked in every phase, found in
-// review; and the pushes made while another action runs are not checked
-// against the phases).
-std::vector<size_t> phasedItems(const MissionSpec& spec, const SynthesizedMission& mission) {
+// docs/semantics.md says why: a reaction's actions and the guards of held
+// places, which a detour or a response's push sets going, would have to be
+// limited and walked in every phase, found in review; and the pushes made
+// while another action runs are not checked against the phases).
+std::vector<size_t> phasedItems(const MissionSpec& spec, const SynthesizedMission& mission, std::string& whyNot) {
   std::vector<size_t> found;
   bool responses = false, inputs = false;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     const auto& item = spec.items[i];
-    if (item.kind == ConjunctKind::Reaction) return {};
+    if (item.kind == ConjunctKind::Reaction) {
+      whyNot = "with a reaction (" + item.text + ")";
+      return {};
+    }
     responses = responses || item.kind == ConjunctKind::NextResponse;
     if (item.kind == ConjunctKind::PersistResponse && !item.triggered) {
       found.push_back(i);
@@ -2308,7 +2311,19 @@ std::vector<size_t> phasedItems(const MissionSpec& spec, const SynthesizedMissio
   }
   if (responses && inputs)
     for (const auto& a : mission.plan.actions)
-      if (!a.isMotion()) return {};
+      if (!a.isMotion()) {
+        whyNot = "with next-step responses, a q that reads an input and an action other than a move (" + a.label + ")";
+        return {};
+      }
+  // The guards of held places (run when a response pushes the robot off
+  // one) are neither limited nor walked in the phases (found in review: a
+  // G F cycle of held places, `G (Q -> G !Q) & G (a -> X !H) & GF P`,
+  // was called realizable and its guard walked into Q).
+  if (!mission.plan.standby.empty()) {
+    whyNot = "with places that hold where the plan reaches them, guarded by " +
+             mission.plan.actions[mission.plan.standby.front()].label + " (run when the robot is pushed off)";
+    return {};
+  }
   return found;
 }
 
@@ -2325,7 +2340,8 @@ WinningResult refuseOrUndecide(const WinningRequest& request, WinningResult asGs
   for (auto& item : relaxed.items)
     if (item.kind == ConjunctKind::PersistResponse && !item.triggered) {
       texts += (texts.empty() ? "" : ", ") + item.text;
-      item.body = StateFormula{};   // G (q -> G true): no constraint
+      item.kind = ConjunctKind::Safety;   // G true: no constraint (and the counter-run is made)
+      item.body = StateFormula{};
     }
   if (texts.empty()) return asGs;
   WinningRequest without = request;
@@ -2354,7 +2370,8 @@ WinningResult getWinningRegion(const WinningRequest& request) {
   // G (q -> G s) kept as G s from the start: when that wins, s is simply
   // always kept (one strategy, no memory).
   Phases phases;
-  if (request.exact) phases.items = phasedItems(*request.spec, *request.mission);
+  std::string whyNot;
+  if (request.exact) phases.items = phasedItems(*request.spec, *request.mission, whyNot);
   const size_t wanted = phases.items.size();
   if (wanted > kMaxPersistPhased) phases.items.clear();
   const size_t k = phases.items.size();
@@ -2368,8 +2385,7 @@ WinningResult getWinningRegion(const WinningRequest& request) {
                                 std::to_string(kMaxPersistPhased) + " (kMaxPersistPhased)");
   if (k == 0)
     return refuseOrUndecide(request, std::move(always),
-                            "with reactions, or with next-step responses, a q that reads an input and actions "
-                            "other than moves, G (q -> G s) is not solved in phases (docs/semantics.md)");
+                            whyNot + ", G (q -> G s) is not solved in phases (docs/semantics.md)");
   // Otherwise the exact game: each conjunct's s is kept only once its q has
   // held, and until then the robot may go where s fails, as long as
   // wherever some q may come the phase that follows wins from there. Each

@@ -24,6 +24,7 @@
 #include "interpreter/check/TraceCheck.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/Cut.h"
+#include "interpreter/winning/VisitGame.h"
 
 namespace btsynth::interp::test {
 namespace {
@@ -791,6 +792,143 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
               count, realizable, unrealizable, together, safeSets);
 }
 
+// ---- The order of F goals -------------------------------------------------
+
+// The game of the goals visited, explicit: a state is (c, the goals visited
+// V); arriving at a cell visits its goals; the mission is won once every
+// goal is visited, the robot having stayed where the G conjuncts hold.
+struct VisitGame {
+  const BruteGame& b;
+  Cells good;
+  std::vector<Cells> goals;
+  uint32_t at(uint32_t c) const {
+    uint32_t m = 0;
+    for (size_t i = 0; i < goals.size(); ++i)
+      if (goals[i][c]) m |= uint32_t(1) << i;
+    return m;
+  }
+  bool wins(uint32_t start) const {
+    const uint32_t full = (uint32_t(1) << goals.size()) - 1, n = uint32_t(b.size());
+    std::vector<Cells> won(full + 1, Cells(n, false));
+    for (uint32_t c = 0; c < n; ++c) won[full][c] = good[c] && b.isFree(c);
+    for (uint32_t V = full; V-- > 0;) {
+      // The value of arriving at n with V visited.
+      auto value = [&](uint32_t c) { return (at(c) & ~V) ? bool(won[V | at(c)][c]) : bool(won[V][c]); };
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (uint32_t c = 0; c < n; ++c) {
+          if (won[V][c] || !good[c] || !b.isFree(c) || (at(c) & ~V)) continue;
+          for (const auto& a : b.actions(c)) {
+            bool all = true;
+            for (uint32_t o : a) all = all && good[o] && value(o);
+            if (all) { won[V][c] = true; grew = true; break; }
+          }
+        }
+      }
+    }
+    return good[start] && won[at(start)][start];
+  }
+};
+
+// Random worlds with G !Z & F P1 & F P2 (& F P3) (G (Q -> G !Y) makes
+// the order matter in a third of them: it is not in the visit game, so
+// there only the orders are tried): where the visit game is lost the
+// mission is refused; where it is won, it is realizable (some order of its
+// goals wins) or UNDECIDED (only an order chosen as the run goes wins),
+// never refused; every realizable mission is won under the worst slides.
+TEST(ExactGame, FGoalsInAnyOrderMatchTheVisitGame) {
+  size_t realizable = 0, unrealizable = 0, undecided = 0, reordered = 0, persisted = 0, visitStarts = 0;
+  const uint32_t count = worldCount();
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 6000000);
+    std::mt19937 rng(seed * 13 + 7);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    const size_t k = std::min<size_t>(s.targets.size(), 2 + rng() % 2);
+    std::string mission;
+    for (size_t z = 0; z < s.zones.size(); ++z) mission += "G !Z" + std::to_string(z + 1) + " & ";
+    std::vector<std::string> fs;
+    for (size_t t = 0; t < k; ++t) fs.push_back("F P" + std::to_string(t + 1));
+    std::shuffle(fs.begin(), fs.end(), rng);
+    for (size_t t = 0; t < k; ++t) mission += (t ? " & " : "") + fs[t];
+    const bool persist = rng() % 3 == 0;
+    std::string decl = s.declarations;
+    if (persist) {
+      // Once P1 is visited, Y is out of bounds.
+      const auto at = decl.find("robot R at");
+      decl = decl.substr(0, at) + "region Y = " + cellText(s.cols, uint32_t(rng() % n)) + " " +
+             cellText(s.cols, uint32_t(rng() % n)) + "\n" + decl.substr(at);
+      mission += " & G (P1 -> G !Y)";
+    }
+    const std::string script = decl + "mission m: " + mission + "\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    if (!m->synth.error.empty()) continue;
+    if (!persist) {
+      BruteGame b(*d.state.world());
+      VisitGame game{b, Cells(n, true), {}};
+      for (const auto& z : s.zones)
+        for (uint32_t c : z) game.good[c] = false;
+      for (size_t t = 0; t < k; ++t) {
+        game.goals.emplace_back(n, false);
+        for (uint32_t c : s.targets[t]) game.goals.back()[c] = true;
+      }
+      const bool wins = game.wins(s.start);
+      // The word-parallel visit game (winning/VisitGame.h) from every start.
+      VisitGameRequest req;
+      req.game = d.state.game();
+      req.good = CellBits(n);
+      for (uint32_t c = 0; c < n; ++c)
+        if (game.good[c] && b.isFree(c)) req.good.set(c);
+      for (const Cells& goal : game.goals) {
+        req.goals.emplace_back(n);
+        for (uint32_t c = 0; c < n; ++c)
+          if (goal[c]) req.goals.back().set(c);
+      }
+      for (uint32_t c = 0; c < n; ++c) {
+        if (!b.isFree(c)) continue;
+        req.start = CellSet::single(c);
+        ASSERT_EQ(solveVisitGame(req).wins, game.wins(c)) << "from " << cellText(s.cols, c) << "\n" << d.output();
+        ++visitStarts;
+      }
+      if (!wins) ASSERT_TRUE(!m->winning.realizable && !m->winning.undecided) << d.output();
+      else ASSERT_TRUE(m->winning.realizable || m->winning.undecided) << d.output();
+      if (m->winning.undecided)
+        EXPECT_NE(m->winning.reason.find("chooses the next F goal as the run goes wins"), std::string::npos) << d.output();
+    } else {
+      persisted += 1;
+    }
+    if (m->winning.undecided) {
+      ++undecided;
+      continue;
+    }
+    if (!m->winning.realizable) {
+      ++unrealizable;
+      continue;
+    }
+    ++realizable;
+    // Planned in another order than the written one.
+    std::string written;
+    for (const auto& item : m->spec.items)
+      if (item.kind == lang::ConjunctKind::Reach) written += item.text + ",";
+    std::string asWritten;
+    for (const auto& f : fs) asWritten += f + ",";
+    reordered += written != asWritten;
+    std::string runOut;
+    SessionOptions worst;
+    worst.worstSlides = true;
+    ASSERT_TRUE(runsSatisfy(script, worst, runOut, false)) << runOut;
+  }
+  std::printf("F goals in any order: %u worlds (%zu with G (P1 -> G !Y)), %zu realizable (%zu in another order "
+              "than written), %zu unrealizable, %zu undecided; the visit game compared from %zu starts\n",
+              count, persisted, realizable, reordered, unrealizable, undecided, visitStarts);
+  EXPECT_GE(realizable, count / 10);
+  EXPECT_GE(unrealizable, count / 20);
+  EXPECT_GE(reordered, count / 200);
+}
+
 // The input game with a bit per G (Q_k -> G !Y_k), or G (Q_k & i_k ->
 // G !Y_k) where input[k] (i_k an input of its own): a state is c * 2^K +
 // bits, the bits gain those whose Q holds where the robot arrives (for an
@@ -877,7 +1015,7 @@ struct PhasedInputGame {
 // worst slides and a seeded input schedule, and refusals replay as
 // violated runs.
 TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
-  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0, withInput = 0, phasedWithInput = 0;
+  size_t realizable = 0, unrealizable = 0, phased = 0, counters = 0, withInput = 0, phasedWithInput = 0, undecided = 0;
   std::map<std::string, size_t> notes;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
@@ -953,7 +1091,14 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
       targets.push_back(std::move(t));
     }
     const bool expect = phasedGame.buchi(safe, targets)[phasedGame.start(s.start)];
-    ASSERT_FALSE(m->winning.undecided) << d.output();
+    if (m->winning.undecided) {
+      // Guards of held places are not walked in the phases: kept as G s,
+      // refused so and realizable without them (found in review).
+      ASSERT_FALSE(m->synth.plan.standby.empty()) << d.output();
+      ASSERT_NE(d.output().find("guarded by"), std::string::npos) << d.output();
+      ++undecided;
+      continue;
+    }
     ASSERT_EQ(m->winning.realizable, expect) << d.output();
     if (!expect) {
       ++unrealizable;
@@ -992,8 +1137,8 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
   for (const auto& [why, k] : notes) std::printf("  no counter-run (%zu): %s\n", k, why.c_str());
   std::printf("  counter-runs: %zu violated of %zu refused\n", counters, unrealizable);
   std::printf("G (q -> G s) with next-step responses: %u worlds, %zu realizable (%zu in phases; %zu with a q that "
-              "reads an input, %zu of them in phases), %zu unrealizable\n",
-              count, realizable, phased, withInput, phasedWithInput, unrealizable);
+              "reads an input, %zu of them in phases), %zu unrealizable, %zu undecided\n",
+              count, realizable, phased, withInput, phasedWithInput, unrealizable, undecided);
   EXPECT_GE(realizable, count / 40);   // responses over two inputs refuse most (5.7 % won in the long mode)
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(phased, count / 200);

@@ -241,9 +241,13 @@ TEST(MissionProperty, RealizableDeliveriesSatisfyTheirChecks) {
       SessionOptions o;
       o.seed = runSeed;
       auto r = runSession(script, o);
-      if (r.out.find("UNREALIZABLE") != std::string::npos || r.status == RunStatus::Error) {
-        // Refused missions must say why: unrealizable, or a synthesis error.
+      if (r.out.find("UNREALIZABLE") != std::string::npos || r.out.find("UNDECIDED") != std::string::npos ||
+          r.status == RunStatus::Error) {
+        // Refused missions must say why: unrealizable, undecided (refused
+        // in every order of its F goals, each alone realizable), or a
+        // synthesis error.
         ASSERT_TRUE(r.out.find("  UNREALIZABLE: ") != std::string::npos ||
+                    r.out.find("  UNDECIDED: ") != std::string::npos ||
                     r.err.find("error: cannot synthesize") != std::string::npos ||
                     r.err.find("error: no mission named") != std::string::npos ||
                     r.err.find("needs a G F mission") != std::string::npos)
