@@ -113,6 +113,90 @@ constexpr size_t kMaxGoalOrders = 24;
 
 SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
                                                 const PlanState& start, const CellSet& startCells) {
+  Planned p = planInOrders(name, spec, start, startCells);
+  if (p.cancelled || !p.synth.ok() || p.winning.realizable || p.winning.undecided) return p;
+  // A refusal with reactions is the tree's: its detour answers at once and
+  // resumes what it interrupted (docs/semantics.md, "Reactions"). It is
+  // compared with the game only for one reaction to an input, answered by
+  // one move, among G and G F conjuncts with moves only
+  // (ExactGame.ReactionsAreRefusedOnlyWhereTheirGameIsLost); any other
+  // refusal stands only if the mission is refused without its reactions
+  // too (a strategy for it would win that), else it reads UNDECIDED
+  // (found in review: F P & F T & G (alarm -> F B) from a cell of P was
+  // refused, the detour's tree going back to P).
+  std::vector<size_t> reactions;
+  bool others = false;
+  for (size_t i = 0; i < spec.items.size(); ++i) {
+    const auto kind = spec.items[i].kind;
+    if (kind == lang::ConjunctKind::Reaction) reactions.push_back(i);
+    others = others || (kind != lang::ConjunctKind::Reaction && kind != lang::ConjunctKind::Safety &&
+                        kind != lang::ConjunctKind::Recur);
+  }
+  if (reactions.empty()) return p;
+  bool compared = reactions.size() == 1 && !others;
+  if (compared) {
+    const auto& r = p.synth.reactions.front();
+    compared = r.steps.end == r.steps.begin + 1;
+    for (const auto& atom : spec.items[reactions.front()].trigger.atoms())
+      compared = compared && atom.kind == AtomRef::Kind::Input;
+    for (const auto& a : p.synth.plan.actions) compared = compared && a.isMotion();
+  }
+  if (compared) return p;
+  // A refusal that holds whatever the strategy: a trigger that may hold
+  // at the start, where its answer (a place) cannot be forced from inside
+  // the G conjuncts' cells (of places). The environment raises it at once.
+  auto onlyCells = [](const StateFormula& f) {
+    for (const auto& atom : f.atoms())
+      if (atom.kind != AtomRef::Kind::RobotIn && atom.kind != AtomRef::Kind::True && atom.kind != AtomRef::Kind::False)
+        return false;
+    return true;
+  };
+  bool places = true;
+  CellBits good = freeCells(*game_);
+  for (const auto& item : spec.items)
+    if (item.kind == lang::ConjunctKind::Safety) {
+      places = places && onlyCells(item.body);
+      good &= cellsWhere(*game_, item.body, start, true);
+    }
+  for (size_t i : reactions) {
+    const auto& item = spec.items[i];
+    if (!places || !onlyCells(item.body)) break;
+    CellBits answer = cellsWhere(*game_, item.body, start, true);
+    answer &= good;
+    const CellBits forced = reachFixpoint(*game_, good, answer).cells;
+    const CellBits may = cellsWhere(*game_, item.trigger, start, false);
+    for (CellIndex c : startCells)
+      if (may.test(c) && !forced.test(c)) {
+        p.winning.reason = item.text + ": " + item.body.text + " cannot be forced from " + cellText(c) +
+                           ", where " + item.trigger.text + " may hold at once (whatever the strategy)";
+        return p;
+      }
+  }
+  MissionSpec without = spec;
+  std::string texts;
+  for (size_t i : reactions) {
+    texts += (texts.empty() ? "" : ", ") + spec.items[i].text;
+    without.items[i].kind = lang::ConjunctKind::Safety;   // G true
+    without.items[i].trigger = StateFormula{};
+    without.items[i].body = StateFormula{};
+  }
+  Planned q = planInOrders(name, without, start, startCells);
+  if (q.cancelled) return q;
+  if (q.synth.ok() && !q.winning.realizable && !q.winning.undecided) {
+    p.winning.reason += " (refused even without " + texts + ")";
+    return p;
+  }
+  p.winning.undecided = true;
+  p.winning.counter.reset();
+  p.winning.reason = "refused with " + texts + " answered as the tree does (at once, then resuming what it "
+                     "interrupted; docs/semantics.md), and realizable without " +
+                     (reactions.size() == 1 ? "it" : "them") + ": another way of answering may win. " +
+                     "The refusal: " + p.winning.reason;
+  return p;
+}
+
+SessionState::Planned SessionState::planInOrders(const std::string& name, const MissionSpec& spec,
+                                                 const PlanState& start, const CellSet& startCells) {
   Planned p = planOnce(name, spec, start, startCells);
   if (p.cancelled || !p.synth.ok() || p.winning.realizable || p.winning.undecided) return p;
   std::vector<size_t> goals;   // the F conjuncts, by position in spec.items

@@ -551,6 +551,10 @@ class Solver {
         if (!next) { text = "the mission cannot be completed"; break; }
         pos = *next;
       }
+      // Each move once: the steps between two moves (followed above) may
+      // lead back to one already explained (a cycle; found hanging in
+      // MissionProperty once reactions restricted the answer's ends).
+      if (std::find(seen.begin(), seen.end(), pos) != seen.end()) return lines;
       if (text.empty()) {
         const PlanStep& step = m_.plan.steps[chain_[pos]];
         const GroundAction& a = m_.plan.actions[step.action];
@@ -746,6 +750,26 @@ class Solver {
     return out;
   }
   bool restrictEnds(const SearchControl& control);
+  // The moves that end a reaction's answer (its last step) or guard a held
+  // place, used by no leg and by nothing else, each with the moves that
+  // need not resume from its ends (its reaction's own, or itself).
+  std::map<uint32_t, std::set<uint32_t>> sideMoves() const {
+    std::map<uint32_t, size_t> uses;
+    for (size_t pos : chain_) uses[m_.plan.steps[pos].action] += 2;   // a leg's move: never a side move
+    for (uint32_t guard : m_.plan.standby) uses[guard] += 1;
+    for (const auto& r : m_.reactions)
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) uses[m_.plan.steps[i].action] += 1;
+    std::map<uint32_t, std::set<uint32_t>> out;
+    for (const auto& r : m_.reactions) {
+      if (r.steps.end == r.steps.begin) continue;
+      const uint32_t last = m_.plan.steps[r.steps.end - 1].action;
+      if (!m_.plan.actions[last].isMotion() || uses[last] != 1) continue;
+      for (size_t i = r.steps.begin; i < r.steps.end; ++i) out[last].insert(m_.plan.steps[i].action);
+    }
+    for (uint32_t guard : m_.plan.standby)
+      if (uses[guard] == 1) out[guard].insert(guard);
+    return out;
+  }
 
   // A move's attractor: the word-parallel search, or with next-step
   // responses the one whose moves at trigger cells stay in the answer
@@ -1069,6 +1093,51 @@ bool Solver::restrictEnds(const SearchControl& control) {
       if (kept.size() == mine.size()) continue;
       mine = CellSet(std::move(kept));
       if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+    }
+    // A reaction's answer ends where its last move ends, and the guard of a
+    // held place (plan.standby) where its move ends; from there every move
+    // they may interrupt resumes (reactionsFixpoint), so they may end only
+    // where all of those can be won (found by ExactGame's reaction game:
+    // an answer to B ending at the first B cell it reached, or a guard at
+    // an icy cell of its place, refused won games). Only for a move that
+    // serves nothing else (sideMoves).
+    for (const auto& [action, own] : sideMoves()) {
+      if (!ends.count(action)) continue;
+      CellSet& mine = ends.at(action);
+      std::vector<CellIndex> kept;
+      for (CellIndex c : mine) {
+        bool resumes = true;
+        for (const auto& [other, idx] : res_.attractorOf)
+          resumes = resumes && (own.count(other) || res_.attractors[idx].cells.test(c));
+        if (resumes) kept.push_back(c);
+      }
+      if (kept.size() == mine.size() || kept.empty()) continue;   // none kept: reactionsFixpoint says why
+      mine = CellSet(std::move(kept));
+      if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+    }
+    // Where a reaction's trigger may come, its answer must be winnable: the
+    // other moves do not end in the trigger's cells outside the attractor
+    // of an answer that is one move (found by ExactGame's reaction game: a
+    // leg ending at an icy cell of its target, from which B cannot be
+    // forced, when another cell of it would do). Their ways there are
+    // walked by reactionsFixpoint, which says why where they fail.
+    for (const auto& r : m_.reactions) {
+      if (r.steps.end != r.steps.begin + 1) continue;
+      const uint32_t answer = m_.plan.steps[r.steps.begin].action;
+      if (!m_.plan.actions[answer].isMotion() || !res_.attractorOf.count(answer)) continue;
+      CellBits bad = cellsWhere(g_, spec_.items[r.item].trigger, req_.startState, false);
+      bad.subtract(res_.attractors[res_.attractorOf.at(answer)].cells);
+      if (!bad.any()) continue;
+      for (const auto& [other, idx] : res_.attractorOf) {
+        if (other == answer) continue;
+        CellSet& mine = ends.at(other);
+        std::vector<CellIndex> kept;
+        for (CellIndex c : mine)
+          if (!bad.test(c)) kept.push_back(c);
+        if (kept.size() == mine.size() || kept.empty()) continue;   // none kept: reactionsFixpoint says why
+        mine = CellSet(std::move(kept));
+        if (std::find(lost.begin(), lost.end(), other) == lost.end()) lost.push_back(other);
+      }
     }
     if (lost.empty()) return true;
     for (uint32_t action : lost) {

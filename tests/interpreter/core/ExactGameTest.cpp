@@ -792,6 +792,124 @@ TEST(ExactGame, NextResponsesMatchTheInputGame) {
               count, realizable, unrealizable, together, safeSets);
 }
 
+// ---- Reactions against their game ------------------------------------------
+
+// The game of G !Z & G F P_1 & ... & G (alarm -> F B), explicit: a state is
+// (c, pending); at each step the environment sets the alarm (the robot sees
+// it), the robot moves, the slides choose; the alarm is answered where the
+// robot is in B. Won: the G F targets and "nothing pending" each infinitely
+// often. The robot here answers only at cells (an alarm raised while it
+// leaves B is pending in this game, answered by the checker), so a game won
+// here is won by the mission.
+struct ReactionGame {
+  const BruteGame& b;
+  Cells good, answer;
+  std::vector<Cells> targets;
+  uint32_t states() const { return uint32_t(b.size()) * 2; }
+  Cells cpre(const Cells& x) const {
+    Cells out(states(), false);
+    for (uint32_t st = 0; st < states(); ++st) {
+      const uint32_t c = st / 2, p = st % 2;
+      if (!b.isFree(c) || !good[c]) continue;
+      bool every = true;
+      for (uint32_t a = 0; a < 2 && every; ++a) {
+        const uint32_t p1 = (p || a) && !answer[c];
+        bool some = false;
+        for (const auto& act : b.actions(c)) {
+          bool all = true;
+          for (uint32_t n : act) all = all && x[n * 2 + (p1 && !answer[n])];
+          if (all) { some = true; break; }
+        }
+        every = some;
+      }
+      out[st] = every;
+    }
+    return out;
+  }
+  bool wins(uint32_t start) const {
+    std::vector<Cells> sets;
+    for (const Cells& t : targets) {
+      Cells f(states(), false);
+      for (uint32_t st = 0; st < states(); ++st) f[st] = t[st / 2];
+      sets.push_back(std::move(f));
+    }
+    Cells idle(states(), false);
+    for (uint32_t st = 0; st < states(); ++st) idle[st] = st % 2 == 0;
+    sets.push_back(std::move(idle));
+    Cells z(states());
+    for (uint32_t st = 0; st < states(); ++st) z[st] = b.isFree(st / 2) && good[st / 2];
+    for (;;) {
+      const Cells cz = cpre(z);
+      Cells next(states(), true);
+      for (const Cells& f : sets) {
+        Cells y(states(), false);
+        for (;;) {
+          const Cells cy = cpre(y);
+          Cells grown(states());
+          for (uint32_t st = 0; st < states(); ++st) grown[st] = z[st] && ((f[st] && cz[st]) || cy[st]);
+          if (grown == y) break;
+          y = std::move(grown);
+        }
+        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && y[st];
+      }
+      if (next == z) return z[start * 2];
+      z = std::move(next);
+    }
+  }
+};
+
+// Random worlds with the scene's mission and G (alarm -> F B): where the
+// reaction game is won, btsynth must not call the mission unrealizable.
+TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
+  size_t won = 0, realizable = 0, refusedWon = 0, undecidedWon = 0, lost = 0;
+  const uint32_t count = worldCount() / 2;
+  for (uint32_t seed = 1; seed <= count; ++seed) {
+    Scene s = randomScene(seed + 7000000);
+    std::mt19937 rng(seed * 3 + 1);
+    const uint32_t n = uint32_t(s.rows * s.cols);
+    const auto at = s.declarations.find("robot R at");
+    std::vector<uint32_t> bs;
+    std::string extra = "input alarm\nregion B =";
+    for (unsigned k = 1 + rng() % 2; k-- > 0;) {
+      bs.push_back(uint32_t(rng() % n));
+      extra += " " + cellText(s.cols, bs.back());
+    }
+    extra += "\n";
+    const std::string script = s.declarations.substr(0, at) + extra + s.declarations.substr(at) + "mission m: " +
+                               s.mission + " & G (alarm -> F B)\n";
+    SCOPED_TRACE("seed " + std::to_string(seed) + "\n" + script);
+    Declared d(script);
+    ASSERT_TRUE(d.ok) << d.output();
+    const MissionRecord* m = d.state.mission("m");
+    ASSERT_NE(m, nullptr);
+    if (!m->synth.error.empty()) continue;
+    BruteGame b(*d.state.world());
+    ReactionGame game{b, Cells(n, true), Cells(n, false), {}};
+    for (const auto& z : s.zones)
+      for (uint32_t c : z) game.good[c] = false;
+    for (uint32_t c : bs) game.answer[c] = true;
+    for (const auto& p : s.targets) {
+      game.targets.emplace_back(n, false);
+      for (uint32_t c : p) game.targets.back()[c] = true;
+    }
+    const bool wins = game.wins(s.start);
+    won += wins;
+    lost += !wins;
+    realizable += m->winning.realizable;
+    if (wins && !m->winning.realizable) {
+      if (m->winning.undecided) ++undecidedWon;
+      else {
+        ++refusedWon;
+        if (std::getenv("BTSYNTH_SHOW_REFUSED")) std::printf("=====\n%s%s", script.c_str(), d.output().c_str());
+      }
+    }
+  }
+  std::printf("reactions against their game: %u worlds, %zu won by the game (%zu lost), %zu realizable; of the won, "
+              "%zu refused, %zu undecided\n",
+              count, won, lost, realizable, refusedWon, undecidedWon);
+  EXPECT_EQ(refusedWon, 0u);
+}
+
 // ---- The order of F goals -------------------------------------------------
 
 // The game of the goals visited, explicit: a state is (c, the goals visited
@@ -893,10 +1011,14 @@ TEST(ExactGame, FGoalsInAnyOrderMatchTheVisitGame) {
         ASSERT_EQ(solveVisitGame(req).wins, game.wins(c)) << "from " << cellText(s.cols, c) << "\n" << d.output();
         ++visitStarts;
       }
-      if (!wins) ASSERT_TRUE(!m->winning.realizable && !m->winning.undecided) << d.output();
-      else ASSERT_TRUE(m->winning.realizable || m->winning.undecided) << d.output();
-      if (m->winning.undecided)
+      if (!wins) {
+        ASSERT_TRUE(!m->winning.realizable && !m->winning.undecided) << d.output();
+      } else {
+        ASSERT_TRUE(m->winning.realizable || m->winning.undecided) << d.output();
+      }
+      if (m->winning.undecided) {
         EXPECT_NE(m->winning.reason.find("chooses the next F goal as the run goes wins"), std::string::npos) << d.output();
+      }
     } else {
       persisted += 1;
     }
@@ -1255,9 +1377,12 @@ TEST(ExactGame, PersistWithReactionsIsWonWhereverRealizable) {
     ASSERT_NE(m, nullptr);
     if (!m->synth.error.empty()) continue;
     if (m->winning.undecided) {
-      // Refused as G s, realizable without the G (q -> G s): neither
+      // Refused as G s, realizable without the G (q -> G s), or refused
+      // as the tree answers, realizable without the reaction: neither
       // verdict is claimed, and the mission is not run.
-      EXPECT_NE(d.output().find("UNDECIDED: with G (PQ"), std::string::npos) << d.output();
+      EXPECT_TRUE(d.output().find("UNDECIDED: with G (PQ") != std::string::npos ||
+                  d.output().find("UNDECIDED: refused with G (alarm -> F B)") != std::string::npos)
+          << d.output();
       EXPECT_NE(d.output().find("not queued"), std::string::npos) << d.output();
       ++undecided;
       continue;

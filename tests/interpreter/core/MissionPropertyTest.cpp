@@ -194,7 +194,9 @@ TEST(MissionProperty, RealizableReactionsAnswerEveryAlarm) {
       o.seed = runSeed;
       auto r = runSession(s.text + extra + "mission m: " + mission + "\n" + alarms + "run 60 s\ncheck m\n", o);
       ASSERT_EQ(r.status, RunStatus::Ok) << r.err << r.out;
-      if (!r.linesStarting("UNREALIZABLE: ").empty()) break;
+      // Refused, or undecided (refused as the tree answers, realizable
+      // without the reaction): not run.
+      if (!r.linesStarting("UNREALIZABLE: ").empty() || !r.linesStarting("UNDECIDED: ").empty()) break;
       if (!counted) { ++realizable; counted = true; }
       bool verdict = false;
       for (const auto& l : r.lines()) {
