@@ -1693,7 +1693,9 @@ void Solver::counterPlayOnce(const CellSet& from, bool raisePersist) {
   bool raised = false;
   uint32_t heldValuation = 0;   // the inputs raised for G (q -> G s), kept
   auto done = [&] {
-    res_.counterNote = "the counter-strategy found no losing run (the robot completed the mission)";
+    res_.counterNote =
+        "the environment's play found no losing run (the robot completed the mission in it; the play follows ranks, "
+        "not a complete strategy: docs/semantics.md, \"Counter-strategies\")";
   };
   for (;;) {
     const bool going = settle(w, c);
