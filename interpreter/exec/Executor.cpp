@@ -340,17 +340,23 @@ void Executor::tickOnce() {
   settle();
   if (!active_ && !queue_.empty()) startNextMission();
   if (active_ && engine_) {
-    // Reactions G (q -> F s). A rising q triggers at once. While q stays
-    // true after an answer, the next answer is owed but waits until the
-    // main tree has made progress (a goal succeeded): every q is answered
-    // eventually, and the patrol is not starved by a q that never drops.
+    // Reactions G (q -> F s). A rising q triggers at once, unless this
+    // reaction has answered since the main tree last made progress (a goal
+    // succeeded): then, as while q stays true after an answer, the next
+    // answer is owed and waits for that progress. Every q is answered
+    // eventually, and the patrol is not starved: a trigger that comes back
+    // before the interrupted leg ends (an alarm pulsed every 2 s, a region
+    // trigger on the resumed leg's own way) kept it from ever ending (found
+    // in review: `G (alarm -> F B) & GF P` on a 1 by 3 line, P never
+    // reached again). The trigger is then answered from where the leg
+    // ends, a cell the solver's walk covers (reactionsFixpoint).
     const size_t nr = active_->synth.reactions.size();
     const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
     std::vector<uint8_t> q(nr, 0);
     for (size_t r = 0; r < nr; ++r) {
       q[r] = active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this);
       ReactionLatch& l = latches_[r];
-      if (q[r] && (!l.previous || !main_node_)) engine_->trigger(uint32_t(r));
+      if (q[r] && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
       else if (q[r]) l.owed = true;
       l.previous = q[r];
     }
@@ -370,7 +376,11 @@ void Executor::tickOnce() {
       const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
-        if (!engine_->pending(uint32_t(r)) && l.wasPending) l.owed = false;   // answered now
+        if (!engine_->pending(uint32_t(r)) && l.wasPending) {   // answered now
+          l.owed = false;
+          l.hold = true;
+        }
+        if (progressed) l.hold = false;
         if (l.owed && progressed) {
           engine_->trigger(uint32_t(r));
           l.owed = false;

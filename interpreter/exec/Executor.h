@@ -188,6 +188,7 @@ class Executor final : private bt::Host, private WorldView {
     bool previous = false;     // q at the previous tick
     bool owed = false;         // q held since the last answer
     bool wasPending = false;
+    bool hold = false;         // answered since the main tree last made progress
   };
   std::vector<ReactionLatch> latches_;
   std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals

@@ -859,9 +859,10 @@ struct ReactionGame {
 };
 
 // Random worlds with the scene's mission and G (alarm -> F B): where the
-// reaction game is won, btsynth must not call the mission unrealizable.
+// reaction game is won, btsynth must not call the mission unrealizable;
+// every realizable one keeps visiting its targets under a pulsed alarm.
 TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
-  size_t won = 0, realizable = 0, refusedWon = 0, undecidedWon = 0, lost = 0;
+  size_t won = 0, realizable = 0, refusedWon = 0, undecidedWon = 0, lost = 0, pulsedRuns = 0;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
     Scene s = randomScene(seed + 7000000);
@@ -896,6 +897,33 @@ TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
     won += wins;
     lost += !wins;
     realizable += m->winning.realizable;
+    if (m->winning.realizable) {
+      // The alarm pulsed every 1.7 to 3.2 s for 240 s, under the worst
+      // slides: every G F target is still visited in the second half (the
+      // tree answered at once every time, and a pulse that came back
+      // before the interrupted leg ended starved it; found in review).
+      std::string pulses;
+      const unsigned period = 17 + seed % 16;   // tenths of a second
+      for (unsigned t = 10; t < 2400; t += period)
+        pulses += "at " + std::to_string(t / 10) + "." + std::to_string(t % 10) + " s set alarm true\nat " +
+                  std::to_string((t + 1) / 10) + "." + std::to_string((t + 1) % 10) + " s set alarm false\n";
+      SessionOptions worst;
+      worst.worstSlides = true;
+      auto r = runSession(script + pulses + "run 240 s\ncheck m\n", worst);
+      ASSERT_EQ(r.status, RunStatus::Ok) << r.err << r.out;
+      size_t targetsSeen = 0;
+      for (const auto& l : r.lines()) {
+        ASSERT_EQ(l.rfind("  FAIL", 0), std::string::npos) << r.out;
+        static const std::regex last(R"(^  ok   GF P\d+: witnessed .*last at t=([0-9.]+)\))");
+        std::smatch mt;
+        if (std::regex_search(l, mt, last)) {
+          EXPECT_GE(std::stod(mt[1]), 120.0) << l << "\n" << script << pulses;
+          ++targetsSeen;
+        }
+      }
+      EXPECT_EQ(targetsSeen, s.targets.size()) << r.out;
+      ++pulsedRuns;
+    }
     if (wins && !m->winning.realizable) {
       if (m->winning.undecided) ++undecidedWon;
       else {
@@ -905,8 +933,8 @@ TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
     }
   }
   std::printf("reactions against their game: %u worlds, %zu won by the game (%zu lost), %zu realizable; of the won, "
-              "%zu refused, %zu undecided\n",
-              count, won, lost, realizable, refusedWon, undecidedWon);
+              "%zu refused, %zu undecided; %zu realizable run with a pulsed alarm, every target still visited\n",
+              count, won, lost, realizable, refusedWon, undecidedWon, pulsedRuns);
   EXPECT_EQ(refusedWon, 0u);
 }
 
