@@ -113,6 +113,18 @@ constexpr size_t kMaxGoalOrders = 24;
 
 SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
                                                 const PlanState& start, const CellSet& startCells) {
+  // --timing reports what the verdict cost: every plan tried (other orders
+  // of the F goals, the solves without some conjuncts), not the last only.
+  cost_ = {};
+  Planned p = planChecked(name, spec, start, startCells);
+  p.synthMs = cost_.synthMs;
+  p.winning.safetyMs = cost_.safetyMs;
+  p.winning.reachMs = cost_.reachMs;
+  return p;
+}
+
+SessionState::Planned SessionState::planChecked(const std::string& name, const MissionSpec& spec,
+                                                const PlanState& start, const CellSet& startCells) {
   Planned p = planInOrders(name, spec, start, startCells);
   if (p.cancelled || !p.synth.ok() || p.winning.realizable || p.winning.undecided) return p;
   // A refusal with reactions is the tree's: its detour answers at once and
@@ -309,6 +321,7 @@ SessionState::Planned SessionState::planOnce(const std::string& name, const Miss
   p.synth = synthesizeMission(spec, model_, resolver, start, fact_atoms_, &synthControl);
   progress.clear();
   p.synthMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  cost_.synthMs += p.synthMs;
   if (p.synth.cancelled) {
     p.cancelled = true;
     return p;
@@ -334,6 +347,8 @@ SessionState::Planned SessionState::planOnce(const std::string& name, const Miss
   }
   p.winning = getWinningRegion(req);
   progress.clear();
+  cost_.safetyMs += p.winning.safetyMs;
+  cost_.reachMs += p.winning.reachMs;
   p.cancelled = p.winning.cancelled;
   p.startCells = startCells;
   p.startState = start;

@@ -192,8 +192,14 @@ class SessionState {
   // "The order of F goals").
   Planned planMission(const std::string& name, const MissionSpec& spec, const PlanState& start,
                       const CellSet& startCells);
+  Planned planChecked(const std::string& name, const MissionSpec& spec, const PlanState& start,
+                      const CellSet& startCells);
   Planned planInOrders(const std::string& name, const MissionSpec& spec, const PlanState& start,
                        const CellSet& startCells);
+  // What the plans tried for one planMission cost (--timing).
+  struct PlanCost {
+    double synthMs = 0, safetyMs = 0, reachMs = 0;
+  } cost_;
   Planned planOnce(const std::string& name, const MissionSpec& spec, const PlanState& start, const CellSet& startCells);
   // The game of the goals visited for a mission of G conjuncts and F goals
   // of places with moves only (winning/VisitGame.h); none for any other.
