@@ -349,7 +349,8 @@ void Executor::tickOnce() {
     // trigger on the resumed leg's own way) kept it from ever ending (found
     // in review: `G (alarm -> F B) & GF P` on a 1 by 3 line, P never
     // reached again). The trigger is then answered from where the leg
-    // ends, a cell the solver's walk covers (reactionsFixpoint).
+    // ends, a cell the solver's walk covers (reactionsFixpoint). Only in a
+    // G F patrol (below): a mission of F goals still answers at once.
     const size_t nr = active_->synth.reactions.size();
     const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
     std::vector<uint8_t> q(nr, 0);
@@ -378,7 +379,11 @@ void Executor::tickOnce() {
         ReactionLatch& l = latches_[r];
         if (!engine_->pending(uint32_t(r)) && l.wasPending) {   // answered now
           l.owed = false;
-          l.hold = true;
+          // Only a G F patrol waits: a mission of F goals ends when its
+          // last goal succeeds, and a trigger owed then would go
+          // unanswered (found by review's fuzz: `G (alarm -> F B) & F T`
+          // VIOLATED, an alarm raised on the last leg never answered).
+          l.hold = active_->recurring();
         }
         if (progressed) l.hold = false;
         if (l.owed && progressed) {
