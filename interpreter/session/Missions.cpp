@@ -109,6 +109,14 @@ namespace {
 // Orders of the F goals tried for a refused mission, the written one
 // included: every order of up to four goals (4! = 24).
 constexpr size_t kMaxGoalOrders = 24;
+// Whether f reads only where the robot is (places and constants): a set of
+// cells that no action but a move changes.
+bool readsOnlyPlaces(const StateFormula& f) {
+  for (const auto& atom : f.atoms())
+    if (atom.kind != AtomRef::Kind::RobotIn && atom.kind != AtomRef::Kind::True && atom.kind != AtomRef::Kind::False)
+      return false;
+  return true;
+}
 }  // namespace
 
 SessionState::Planned SessionState::planMission(const std::string& name, const MissionSpec& spec,
@@ -157,22 +165,16 @@ SessionState::Planned SessionState::planChecked(const std::string& name, const M
   // A refusal that holds whatever the strategy: a trigger that may hold
   // at the start, where its answer (a place) cannot be forced from inside
   // the G conjuncts' cells (of places). The environment raises it at once.
-  auto onlyCells = [](const StateFormula& f) {
-    for (const auto& atom : f.atoms())
-      if (atom.kind != AtomRef::Kind::RobotIn && atom.kind != AtomRef::Kind::True && atom.kind != AtomRef::Kind::False)
-        return false;
-    return true;
-  };
   bool places = true;
   CellBits good = freeCells(*game_);
   for (const auto& item : spec.items)
     if (item.kind == lang::ConjunctKind::Safety) {
-      places = places && onlyCells(item.body);
+      places = places && readsOnlyPlaces(item.body);
       good &= cellsWhere(*game_, item.body, start, true);
     }
   for (size_t i : reactions) {
     const auto& item = spec.items[i];
-    if (!places || !onlyCells(item.body)) break;
+    if (!places || !readsOnlyPlaces(item.body)) break;
     CellBits answer = cellsWhere(*game_, item.body, start, true);
     answer &= good;
     const CellBits forced = reachFixpoint(*game_, good, answer).cells;
@@ -283,18 +285,12 @@ std::optional<VisitGameResult> SessionState::visitGame(const MissionSpec& spec, 
                                                       const PlanState& start, const CellSet& startCells) const {
   for (const auto& a : synth.plan.actions)
     if (!a.isMotion()) return std::nullopt;
-  auto onlyCells = [](const StateFormula& f) {
-    for (const auto& atom : f.atoms())
-      if (atom.kind != AtomRef::Kind::RobotIn && atom.kind != AtomRef::Kind::True && atom.kind != AtomRef::Kind::False)
-        return false;
-    return true;
-  };
   VisitGameRequest req;
   req.game = game_.get();
   req.good = freeCells(*game_);
   req.start = startCells;
   for (const auto& item : spec.items) {
-    if (!onlyCells(item.body)) return std::nullopt;
+    if (!readsOnlyPlaces(item.body)) return std::nullopt;
     if (item.kind == lang::ConjunctKind::Safety) req.good &= cellsWhere(*game_, item.body, start, true);
     else if (item.kind == lang::ConjunctKind::Reach) req.goals.push_back(cellsWhere(*game_, item.body, start, true));
     else return std::nullopt;
