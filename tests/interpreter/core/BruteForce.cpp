@@ -107,26 +107,9 @@ BruteGame::Reach BruteGame::reach(const Cells& within, const Cells& target) cons
 }
 
 Cells BruteGame::buchi(const Cells& safe, const std::vector<Cells>& targets) const {
-  Cells z(size());
-  for (uint32_t c = 0; c < size(); ++c) z[c] = safe[c] && free_[c];
-  for (;;) {
-    const Cells cz = cpre(z);
-    Cells next(size(), true);
-    for (const Cells& t : targets) {
-      Cells y(size(), false);
-      for (;;) {
-        const Cells cy = cpre(y);
-        Cells grown(size());
-        for (uint32_t c = 0; c < size(); ++c)
-          grown[c] = safe[c] && free_[c] && ((t[c] && cz[c]) || cy[c]);
-        if (grown == y) break;
-        y = std::move(grown);
-      }
-      for (uint32_t c = 0; c < size(); ++c) next[c] = next[c] && y[c];
-    }
-    if (next == z) return z;
-    z = std::move(next);
-  }
+  Cells within(size());
+  for (uint32_t c = 0; c < size(); ++c) within[c] = safe[c] && free_[c];
+  return generalizedBuchi(within, targets, [&](const Cells& x) { return cpre(x); }, within);
 }
 
 }  // namespace btsynth::interp::test

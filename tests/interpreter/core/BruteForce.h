@@ -15,6 +15,35 @@ namespace btsynth::interp::test {
 
 using Cells = std::vector<bool>;   // one flag per cell
 
+// The generalized Büchi game (Emerson–Lei) over any finite state space,
+// iterated from its definition:
+//   νZ. ∩_j μY. safe ∩ ((F_j ∩ CPre(Z)) ∪ CPre(Y)),
+// Z starting from `from` (a superset of the answer inside `safe`), with
+// the caller's CPre over the same states. Every plain solver here (the
+// grid's, and the product games of ExactGameTest) is this fixpoint.
+template <class CPre>
+Cells generalizedBuchi(const Cells& safe, const std::vector<Cells>& sets, CPre&& cpre, Cells from) {
+  const size_t n = safe.size();
+  Cells z = std::move(from);
+  for (;;) {
+    const Cells cz = cpre(z);
+    Cells next(n, true);
+    for (const Cells& f : sets) {
+      Cells y(n, false);
+      for (;;) {
+        const Cells cy = cpre(y);
+        Cells grown(n);
+        for (size_t st = 0; st < n; ++st) grown[st] = safe[st] && ((f[st] && cz[st]) || cy[st]);
+        if (grown == y) break;
+        y = std::move(grown);
+      }
+      for (size_t st = 0; st < n; ++st) next[st] = next[st] && y[st];
+    }
+    if (next == z) return z;
+    z = std::move(next);
+  }
+}
+
 class BruteGame {
  public:
   explicit BruteGame(const world::GridWorld& w);

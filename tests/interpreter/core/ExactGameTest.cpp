@@ -362,25 +362,15 @@ struct MaskGame {
     return out;
   }
   Cells buchi(const std::vector<Cells>& targets) const {
-    Cells zz(states());
-    for (uint32_t st = 0; st < states(); ++st) zz[st] = safe(st);
-    for (;;) {
-      const Cells cz = cpre(zz);
-      Cells next(states(), true);
-      for (const Cells& t : targets) {
-        Cells yy(states(), false);
-        for (;;) {
-          const Cells cy = cpre(yy);
-          Cells grown(states());
-          for (uint32_t st = 0; st < states(); ++st) grown[st] = safe(st) && ((t[st / width()] && cz[st]) || cy[st]);
-          if (grown == yy) break;
-          yy = std::move(grown);
-        }
-        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && yy[st];
-      }
-      if (next == zz) return zz;
-      zz = std::move(next);
+    Cells within(states());
+    for (uint32_t st = 0; st < states(); ++st) within[st] = safe(st);
+    std::vector<Cells> sets;
+    for (const Cells& t : targets) {
+      Cells f(states());
+      for (uint32_t st = 0; st < states(); ++st) f[st] = t[st / width()];
+      sets.push_back(std::move(f));
     }
+    return generalizedBuchi(within, sets, [&](const Cells& x) { return cpre(x); }, within);
   }
   Cells reach(const Cells& target) const {
     const uint32_t w = width();
@@ -652,24 +642,9 @@ struct InputGame {
     }
   }
   Cells buchi(const Cells& safe, const std::vector<Cells>& targets) const {
-    Cells z = safety(safe);
-    for (;;) {
-      const Cells cz = cpre(z);
-      Cells next(b.size(), true);
-      for (const Cells& t : targets) {
-        Cells y(b.size(), false);
-        for (;;) {
-          const Cells cy = cpre(y);
-          Cells grown(b.size());
-          for (uint32_t c = 0; c < b.size(); ++c) grown[c] = safe[c] && b.isFree(c) && ((t[c] && cz[c]) || cy[c]);
-          if (grown == y) break;
-          y = std::move(grown);
-        }
-        for (uint32_t c = 0; c < b.size(); ++c) next[c] = next[c] && y[c];
-      }
-      if (next == z) return z;
-      z = std::move(next);
-    }
+    Cells within(b.size());
+    for (uint32_t c = 0; c < b.size(); ++c) within[c] = safe[c] && b.isFree(c);
+    return generalizedBuchi(within, targets, [&](const Cells& x) { return cpre(x); }, safety(safe));
   }
 };
 
@@ -836,25 +811,9 @@ struct ReactionGame {
     Cells idle(states(), false);
     for (uint32_t st = 0; st < states(); ++st) idle[st] = st % 2 == 0;
     sets.push_back(std::move(idle));
-    Cells z(states());
-    for (uint32_t st = 0; st < states(); ++st) z[st] = b.isFree(st / 2) && good[st / 2];
-    for (;;) {
-      const Cells cz = cpre(z);
-      Cells next(states(), true);
-      for (const Cells& f : sets) {
-        Cells y(states(), false);
-        for (;;) {
-          const Cells cy = cpre(y);
-          Cells grown(states());
-          for (uint32_t st = 0; st < states(); ++st) grown[st] = z[st] && ((f[st] && cz[st]) || cy[st]);
-          if (grown == y) break;
-          y = std::move(grown);
-        }
-        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && y[st];
-      }
-      if (next == z) return z[start * 2];
-      z = std::move(next);
-    }
+    Cells within(states());
+    for (uint32_t st = 0; st < states(); ++st) within[st] = b.isFree(st / 2) && good[st / 2];
+    return generalizedBuchi(within, sets, [&](const Cells& x) { return cpre(x); }, within)[start * 2];
   }
 };
 
@@ -1134,26 +1093,15 @@ struct PhasedInputGame {
     return out;
   }
   Cells buchi(const Cells& base, const std::vector<Cells>& targets) const {
-    Cells z(states());
-    for (uint32_t st = 0; st < states(); ++st) z[st] = safe(base, st);
-    for (;;) {
-      const Cells cz = cpre(z);
-      Cells next(states(), true);
-      for (const Cells& t : targets) {
-        Cells yy(states(), false);
-        for (;;) {
-          const Cells cy = cpre(yy);
-          Cells grown(states());
-          for (uint32_t st = 0; st < states(); ++st)
-            grown[st] = safe(base, st) && ((t[st / width()] && cz[st]) || cy[st]);
-          if (grown == yy) break;
-          yy = std::move(grown);
-        }
-        for (uint32_t st = 0; st < states(); ++st) next[st] = next[st] && yy[st];
-      }
-      if (next == z) return z;
-      z = std::move(next);
+    Cells within(states());
+    for (uint32_t st = 0; st < states(); ++st) within[st] = safe(base, st);
+    std::vector<Cells> sets;
+    for (const Cells& t : targets) {
+      Cells f(states());
+      for (uint32_t st = 0; st < states(); ++st) f[st] = t[st / width()];
+      sets.push_back(std::move(f));
     }
+    return generalizedBuchi(within, sets, [&](const Cells& x) { return cpre(x); }, within);
   }
 };
 
