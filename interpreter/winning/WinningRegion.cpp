@@ -1079,20 +1079,35 @@ bool Solver::restrictEnds(const SearchControl& control) {
       rank.assign(g_.cellCount(), 0);
       res_.attractors[idx].cells.forEach([&](CellIndex c) { rank[c] = kInside; });
     }
+  // Where each reaction whose answer is one move may be triggered (the
+  // same in every round).
+  std::vector<std::pair<uint32_t, CellBits>> triggers;   // answer move, trigger cells
+  for (const auto& r : m_.reactions) {
+    if (r.steps.end != r.steps.begin + 1) continue;
+    const uint32_t answer = m_.plan.steps[r.steps.begin].action;
+    if (!m_.plan.actions[answer].isMotion() || !res_.attractorOf.count(answer)) continue;
+    triggers.emplace_back(answer, cellsWhere(g_, spec_.items[r.item].trigger, req_.startState, false));
+  }
   for (size_t round = 1;; ++round) {
     std::vector<uint32_t> lost;
+    // Keeps the ends of `action` where keep(c) holds; it is re-solved
+    // below when some are dropped. `orNone`: dropping them all is left to
+    // the walks (reactionsFixpoint), which say why.
+    auto narrow = [&](uint32_t action, auto&& keep, bool orNone) {
+      CellSet& mine = ends.at(action);
+      std::vector<CellIndex> kept;
+      for (CellIndex c : mine)
+        if (keep(c)) kept.push_back(c);
+      if (kept.size() == mine.size() || (kept.empty() && !orNone)) return;
+      mine = CellSet(std::move(kept));
+      if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+    };
     for (size_t pos = 0; pos < chain_.size(); ++pos) {
       const uint32_t action = m_.plan.steps[chain_[pos]].action;
       if (!m_.plan.actions[action].isMotion()) continue;
       const auto next = nextInChain(pos);
       if (!next) continue;   // the mission's last move: any end will do
-      CellSet& mine = ends.at(action);
-      std::vector<CellIndex> kept;
-      for (CellIndex c : mine)
-        if (isExit(action, c) || winsFrom(*next, c)) kept.push_back(c);
-      if (kept.size() == mine.size()) continue;
-      mine = CellSet(std::move(kept));
-      if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+      narrow(action, [&](CellIndex c) { return isExit(action, c) || winsFrom(*next, c); }, true);
     }
     // A reaction's answer ends where its last move ends, and the guard of a
     // held place (plan.standby) where its move ends; from there every move
@@ -1103,17 +1118,11 @@ bool Solver::restrictEnds(const SearchControl& control) {
     // serves nothing else (sideMoves).
     for (const auto& [action, own] : sideMoves()) {
       if (!ends.count(action)) continue;
-      CellSet& mine = ends.at(action);
-      std::vector<CellIndex> kept;
-      for (CellIndex c : mine) {
-        bool resumes = true;
+      narrow(action, [&](CellIndex c) {
         for (const auto& [other, idx] : res_.attractorOf)
-          resumes = resumes && (own.count(other) || res_.attractors[idx].cells.test(c));
-        if (resumes) kept.push_back(c);
-      }
-      if (kept.size() == mine.size() || kept.empty()) continue;   // none kept: reactionsFixpoint says why
-      mine = CellSet(std::move(kept));
-      if (std::find(lost.begin(), lost.end(), action) == lost.end()) lost.push_back(action);
+          if (!own.count(other) && !res_.attractors[idx].cells.test(c)) return false;
+        return true;
+      }, false);
     }
     // Where a reaction's trigger may come, its answer must be winnable: the
     // other moves do not end in the trigger's cells outside the attractor
@@ -1121,23 +1130,12 @@ bool Solver::restrictEnds(const SearchControl& control) {
     // leg ending at an icy cell of its target, from which B cannot be
     // forced, when another cell of it would do). Their ways there are
     // walked by reactionsFixpoint, which says why where they fail.
-    for (const auto& r : m_.reactions) {
-      if (r.steps.end != r.steps.begin + 1) continue;
-      const uint32_t answer = m_.plan.steps[r.steps.begin].action;
-      if (!m_.plan.actions[answer].isMotion() || !res_.attractorOf.count(answer)) continue;
-      CellBits bad = cellsWhere(g_, spec_.items[r.item].trigger, req_.startState, false);
+    for (const auto& [answer, where] : triggers) {
+      CellBits bad = where;
       bad.subtract(res_.attractors[res_.attractorOf.at(answer)].cells);
       if (!bad.any()) continue;
-      for (const auto& [other, idx] : res_.attractorOf) {
-        if (other == answer) continue;
-        CellSet& mine = ends.at(other);
-        std::vector<CellIndex> kept;
-        for (CellIndex c : mine)
-          if (!bad.test(c)) kept.push_back(c);
-        if (kept.size() == mine.size() || kept.empty()) continue;   // none kept: reactionsFixpoint says why
-        mine = CellSet(std::move(kept));
-        if (std::find(lost.begin(), lost.end(), other) == lost.end()) lost.push_back(other);
-      }
+      for (const auto& [other, idx] : res_.attractorOf)
+        if (other != answer) narrow(other, [&](CellIndex c) { return !bad.test(c); }, false);
     }
     if (lost.empty()) return true;
     for (uint32_t action : lost) {
