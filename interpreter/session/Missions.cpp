@@ -165,19 +165,13 @@ SessionState::Planned SessionState::planChecked(const std::string& name, const M
   // A refusal that holds whatever the strategy: a trigger that may hold
   // at the start, where its answer (a place) cannot be forced from inside
   // the G conjuncts' cells (of places). The environment raises it at once.
-  bool places = true;
-  CellBits good = freeCells(*game_);
-  for (const auto& item : spec.items)
-    if (item.kind == lang::ConjunctKind::Safety) {
-      places = places && readsOnlyPlaces(item.body);
-      good &= cellsWhere(*game_, item.body, start, true);
-    }
+  const std::optional<CellBits> good = safePlaces(spec, start);
   for (size_t i : reactions) {
     const auto& item = spec.items[i];
-    if (!places || !readsOnlyPlaces(item.body)) break;
+    if (!good || !readsOnlyPlaces(item.body)) break;
     CellBits answer = cellsWhere(*game_, item.body, start, true);
-    answer &= good;
-    const CellBits forced = reachFixpoint(*game_, good, answer).cells;
+    answer &= *good;
+    const CellBits forced = reachFixpoint(*game_, *good, answer).cells;
     const CellBits may = cellsWhere(*game_, item.trigger, start, false);
     for (CellIndex c : startCells)
       if (may.test(c) && !forced.test(c)) {
@@ -190,9 +184,7 @@ SessionState::Planned SessionState::planChecked(const std::string& name, const M
   std::string texts;
   for (size_t i : reactions) {
     texts += (texts.empty() ? "" : ", ") + spec.items[i].text;
-    without.items[i].kind = lang::ConjunctKind::Safety;   // G true
-    without.items[i].trigger = StateFormula{};
-    without.items[i].body = StateFormula{};
+    without.drop(i);
   }
   Planned q = planInOrders(name, without, start, startCells);
   if (q.cancelled) return q;
@@ -281,19 +273,30 @@ SessionState::Planned SessionState::planInOrders(const std::string& name, const 
   return p;
 }
 
+std::optional<CellBits> SessionState::safePlaces(const MissionSpec& spec, const PlanState& start) const {
+  CellBits good = freeCells(*game_);
+  for (const auto& item : spec.items)
+    if (item.kind == lang::ConjunctKind::Safety) {
+      if (!readsOnlyPlaces(item.body)) return std::nullopt;
+      good &= cellsWhere(*game_, item.body, start, true);
+    }
+  return good;
+}
+
 std::optional<VisitGameResult> SessionState::visitGame(const MissionSpec& spec, const SynthesizedMission& synth,
                                                       const PlanState& start, const CellSet& startCells) const {
   for (const auto& a : synth.plan.actions)
     if (!a.isMotion()) return std::nullopt;
+  std::optional<CellBits> good = safePlaces(spec, start);
+  if (!good) return std::nullopt;
   VisitGameRequest req;
   req.game = game_.get();
-  req.good = freeCells(*game_);
+  req.good = std::move(*good);
   req.start = startCells;
   for (const auto& item : spec.items) {
-    if (!readsOnlyPlaces(item.body)) return std::nullopt;
-    if (item.kind == lang::ConjunctKind::Safety) req.good &= cellsWhere(*game_, item.body, start, true);
-    else if (item.kind == lang::ConjunctKind::Reach) req.goals.push_back(cellsWhere(*game_, item.body, start, true));
-    else return std::nullopt;
+    if (item.kind == lang::ConjunctKind::Safety) continue;
+    if (item.kind != lang::ConjunctKind::Reach || !readsOnlyPlaces(item.body)) return std::nullopt;
+    req.goals.push_back(cellsWhere(*game_, item.body, start, true));
   }
   if (req.goals.size() > kMaxVisitGoals) return std::nullopt;
   return solveVisitGame(req);

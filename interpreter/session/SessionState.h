@@ -185,22 +185,28 @@ class SessionState {
   };
   std::variant<MissionSpec, lang::Diagnostic> resolveSpec(const lang::ClassifiedMission& c);
   // Synthesis and the winning set from `start` (Ctrl-C and progress
-  // included). A mission refused with its F goals in the written order is
-  // planned in the other orders (up to kMaxGoalOrders), and the first order
-  // that wins is taken; refused in every one, the refusal stands only if
-  // some F goal alone is refused, else it reads UNDECIDED (docs/semantics.md,
-  // "The order of F goals").
+  // included), with every plan it tried in its --timing figures. A
+  // refusal is checked before it is reported (docs/semantics.md, "The
+  // order of F goals", "Refusals with reactions are the tree's"):
+  //   planChecked: a refusal with reactions stands only where the game
+  //     was compared, or without the reactions too; else UNDECIDED;
+  //   planInOrders: the other orders of the F goals (up to
+  //     kMaxGoalOrders), then the visit game or each goal alone;
+  //   planOnce: one synthesis and one winning set.
   Planned planMission(const std::string& name, const MissionSpec& spec, const PlanState& start,
                       const CellSet& startCells);
   Planned planChecked(const std::string& name, const MissionSpec& spec, const PlanState& start,
                       const CellSet& startCells);
   Planned planInOrders(const std::string& name, const MissionSpec& spec, const PlanState& start,
                        const CellSet& startCells);
+  Planned planOnce(const std::string& name, const MissionSpec& spec, const PlanState& start, const CellSet& startCells);
   // What the plans tried for one planMission cost (--timing).
   struct PlanCost {
     double synthMs = 0, safetyMs = 0, reachMs = 0;
   } cost_;
-  Planned planOnce(const std::string& name, const MissionSpec& spec, const PlanState& start, const CellSet& startCells);
+  // The free cells where every G conjunct holds, when they all read only
+  // places (none otherwise): where any strategy must keep the robot.
+  std::optional<CellBits> safePlaces(const MissionSpec& spec, const PlanState& start) const;
   // The game of the goals visited for a mission of G conjuncts and F goals
   // of places with moves only (winning/VisitGame.h); none for any other.
   std::optional<VisitGameResult> visitGame(const MissionSpec& spec, const SynthesizedMission& synth,

@@ -28,6 +28,13 @@ struct MissionSpec {
     bool triggered = false;    // G (q -> G s) whose q has held in this run: G s from now on
   };
   std::vector<Item> items;
+  // Item i as `G true`: the mission without that conjunct, indices kept
+  // (a refusal checked on the mission without some conjuncts).
+  void drop(size_t i) {
+    items[i].kind = lang::ConjunctKind::Safety;
+    items[i].trigger = StateFormula{};
+    items[i].body = StateFormula{};
+  }
 };
 
 struct StepRange {

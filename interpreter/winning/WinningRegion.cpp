@@ -2406,11 +2406,10 @@ std::vector<size_t> phasedItems(const MissionSpec& spec, const SynthesizedMissio
 WinningResult refuseOrUndecide(const WinningRequest& request, WinningResult asGs, const std::string& notPhased) {
   MissionSpec relaxed = *request.spec;
   std::string texts;
-  for (auto& item : relaxed.items)
-    if (item.kind == ConjunctKind::PersistResponse && !item.triggered) {
-      texts += (texts.empty() ? "" : ", ") + item.text;
-      item.kind = ConjunctKind::Safety;   // G true: no constraint (and the counter-run is made)
-      item.body = StateFormula{};
+  for (size_t i = 0; i < relaxed.items.size(); ++i)
+    if (relaxed.items[i].kind == ConjunctKind::PersistResponse && !relaxed.items[i].triggered) {
+      texts += (texts.empty() ? "" : ", ") + relaxed.items[i].text;
+      relaxed.drop(i);   // G true, a plain G conjunct: the counter-run is made
     }
   if (texts.empty()) return asGs;
   WinningRequest without = request;
