@@ -1116,7 +1116,9 @@ bool Solver::restrictEnds(const SearchControl& control) {
     // an answer to B ending at the first B cell it reached, or a guard at
     // an icy cell of its place, refused won games). Only for a move that
     // serves nothing else (sideMoves).
-    for (const auto& [action, own] : sideMoves()) {
+    for (const auto& side : sideMoves()) {
+      const uint32_t action = side.first;
+      const auto& own = side.second;   // named: clang cannot capture a binding
       if (!ends.count(action)) continue;
       narrow(action, [&](CellIndex c) {
         for (const auto& [other, idx] : res_.attractorOf)

@@ -358,9 +358,11 @@ void registerCases(const fs::path& root) {
     if (goldenImages(script).empty()) runs.emplace_back(name, "");
     else
       for (const char* b : kBackends) runs.emplace_back(name + "_" + b, b);
-    for (const auto& [test, backend] : runs)
-      ::testing::RegisterTest(suite.c_str(), test.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+    for (const auto& run : runs) {
+      const std::string backend = run.second;   // a copy: clang cannot capture a binding
+      ::testing::RegisterTest(suite.c_str(), run.first.c_str(), nullptr, nullptr, __FILE__, __LINE__,
                               [script, backend]() -> ::testing::Test* { return new GoldenCase(script, backend); });
+    }
   }
 }
 
