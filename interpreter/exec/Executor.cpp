@@ -349,8 +349,10 @@ void Executor::tickOnce() {
     // trigger on the resumed leg's own way) kept it from ever ending (found
     // in review: `G (alarm -> F B) & GF P` on a 1 by 3 line, P never
     // reached again). The trigger is then answered from where the leg
-    // ends, a cell the solver's walk covers (reactionsFixpoint). Only in a
-    // G F patrol (below): a mission of F goals still answers at once.
+    // ends, a cell the solver's walk covers (reactionsFixpoint). A mission
+    // of F goals waits the same way (an alarm pulsed faster than its leg
+    // left F P open for ever); a trigger still owed when its last goal
+    // succeeds keeps it running until answered (below).
     const size_t nr = active_->synth.reactions.size();
     const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
     std::vector<uint8_t> q(nr, 0);
@@ -379,11 +381,7 @@ void Executor::tickOnce() {
         ReactionLatch& l = latches_[r];
         if (!engine_->pending(uint32_t(r)) && l.wasPending) {   // answered now
           l.owed = false;
-          // Only a G F patrol waits: a mission of F goals ends when its
-          // last goal succeeds, and a trigger owed then would go
-          // unanswered (found by review's fuzz: `G (alarm -> F B) & F T`
-          // VIOLATED, an alarm raised on the last leg never answered).
-          l.hold = active_->recurring();
+          l.hold = true;
         }
         if (progressed) l.hold = false;
         if (l.owed && progressed) {
@@ -392,6 +390,16 @@ void Executor::tickOnce() {
         }
         l.wasPending = engine_->pending(uint32_t(r));
       }
+      // A mission of F goals whose last goal succeeded now, with a trigger
+      // owed (raised while its answer waited for this progress), is not
+      // done: the next ticks answer it (the reaction comes first in the
+      // root), and the goals, remembered by their OneTime flags, succeed
+      // again at once (found by review's fuzz without this: `G (alarm ->
+      // F B1) & F T1` VIOLATED, an alarm raised on the last leg never
+      // answered).
+      if (s == bt::Status::Success && !active_->recurring())
+        for (size_t r = 0; r < nr; ++r)
+          if (engine_->pending(uint32_t(r))) s = bt::Status::Running;
     }
     if (active_ && atRest) {
       // A pass that ends now starts again (a G F cycle) at the next tick with
