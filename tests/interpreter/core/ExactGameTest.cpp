@@ -821,7 +821,7 @@ struct ReactionGame {
 // reaction game is won, btsynth must not call the mission unrealizable;
 // every realizable one keeps visiting its targets under a pulsed alarm.
 TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
-  size_t won = 0, realizable = 0, refusedWon = 0, undecidedWon = 0, lost = 0, pulsedRuns = 0;
+  size_t won = 0, realizable = 0, refusedWon = 0, undecidedWon = 0, lost = 0, pulsedRuns = 0, pulsedOnce = 0;
   const uint32_t count = worldCount() / 2;
   for (uint32_t seed = 1; seed <= count; ++seed) {
     Scene s = randomScene(seed + 7000000);
@@ -882,6 +882,19 @@ TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
       }
       EXPECT_EQ(targetsSeen, s.targets.size()) << r.out;
       ++pulsedRuns;
+      // The same targets as F goals under the same alarm: the mission is
+      // done, every goal witnessed and every alarm answered (the tree
+      // answered at once and an alarm pulsed faster than a leg kept its
+      // goal open for ever).
+      std::string once = script;
+      for (size_t k; (k = once.find("GF P")) != std::string::npos;) once.replace(k, 2, "F");
+      auto f = runSession(once + pulses + "run 240 s\ncheck m\n", worst);
+      ASSERT_EQ(f.status, RunStatus::Ok) << f.err << f.out;
+      if (f.out.find("realizable from") != std::string::npos) {
+        EXPECT_NE(f.out.find(", done)"), std::string::npos) << once << pulses << f.out;
+        EXPECT_EQ(f.out.find("open"), std::string::npos) << once << pulses << f.out;
+        ++pulsedOnce;
+      }
     }
     if (wins && !m->winning.realizable) {
       if (m->winning.undecided) ++undecidedWon;
@@ -892,8 +905,9 @@ TEST(ExactGame, ReactionsAreRefusedOnlyWhereTheirGameIsLost) {
     }
   }
   std::printf("reactions against their game: %u worlds, %zu won by the game (%zu lost), %zu realizable; of the won, "
-              "%zu refused, %zu undecided; %zu realizable run with a pulsed alarm, every target still visited\n",
-              count, won, lost, realizable, refusedWon, undecidedWon, pulsedRuns);
+              "%zu refused, %zu undecided; %zu realizable run with a pulsed alarm, every target still visited; "
+              "%zu as F goals, each done\n",
+              count, won, lost, realizable, refusedWon, undecidedWon, pulsedRuns, pulsedOnce);
   EXPECT_EQ(refusedWon, 0u);
 }
 
