@@ -58,7 +58,7 @@ target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRI
 add_library(btsynth_trace STATIC trace/TraceWriter.cpp)
 target_link_libraries(btsynth_trace PUBLIC btsynth_model btsynth_check nlohmann_json::nlohmann_json)
 
-add_library(btsynth_exec STATIC exec/Executor.cpp)
+add_library(btsynth_exec STATIC exec/Executor.cpp exec/Failure.cpp)
 target_link_libraries(btsynth_exec PUBLIC btsynth_model btsynth_bt btsynth_synthesis btsynth_winning btsynth_trace
                                           Eigen3::Eigen)
 

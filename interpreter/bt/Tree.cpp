@@ -44,17 +44,19 @@ NodeId Tree::addControl(NodeKind kind, const std::vector<NodeId>& children, std:
   return static_cast<NodeId>(nodes_.size() - 1);
 }
 
-size_t Tree::reachableCount() const {
-  if (nodes_.empty()) return 0;
-  size_t k = 0;
+size_t Tree::reachableCount() const { return preorder().size(); }
+
+std::vector<NodeId> Tree::preorder() const {
+  std::vector<NodeId> order;
+  if (nodes_.empty()) return order;
   std::vector<NodeId> work{root_};
   while (!work.empty()) {
     NodeId n = work.back();
     work.pop_back();
-    ++k;
-    for (uint32_t i = 0; i < nodes_[n].count; ++i) work.push_back(child(n, i));
+    order.push_back(n);
+    for (uint32_t i = nodes_[n].count; i-- > 0;) work.push_back(child(n, i));   // first child on top
   }
-  return k;
+  return order;
 }
 
 }  // namespace btsynth::interp::bt

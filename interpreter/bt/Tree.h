@@ -52,6 +52,9 @@ class Tree {
   // Nodes reachable from the root (a built tree has no orphans, but a
   // rebuilt sub-tree may leave some behind).
   size_t reachableCount() const;
+  // The nodes reachable from the root, parents before children, children
+  // in order (the trace's `tree` line numbers nodes by this order).
+  std::vector<NodeId> preorder() const;
 
  private:
   std::vector<Node> nodes_;

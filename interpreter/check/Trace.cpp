@@ -135,6 +135,50 @@ class Fields {
     return true;
   }
 
+  // tree ::= [{id, kind, label, parent}, ...]: ids 0..n-1 in order, each
+  // parent an earlier id (or -1 for the first node alone)
+  bool treeNodes(const char* key, std::vector<TreeNode>& out, bool required) {
+    const json* v = find(key, required);
+    if (!v) return false;
+    if (!v->is_array()) return fail(key, "must be a list of {id, kind, label, parent}");
+    for (const json& n : *v) {
+      if (!n.is_object()) return fail(key, "must be a list of {id, kind, label, parent}");
+      TreeNode node;
+      auto id = n.find("id"), kind = n.find("kind"), label = n.find("label"), parent = n.find("parent");
+      const int64_t next = int64_t(out.size());
+      std::optional<int64_t> i = id == n.end() ? std::nullopt : asInteger(*id, next, next);
+      if (!i) return fail(key, "node " + std::to_string(next) + " must have 'id' " + std::to_string(next));
+      std::optional<int64_t> p = parent == n.end() ? std::nullopt : asInteger(*parent, next == 0 ? -1 : 0, next - 1);
+      if (!p || (next == 0) != (*p == -1))
+        return fail(key, "node " + std::to_string(next) + ": 'parent' must be an earlier node (-1 for the root only)");
+      if (kind == n.end() || !kind->is_string() || (label != n.end() && !label->is_string()))
+        return fail(key, "node " + std::to_string(next) + ": 'kind' and 'label' must be strings");
+      node.id = *i;
+      node.parent = *p;
+      node.kind = kind->get_ref<const std::string&>();
+      if (label != n.end()) node.label = label->get_ref<const std::string&>();
+      out.push_back(std::move(node));
+    }
+    return true;
+  }
+
+  // set ::= [[id, state], ...] with state idle | running | success | failure
+  bool nodeStates(const char* key, std::vector<std::pair<int64_t, std::string>>& out, bool required) {
+    const json* v = find(key, required);
+    if (!v) return false;
+    if (!v->is_array()) return fail(key, "must be a list of [id, state]");
+    for (const json& e : *v) {
+      std::optional<int64_t> id;
+      if (e.is_array() && e.size() == 2) id = asInteger(e[0], 0, INT64_MAX);
+      if (!id || !e[1].is_string()) return fail(key, "must be a list of [id, state]");
+      const std::string& st = e[1].get_ref<const std::string&>();
+      if (st != "idle" && st != "running" && st != "success" && st != "failure")
+        return fail(key, "state '" + st + "' must be idle, running, success or failure");
+      out.emplace_back(*id, st);
+    }
+    return true;
+  }
+
   bool robots(const char* key, std::vector<TraceRobot>& out, bool required) {
     const json* v = find(key, required);
     if (!v) return false;
@@ -285,6 +329,7 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.str("mission", e.mission, true);
     f.str("reason", e.reason, false);
     f.boolean("after_change", e.afterChange, false);
+    f.str("code", e.code, false);
     return e;
   }
   if (ev == "end") {
@@ -304,7 +349,21 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
     f.str("action", a.action, false);
     f.str("status", a.status, false);
     f.boolean("halted", a.halted, false);
+    f.str("code", a.code, false);
+    f.str("reason", a.reason, false);
     return a;
+  }
+  if (ev == "tree") {
+    TreeEvent e;
+    f.str("mission", e.mission, true);
+    f.treeNodes("nodes", e.nodes, true);
+    return e;
+  }
+  if (ev == "nodes") {
+    NodesEvent e;
+    f.str("mission", e.mission, true);
+    f.nodeStates("set", e.set, true);
+    return e;
   }
   if (ev == "cell") {
     CellEvent c;

@@ -86,7 +86,7 @@ struct StartEvent     { std::string mission;
 struct DoneEvent      { std::string mission; int64_t cycles = 0;
                         friend bool operator==(const DoneEvent&, const DoneEvent&) = default; };
 // `failed` / `cancelled`: the mission stopped without success (a project addition).
-struct StopEvent      { std::string mission, reason; bool cancelled = false; bool afterChange = false;
+struct StopEvent      { std::string mission, reason; bool cancelled = false; bool afterChange = false; std::string code;
                         friend bool operator==(const StopEvent&, const StopEvent&) = default; };
 // `end`: a run or step stopped (a project addition): done, amount, cap,
 // interrupted, after `ticks` ticks.
@@ -96,8 +96,9 @@ struct EndEvent       { std::string reason; int64_t ticks = 0;
 // the state at `from` again (a counter-strategy's losing run, a lasso).
 struct LoopEvent      { double from = 0;
                         friend bool operator==(const LoopEvent&, const LoopEvent&) = default; };
-// `halted`: a failure because a higher-priority branch took over.
-struct ActionEvent    { std::string robot, action, status; bool halted = false;
+// `halted`: a failure because a higher-priority branch took over; on a
+// failure, `code` and `reason` say why (a project addition).
+struct ActionEvent    { std::string robot, action, status; bool halted = false; std::string code, reason;
                         friend bool operator==(const ActionEvent&, const ActionEvent&) = default; };
 struct CellEvent      { std::string robot; GridCell cell;
                         friend bool operator==(const CellEvent&, const CellEvent&) = default; };
@@ -115,12 +116,23 @@ struct CollisionEvent { std::string robot, with;
                         friend bool operator==(const CollisionEvent&, const CollisionEvent&) = default; };
 struct ErrorEvent     { std::string message;
                         friend bool operator==(const ErrorEvent&, const ErrorEvent&) = default; };
+// `tree` (--trace-nodes, a project addition): a mission's tree as the
+// executor took it up, its nodes numbered in preorder; `parent` is -1 at
+// the root.
+struct TreeNode       { int64_t id = 0; std::string kind, label; int64_t parent = -1;
+                        friend bool operator==(const TreeNode&, const TreeNode&) = default; };
+struct TreeEvent      { std::string mission; std::vector<TreeNode> nodes;
+                        friend bool operator==(const TreeEvent&, const TreeEvent&) = default; };
+// `nodes` (--trace-nodes): the nodes of the mission's latest tree whose
+// state (idle, running, success, failure) changed at this tick.
+struct NodesEvent     { std::string mission; std::vector<std::pair<int64_t, std::string>> set;
+                        friend bool operator==(const NodesEvent&, const NodesEvent&) = default; };
 struct OtherEvent     { std::string ev;    // a kind this checker does not know
                         friend bool operator==(const OtherEvent&, const OtherEvent&) = default; };
 
 using EventBody = std::variant<WorldEvent, MissionEvent, WinningEvent, ReplanEvent, StartEvent, DoneEvent,
                                StopEvent, EndEvent, LoopEvent, ActionEvent, CellEvent, MoveEvent, FactEvent,
-                               EmitEvent, InputEvent, CollisionEvent, ErrorEvent, OtherEvent>;
+                               EmitEvent, InputEvent, CollisionEvent, ErrorEvent, TreeEvent, NodesEvent, OtherEvent>;
 
 struct TraceEvent {
   size_t line = 0;      // 1-based line of the trace it came from (0: built in memory)

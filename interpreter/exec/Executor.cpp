@@ -59,8 +59,9 @@ void Executor::traceObjectAt(uint32_t object, CellIndex cell, bool value) {
   trace_.fact(time(), {"at(" + symbols_.objects.name(object) + ", " + cellText(cell) + ")", value});
 }
 
-void Executor::traceAction(const GroundAction& a, const char* status, bool halted) {
-  trace_.action(time(), {robotName(), a.label, status, halted});
+void Executor::traceAction(const GroundAction& a, const char* status, bool halted, const Failure* why) {
+  trace_.action(time(), {robotName(), a.label, status, halted, why ? failureCodeName(why->code) : "",
+                         why ? why->reason : ""});
 }
 
 check::GridCell Executor::gridCell(CellIndex c) const { return TraceWriter::gridCell(model_.grid.cell(c)); }
@@ -200,15 +201,18 @@ void Executor::haltAll() {
     if (runs_[id].started) halt(static_cast<uint32_t>(id));
 }
 
-void Executor::stopActive(MissionRecord::Status status, const std::string& reason, bool afterChange) {
+void Executor::stopActive(MissionRecord::Status status, const Failure& why, bool afterChange) {
   MissionRecord& m = *active_;
+  const bool cancelled = status == MissionRecord::Status::Cancelled;
+  halt_cause_ = Failure{FailureCode::MissionStopped, m.name + (cancelled ? " is cancelled" : " failed")};
   haltAll();
+  halt_cause_.reset();
+  const std::string& reason = why.reason;
   m.status = status;
   m.failure = reason;
   m.endTick = now_;
   m.pending.reset();
-  const bool cancelled = status == MissionRecord::Status::Cancelled;
-  trace_.stop(time(), {m.name, reason, cancelled, afterChange});
+  trace_.stop(time(), {m.name, reason, cancelled, afterChange, failureCodeName(why.code)});
   say(m.name + (cancelled ? std::string(" is cancelled") : " FAILED: " + reason) + "; " + robotName() +
       " stops at " + cellText(robot_cell_));
   active_ = nullptr;
@@ -219,16 +223,19 @@ void Executor::settle() {
   if (!active_ || moving_) return;
   MissionRecord& m = *active_;
   if (m.status == MissionRecord::Status::Cancelled) {
-    stopActive(MissionRecord::Status::Cancelled, "cancelled", true);
+    stopActive(MissionRecord::Status::Cancelled, {FailureCode::Cancelled, "cancelled"}, true);
     return;
   }
   if (!m.pending) return;
   std::unique_ptr<PendingPlan> p = std::move(m.pending);
   if (!p->realizable) {
-    stopActive(MissionRecord::Status::Failed, "unrealizable after " + p->cause + ": " + p->reason, true);
+    stopActive(MissionRecord::Status::Failed,
+               {FailureCode::UnrealizableAfterChange, "unrealizable after " + p->cause + ": " + p->reason}, true);
     return;
   }
+  halt_cause_ = Failure{FailureCode::Replanned, "re-planned after " + p->cause};
   haltAll();
+  halt_cause_.reset();
   // Reactions keep what they owe across the swap (matched by conjunct):
   // a trigger seen before the change is still answered after it.
   struct Carried {
@@ -310,7 +317,7 @@ void Executor::finishPass(bt::Status s) {
     // Never for a mission that the winning set called realizable: the
     // session property test looks for `failed` lines with no change behind.
     trace_.error(time(), {m.name + " failed: its tree returned failure"});
-    stopActive(MissionRecord::Status::Failed, "its tree returned failure", false);
+    stopActive(MissionRecord::Status::Failed, {FailureCode::TreeFailed, "its tree returned failure"}, false);
     return;
   }
   if (!m.hasGoals()) {
@@ -477,16 +484,28 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   if (collided_) {
     collided_ = false;
     run.started = false;
-    traceAction(a, "failure");
-    say(a.label + " fails: the robot touched an obstacle");
+    const Failure why{FailureCode::Collision, "the robot touched an obstacle"};
+    traceAction(a, "failure", false, &why);
+    say(a.label + " fails: " + why.reason);
     return bt::Status::Failure;
   }
   if (moving_) return bt::Status::Running;   // an action starts only at a cell centre
   if (!run.started) {
     // One robot does one action at a time: whatever it was doing has been
     // pre-empted (the engine's own sweep would notice only after this tick).
-    for (size_t other = 0; other < runs_.size(); ++other)
-      if (other != id && runs_[other].started) halt(static_cast<uint32_t>(other));
+    // The cause is the new action's branch: a reaction's answer (an action
+    // of its steps, and not of the halted one's reaction) comes first.
+    for (size_t other = 0; other < runs_.size(); ++other) {
+      if (other == id || !runs_[other].started) continue;
+      const std::optional<size_t> r = reactionOf(id);
+      halt_cause_ = r && r != reactionOf(uint32_t(other))
+                        ? Failure{FailureCode::HaltedByReaction,
+                                  "the reaction " + active_->spec.items[active_->synth.reactions[*r].item].text +
+                                      " comes first"}
+                        : Failure{FailureCode::Preempted, a.label + " runs instead"};
+      halt(static_cast<uint32_t>(other));
+    }
+    halt_cause_.reset();
     run.started = true;
     run.since = now_;
     traceAction(a, "start");
@@ -504,8 +523,9 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     if (dir < 0) {
       run.started = false;
       trace_.error(time(), {robotName() + " is outside the winning set of " + a.label});
-      traceAction(a, "failure");
-      say(a.label + " fails: the robot is outside its winning set");
+      const Failure why{FailureCode::LeftWinningSet, "the robot is outside its winning set"};
+      traceAction(a, "failure", false, &why);
+      say(a.label + " fails: " + why.reason);
       return bt::Status::Failure;
     }
     current_motion_ = static_cast<int>(id);
@@ -532,8 +552,53 @@ void Executor::halt(uint32_t id) {
     say(a.label + " succeeds at " + cellText(robot_cell_));
     return;
   }
-  traceAction(a, "failure", /*halted=*/true);
-  say(a.label + " is halted");
+  const Failure why = haltCause();
+  traceAction(a, "failure", /*halted=*/true, &why);
+  say(a.label + " is halted: " + why.reason);
+}
+
+std::optional<size_t> Executor::reactionOf(uint32_t action) const {
+  const SynthesizedMission& synth = active_->synth;
+  for (size_t r = 0; r < synth.reactions.size(); ++r)
+    for (size_t k = synth.reactions[r].steps.begin; k < synth.reactions[r].steps.end; ++k)
+      if (synth.plan.steps[k].action == action) return r;
+  return std::nullopt;
+}
+
+Failure Executor::haltCause() const {
+  if (halt_cause_) return *halt_cause_;
+  const SynthesizedMission& synth = active_->synth;
+  auto reaction = [&](size_t r) {
+    return Failure{FailureCode::HaltedByReaction,
+                   "the reaction " + active_->spec.items[synth.reactions[r].item].text + " comes first"};
+  };
+  if (!engine_ || !engine_->halting()) return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  // The engine's sweep: what made the last tick pass the action by.
+  const bt::Tree& tree = synth.tree;
+  const std::optional<bt::NodeId> branch = engine_->decidingBranch(*engine_->halting());
+  if (!branch) return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  // A reaction's latch that failed in that branch: its answer runs first.
+  std::vector<bt::NodeId> work{*branch};
+  while (!work.empty()) {
+    const bt::NodeId n = work.back();
+    work.pop_back();
+    if (!engine_->reached(n)) continue;
+    if (tree.node(n).kind == bt::NodeKind::NotTriggered && engine_->state(n) == bt::NodeState::Failure)
+      return reaction(tree.node(n).payload);
+    for (uint32_t i = 0; i < tree.node(n).count; ++i) work.push_back(tree.child(n, i));
+  }
+  const bt::NodeId leaf = engine_->lastLeaf(*branch);
+  const bool holds = engine_->state(leaf) == bt::NodeState::Success;
+  switch (tree.node(leaf).kind) {
+    case bt::NodeKind::Condition:
+      return {FailureCode::ConditionChanged, tree.label(leaf) + (holds ? " now holds" : " no longer holds")};
+    case bt::NodeKind::OneTime:
+      return {FailureCode::ConditionChanged, "its goal was reached before (" + tree.label(leaf) + ")"};
+    case bt::NodeKind::Action:
+      return {FailureCode::Preempted, tree.label(leaf) + " runs instead"};
+    default: break;
+  }
+  return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
 }
 
 void Executor::applyEffects(const GroundAction& a) {

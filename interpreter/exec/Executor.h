@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "interpreter/bt/Engine.h"
+#include "interpreter/exec/Failure.h"
 #include "interpreter/exec/Mission.h"
 #include "interpreter/model/Model.h"
 #include "interpreter/model/Symbols.h"
@@ -135,7 +136,14 @@ class Executor final : private bt::Host, private WorldView {
   void emitDone(MissionRecord& m, const char* why);
   // Ends the running mission without success: halts what it was doing,
   // writes `failed` (or `cancelled`) with the reason, frees the robot.
-  void stopActive(MissionRecord::Status status, const std::string& reason, bool afterChange);
+  void stopActive(MissionRecord::Status status, const Failure& why, bool afterChange);
+  // Why the action being halted now fails: halt_cause_ when the executor
+  // halts (a re-plan, a mission's stop, another action), else what made
+  // the engine's last tick pass it by (a pending reaction, the condition
+  // or action that decided, bt::Engine::decider).
+  Failure haltCause() const;
+  // The reaction whose answer has `action` among its steps, if any.
+  std::optional<size_t> reactionOf(uint32_t action) const;
   // Builds the engine for the running mission's current tree.
   void buildEngine();
   void haltAll();
@@ -150,7 +158,7 @@ class Executor final : private bt::Host, private WorldView {
   std::string cellText(CellIndex c) const;
   check::GridCell gridCell(CellIndex c) const;
   void traceObjectAt(uint32_t object, CellIndex cell, bool value);
-  void traceAction(const GroundAction& a, const char* status, bool halted = false);
+  void traceAction(const GroundAction& a, const char* status, bool halted = false, const Failure* why = nullptr);
 
   // bt::Host
   bool condition(uint32_t id) override;
@@ -195,6 +203,7 @@ class Executor final : private bt::Host, private WorldView {
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
   bool collided_ = false;
+  std::optional<Failure> halt_cause_;   // set around the executor's own halts
 };
 
 }  // namespace btsynth::interp

@@ -9,6 +9,7 @@
 // things back: `remove obstacle`, `remove slippery`, `cancel`.
 #include <algorithm>
 
+#include "interpreter/exec/Failure.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/WinningRegion.h"
 
@@ -56,7 +57,7 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   m.status = MissionRecord::Status::Failed;
   m.failure = "unrealizable from " + cause + ": " + p->reason;
   trace_.replan(exec_->time(), {m.name, cause, false, int64_t(winningCount(p->winning)), p->reason});
-  trace_.stop(exec_->time(), {m.name, m.failure, false, true});
+  trace_.stop(exec_->time(), {m.name, m.failure, false, true, failureCodeName(FailureCode::UnrealizableAtStart)});
   return Executor::StartCheck::Failed;
 }
 
@@ -459,7 +460,8 @@ StmtResult SessionState::doCancel(const lang::Statement& s, const lang::CancelSt
       for (MissionRecord* q : queue) exec_->enqueue(q);
     };
     if (auto e = commitChange(s, std::move(change))) return e;
-    trace_.stop(exec_->time(), {m->name, "cancelled while queued", true, true});
+    trace_.stop(exec_->time(), {m->name, "cancelled while queued", true, true,
+                                failureCodeName(FailureCode::CancelledWhileQueued)});
     out_ << m->name << " is cancelled (it was queued)\n";
     return std::nullopt;
   }

@@ -115,10 +115,12 @@ void TraceWriter::done(SimTime t, const check::DoneEvent& e) {
   emitLine(Line(t, "done").with("mission", e.mission).with("cycles", e.cycles));
 }
 
-// failed | cancelled ::= mission reason after_change
+// failed | cancelled ::= mission reason after_change [code]
 void TraceWriter::stop(SimTime t, const check::StopEvent& e) {
-  emitLine(Line(t, e.cancelled ? "cancelled" : "failed")
-               .with("mission", e.mission).with("reason", e.reason).with("after_change", e.afterChange));
+  Line l(t, e.cancelled ? "cancelled" : "failed");
+  l.with("mission", e.mission).with("reason", e.reason).with("after_change", e.afterChange);
+  if (!e.code.empty()) l.with("code", e.code);
+  emitLine(l);
 }
 
 // end ::= reason ticks
@@ -133,12 +135,28 @@ void TraceWriter::loop(SimTime t, const check::LoopEvent& e) {
   emitLine(Line(t, "loop").with("from", from ? from->seconds() : e.from));
 }
 
-// action ::= robot action status [halted]
+// action ::= robot action status [halted] [code reason]
 void TraceWriter::action(SimTime t, const check::ActionEvent& e) {
   Line l(t, "action");
   l.with("robot", e.robot).with("action", e.action).with("status", e.status);
   if (e.halted) l.with("halted", true);
+  if (!e.code.empty()) l.with("code", e.code).with("reason", e.reason);
   emitLine(l);
+}
+
+// tree ::= mission nodes   (nodes: {id, kind, label, parent} in preorder)
+void TraceWriter::tree(SimTime t, const check::TreeEvent& e) {
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+  for (const check::TreeNode& n : e.nodes)
+    nodes.push_back({{"id", n.id}, {"kind", n.kind}, {"label", n.label}, {"parent", n.parent}});
+  emitLine(Line(t, "tree").with("mission", e.mission).with("nodes", std::move(nodes)));
+}
+
+// nodes ::= mission set   (set: [[id, state], ...])
+void TraceWriter::nodes(SimTime t, const check::NodesEvent& e) {
+  nlohmann::ordered_json set = nlohmann::ordered_json::array();
+  for (const auto& [id, state] : e.set) set.push_back(nlohmann::ordered_json::array({id, state}));
+  emitLine(Line(t, "nodes").with("mission", e.mission).with("set", std::move(set)));
 }
 
 // cell ::= robot cell
@@ -194,6 +212,8 @@ void TraceWriter::write(SimTime t, const check::EventBody& body) {
     void operator()(const check::InputEvent& e) const { w.input(t, e); }
     void operator()(const check::CollisionEvent& e) const { w.collision(t, e); }
     void operator()(const check::ErrorEvent& e) const { w.error(t, e); }
+    void operator()(const check::TreeEvent& e) const { w.tree(t, e); }
+    void operator()(const check::NodesEvent& e) const { w.nodes(t, e); }
     void operator()(const check::OtherEvent&) const { assert(!"the writer knows every kind it writes"); }
   };
   std::visit(Visit{*this, t}, body);

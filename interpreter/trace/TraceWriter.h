@@ -50,6 +50,8 @@ class TraceWriter {
   void input(SimTime t, const check::InputEvent& e);
   void collision(SimTime t, const check::CollisionEvent& e);
   void error(SimTime t, const check::ErrorEvent& e);
+  void tree(SimTime t, const check::TreeEvent& e);       // --trace-nodes only
+  void nodes(SimTime t, const check::NodesEvent& e);     // --trace-nodes only
   // Any kind but OtherEvent, by what it holds.
   void write(SimTime t, const check::EventBody& body);
 

@@ -418,3 +418,103 @@ TEST(EngineVisited, CountsEveryNodeTicked) {
 
 }  // namespace
 }  // namespace btsynth::interp::test
+
+// ---- Node states and the deciding branch (--trace-nodes, halt reasons) ------
+
+namespace btsynth::interp::test {
+namespace {
+
+// After a tick every node it reached has the state it returned; the rest
+// are idle. A Fallback that a condition now satisfies passes its running
+// action by: the engine halts it, and the deciding branch is the condition.
+TEST(EngineNodeState, ReachedNodesHoldTheirResultAndTheDeciderIsTheCondition) {
+  Bt b;
+  const NodeId c0 = b.cond(0), a0 = b.act(0);
+  const NodeId fb = b.ctl(NodeKind::ReactiveFallback, {c0, a0});
+  const NodeId a1 = b.act(1);
+  const NodeId root = b.ctl(NodeKind::ReactiveSequence, {fb, a1});
+  b.root(root);
+  EXPECT_EQ(b.tree.preorder(), (std::vector<NodeId>{root, fb, c0, a0, a1}));
+  FakeHost h;
+  h.conds[0] = false;
+  h.script[0] = {R};
+  h.script[1] = {R};
+  bt::Engine e(b.tree, h, 0, 0);
+  EXPECT_EQ(e.tick(), R);
+  EXPECT_EQ(e.state(root), bt::NodeState::Running);
+  EXPECT_EQ(e.state(c0), bt::NodeState::Failure);
+  EXPECT_EQ(e.state(a0), bt::NodeState::Running);
+  EXPECT_EQ(e.state(a1), bt::NodeState::Idle);   // not reached
+  h.take();
+  // The condition now holds: a0 is passed by and halted; a1 starts.
+  h.conds[0] = true;
+  struct Spy final : bt::Host {
+    FakeHost& inner;
+    bt::Engine* engine = nullptr;
+    std::optional<NodeId> decided;
+    explicit Spy(FakeHost& h) : inner(h) {}
+    bool condition(uint32_t id) override { return inner.condition(id); }
+    Status action(uint32_t id, bool fresh) override { return inner.action(id, fresh); }
+    void halt(uint32_t id) override {
+      inner.halt(id);
+      decided = engine->decidingBranch(*engine->halting());
+    }
+  };
+  (void)a1;
+  Spy spy(h);
+  bt::Engine e2(b.tree, spy, 0, 0);
+  spy.engine = &e2;
+  h.conds[0] = false;
+  e2.tick();
+  h.conds[0] = true;
+  e2.tick();
+  EXPECT_EQ(h.take(), "c0 a0* c0 a1* h0");
+  ASSERT_TRUE(spy.decided.has_value());
+  EXPECT_EQ(*spy.decided, c0);
+  EXPECT_EQ(e2.lastLeaf(fb), c0);
+  EXPECT_EQ(e2.state(c0), bt::NodeState::Success);
+  EXPECT_EQ(e2.state(a0), bt::NodeState::Idle);
+  EXPECT_EQ(e2.state(a1), bt::NodeState::Running);
+}
+
+// In a ReactiveSequence whose first branch now runs an action (a
+// reaction's answer), the action of the second branch is halted and the
+// deciding branch is the first; its last leaf is the running action.
+TEST(EngineNodeState, AnEarlierRunningBranchDecides) {
+  Bt b;
+  const NodeId a0 = b.act(0);
+  const NodeId c0 = b.cond(0);
+  const NodeId first = b.ctl(NodeKind::ReactiveFallback, {c0, a0});
+  const NodeId a1 = b.act(1);
+  b.root(b.ctl(NodeKind::ReactiveSequence, {first, a1}));
+  FakeHost h;
+  h.conds[0] = true;
+  h.script[0] = {R};
+  h.script[1] = {R};
+  std::optional<NodeId> decided;
+  struct Spy final : bt::Host {
+    FakeHost& inner;
+    bt::Engine* engine = nullptr;
+    std::optional<NodeId>* out;
+    Spy(FakeHost& h, std::optional<NodeId>* o) : inner(h), out(o) {}
+    bool condition(uint32_t id) override { return inner.condition(id); }
+    Status action(uint32_t id, bool fresh) override { return inner.action(id, fresh); }
+    void halt(uint32_t id) override {
+      inner.halt(id);
+      *out = engine->decidingBranch(*engine->halting());
+    }
+  } spy(h, &decided);
+  bt::Engine e(b.tree, spy, 0, 0);
+  spy.engine = &e;
+  e.tick();   // c0 holds: a1 runs
+  h.conds[0] = false;
+  e.tick();   // a0 runs first: a1 is halted
+  EXPECT_EQ(h.take(), "c0 a1* c0 a0* h1");
+  ASSERT_TRUE(decided.has_value());
+  EXPECT_EQ(*decided, first);
+  EXPECT_EQ(e.lastLeaf(first), a0);
+  EXPECT_FALSE(e.halting().has_value());   // only while halting
+}
+
+}  // namespace
+}  // namespace btsynth::interp::test

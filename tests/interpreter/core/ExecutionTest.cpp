@@ -196,7 +196,7 @@ TEST(Execution, ReactionPreemptsAndTheMissionResumes) {
       "[    0.0 s] MoveTo((1,1)) starts",
       "[    2.0 s] MoveTo((1,1)) succeeds at (1,1)",
       "[    2.0 s] Pick(O, (1,1)) starts",
-      "[    2.5 s] Pick(O, (1,1)) is halted",
+      "[    2.5 s] Pick(O, (1,1)) is halted: the reaction G (alarm -> F at(R, base)) comes first",
       "[    2.5 s] MoveTo(base) starts",
       "[    6.5 s] MoveTo(base) succeeds at (3,3)",
       "[    6.5 s] MoveTo((1,1)) starts",
@@ -225,7 +225,7 @@ TEST(Execution, ReactionPlannedFromWhereverTheRobotMayBe) {
       "at 3 s set alarm true\nat 3.2 s set alarm false\nrun 2 cycles\ncheck m\n");
   ASSERT_EQ(r.status, RunStatus::Ok) << r.err;
   EXPECT_EQ(r.linesStarting("on alarm: "), (Lines{"on alarm: MoveTo(base)"}));
-  EXPECT_TRUE(r.hasLine("[    3.0 s] MoveTo(p1) is halted"));
+  EXPECT_TRUE(r.hasLine("[    3.0 s] MoveTo(p1) is halted: the reaction G (alarm -> F at(R, base)) comes first"));
   EXPECT_TRUE(r.hasLine("[    6.0 s] MoveTo(base) succeeds at (1,1)"));
   EXPECT_TRUE(r.hasLine("  ok   G (alarm -> F at(R, base)): alarm at t=3.0 answered at t=6.0"));
   EXPECT_TRUE(r.hasLine("[   13.1 s] m completes cycle 2"));

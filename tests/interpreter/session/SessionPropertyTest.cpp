@@ -16,6 +16,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -129,6 +130,7 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
   const fs::path trace = fs::temp_directory_path() / ("btsynth_session_property_" + std::to_string(getpid()) + ".jsonl");
   const uint64_t count = sessionCount();
   uint64_t failedAfterChange = 0, replans = 0, ran = 0;
+  std::map<std::string, uint64_t> codes;   // failure codes seen (trace `code`)
   for (uint64_t seed = 1; seed <= count; ++seed) {
     ScriptMaker maker(seed);
     const std::vector<std::string> script = maker.make();
@@ -158,6 +160,23 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
       if (const auto* err = std::get_if<check::ErrorEvent>(&e.body)) {
         ASSERT_EQ(err->message.find("(a bug)"), std::string::npos) << "seed " << seed << ": " << err->message;
       }
+      // Every failure says why: a code and words, and a code that says a
+      // bug (the robot left its winning set, touched an obstacle, its tree
+      // failed) never appears.
+      std::string code;
+      if (const auto* a = std::get_if<check::ActionEvent>(&e.body); a && a->status == "failure") {
+        ASSERT_FALSE(a->code.empty() || a->reason.empty()) << "seed " << seed << ": line " << e.line << "\n" << text;
+        code = a->code;
+      }
+      if (const auto* st = std::get_if<check::StopEvent>(&e.body)) {
+        ASSERT_FALSE(st->code.empty() || st->reason.empty()) << "seed " << seed << ": line " << e.line << "\n" << text;
+        code = st->code;
+      }
+      if (!code.empty()) {
+        ASSERT_TRUE(code != "left_winning_set" && code != "collision" && code != "tree_failed")
+            << "seed " << seed << ": " << code << "\n" << text;
+        ++codes[code];
+      }
     }
   }
   fs::remove(trace);
@@ -166,7 +185,9 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
   EXPECT_GT(ran, count / 2);
   EXPECT_GT(replans, count / 10);
   std::cout << "[ sessions ] " << count << " sessions, " << ran << " mission runs checked, " << replans
-            << " re-plans, " << failedAfterChange << " runs failed after a change\n";
+            << " re-plans, " << failedAfterChange << " runs failed after a change; failure codes:";
+  for (const auto& [code, n] : codes) std::cout << " " << code << " " << n;
+  std::cout << "\n";
 }
 
 }  // namespace
