@@ -34,10 +34,19 @@ add_library(btsynth_bt STATIC
   bt/TreePrinter.cpp)
 target_include_directories(btsynth_bt PUBLIC ${PROJECT_SOURCE_DIR})
 
+# The replay page's template (export/ReplayPage.html) compiled in as text.
+set(REPLAY_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/ReplayPageText.cpp)
+add_custom_command(OUTPUT ${REPLAY_PAGE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/export/ReplayPage.html
+          -DOUTPUT=${REPLAY_PAGE_CPP} -DSYMBOL=kReplayPageTemplate -P ${CMAKE_CURRENT_SOURCE_DIR}/export/EmbedText.cmake
+  DEPENDS export/ReplayPage.html ${CMAKE_CURRENT_SOURCE_DIR}/export/EmbedText.cmake
+  COMMENT "Embedding the replay page")
 add_library(btsynth_export STATIC
   export/TreeExport.cpp
-  export/DotRender.cpp)
-target_link_libraries(btsynth_export PUBLIC btsynth_bt PRIVATE btsynth_render)
+  export/DotRender.cpp
+  export/ReplayPage.cpp
+  ${REPLAY_PAGE_CPP})
+target_link_libraries(btsynth_export PUBLIC btsynth_bt PRIVATE btsynth_render nlohmann_json::nlohmann_json)
 
 add_library(btsynth_synthesis STATIC
   synthesis/Ground.cpp
@@ -58,7 +67,7 @@ target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRI
 add_library(btsynth_trace STATIC trace/TraceWriter.cpp)
 target_link_libraries(btsynth_trace PUBLIC btsynth_model btsynth_check nlohmann_json::nlohmann_json)
 
-add_library(btsynth_exec STATIC exec/Executor.cpp exec/Failure.cpp)
+add_library(btsynth_exec STATIC exec/Executor.cpp exec/Failure.cpp exec/NodeTrace.cpp)
 target_link_libraries(btsynth_exec PUBLIC btsynth_model btsynth_bt btsynth_synthesis btsynth_winning btsynth_trace
                                           Eigen3::Eigen)
 

@@ -172,9 +172,9 @@ struct ShowStmt {             // show world | bt N | winning N | counter N | fac
   enum class What { World, Bt, Winning, Counter, Facts, Missions } what = What::World;
   std::optional<Name> name;
 };
-struct ExportStmt {           // export bt NAME "FILE" | export counter NAME "FILE" | export world "FILE"
-  enum class What { Bt, Counter, World } what = What::Bt;
-  std::optional<Name> name;
+struct ExportStmt {           // export bt|counter NAME "FILE" | export world "FILE" | export replay "FILE" [with winning NAME]
+  enum class What { Bt, Counter, World, Replay } what = What::Bt;
+  std::optional<Name> name;    // bt, counter: the mission; replay: the mission whose winning set is drawn
   std::string path;
   SourceRange pathRange;
 };

@@ -310,23 +310,30 @@ show missions
 
   See also: export, snapshot.
 )~"},
-    Topic{"export", true, "write a behavior tree (XML, Graphviz), a counter-run (trace) or the world (JSON)",
+    Topic{"export", true, "write a behavior tree (XML, Graphviz), a counter-run (trace), the world (JSON) or a replay (HTML)",
           R"~(export bt MISSION "FILE"
 export counter MISSION "FILE.jsonl"
 export world "FILE.json"
+export replay "FILE.html" [with winning MISSION]
 
   Writes a mission's behavior tree to FILE: BehaviorTree.CPP v4 XML when FILE
   ends in ".xml", a Graphviz graph when it ends in ".dot". `export counter`
   writes the losing run of an unrealizable mission (see `show counter`) as
   a trace: a lasso ends in a `loop` line (see `help trace`). `export world`
   writes the grid as JSON: the fields of the trace's world line (see `help
-  trace`) plus every obstacle's geometry. Relative paths are relative to the
-  current directory.
+  trace`) plus every obstacle's geometry. `export replay` writes the run so
+  far as one self-contained HTML page (no network): the world, the robot
+  over time, a timeline to scrub, the events and, when the session was
+  started with --trace-nodes, each tree with its node states; `with
+  winning` adds that mission's winning set and Γ layers. `btsynth --replay
+  TRACE.jsonl -o FILE.html` does the same from a saved trace. Relative
+  paths are relative to the current directory.
 
   Examples:
     export bt phi1 "phi1.xml"
     export bt phi1 "phi1.dot"
     export world "world.json"
+    export replay "run.html" with winning phi1
 
   See also: show bt, show world.
 )~"},

@@ -581,6 +581,7 @@ StatementBody StatementParser::parseShow() {
 }
 
 // export ::= 'export' ('bt' | 'counter') NAME STRING | 'export' 'world' STRING
+//          | 'export' 'replay' STRING ['with' 'winning' NAME]
 StatementBody StatementParser::parseExport() {
   ExportStmt e;
   if (cx_.check(TokenKind::Identifier) && (cx_.peek().text == "bt" || cx_.peek().text == "counter")) {
@@ -592,10 +593,17 @@ StatementBody StatementParser::parseExport() {
   } else if (cx_.acceptWord("world")) {
     e.what = ExportStmt::What::World;
     e.path = expectPath("expected a quoted file name after 'world'", e.pathRange);
+  } else if (cx_.acceptWord("replay")) {
+    e.what = ExportStmt::What::Replay;
+    e.path = expectPath("expected a quoted file name after 'replay'", e.pathRange);
+    if (cx_.acceptWord("with")) {
+      cx_.expectWord("winning", "expected 'winning' after 'with'");
+      e.name = expectName("expected a mission name after 'winning'");
+    }
   } else if (cx_.check(TokenKind::Identifier)) {
-    cx_.failAt(cx_.peek().range, unknownWord("'export' target", cx_.peek().text, {"bt", "counter", "world"}));
+    cx_.failAt(cx_.peek().range, unknownWord("'export' target", cx_.peek().text, {"bt", "counter", "world", "replay"}));
   } else {
-    cx_.failHere("expected 'bt', 'counter' or 'world' after 'export'");
+    cx_.failHere("expected 'bt', 'counter', 'world' or 'replay' after 'export'");
   }
   expectEnd("export");
   return e;

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # One folder per area; each registers its own GoogleTest executables with CTest.
 include(GoogleTest)
-foreach(area support lang world render interpreter cli golden fuzz robustness layers)
+foreach(area support lang world render interpreter cli golden fuzz robustness layers replay)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -37,6 +37,16 @@ class Scanner {
         if (r.commandLine.help) break;
       }
     }
+    // --replay is a mode of its own: a trace in, a page out, nothing run.
+    const CommandLine& cl = r.commandLine;
+    if (r.ok() && !cl.help && !cl.version) {
+      if (!cl.replayTrace.empty() && cl.outputPath.empty())
+        r.error = "--replay needs the page to write: -o FILE.html";
+      else if (cl.replayTrace.empty() && !cl.outputPath.empty())
+        r.error = "-o names the page that --replay writes; use it with --replay TRACE.jsonl";
+      else if (!cl.replayTrace.empty() && (!cl.scripts.empty() || cl.stayInteractive))
+        r.error = "--replay runs no scripts: give either --replay TRACE.jsonl -o FILE.html or scripts";
+    }
     return r;
   }
 
@@ -49,17 +59,19 @@ class Scanner {
     if (eq != std::string::npos) attached = arg.substr(eq + 1);
 
     CommandLine& cl = r.commandLine;
-    if (name == "--help" || name == "--version" || name == "--timing") {
+    if (name == "--help" || name == "--version" || name == "--timing" || name == "--trace-nodes") {
       if (attached) {
         r.error = "option '" + name + "' takes no argument";
         return;
       }
       if (name == "--help") cl.help = true;
       else if (name == "--version") cl.version = true;
-      else cl.timing = true;
+      else if (name == "--timing") cl.timing = true;
+      else cl.traceNodes = true;
       return;
     }
-    if (name != "--trace" && name != "--seed" && name != "--render" && name != "--slides") {
+    if (name != "--trace" && name != "--seed" && name != "--render" && name != "--slides" && name != "--replay" &&
+        name != "--output") {
       r.error = "unknown option '" + name + "'";
       return;
     }
@@ -71,6 +83,12 @@ class Scanner {
     if (name == "--trace") {
       if (value->empty()) r.error = "option '--trace' needs a file name";
       cl.tracePath = *value;
+    } else if (name == "--replay") {
+      if (value->empty()) r.error = "option '--replay' needs a trace file";
+      cl.replayTrace = *value;
+    } else if (name == "--output") {
+      if (value->empty()) r.error = "option '--output' needs a file name";
+      cl.outputPath = *value;
     } else if (name == "--slides") {
       if (*value == "random" || *value == "worst") cl.worstSlides = *value == "worst";
       else r.error = "invalid slide choice '" + *value + "': expected random or worst";
@@ -91,7 +109,7 @@ class Scanner {
       cl.help = true;
       return;
     }
-    if (name != "-e" && name != "-i") {
+    if (name != "-e" && name != "-i" && name != "-o") {
       r.error = "unknown option '" + arg + "'";
       return;
     }
@@ -100,7 +118,10 @@ class Scanner {
       r.error = "option '" + name + "' needs an argument";
       return;
     }
-    if (name == "-e") {
+    if (name == "-o") {
+      if (value->empty()) r.error = "option '-o' needs a file name";
+      cl.outputPath = *value;
+    } else if (name == "-e") {
       cl.scripts.push_back({ScriptItem::Kind::Statements, *value});
     } else if (value->empty()) {
       r.error = "option '-i' needs a file name";
@@ -159,6 +180,11 @@ Options:
   --timing                 print how long synthesis, winning sets and
                            execution took
   --render auto|osmesa|egl off-screen renderer for snapshots (default auto)
+  --trace-nodes            record the trees and their node states in the
+                           trace (for the replay page)
+  --replay TRACE.jsonl -o FILE.html
+                           write the replay page of a saved trace (one
+                           self-contained HTML file) and run nothing
   -h, --help               print this help and exit
   --version                print the version and exit
 

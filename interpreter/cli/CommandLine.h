@@ -25,6 +25,9 @@ struct CommandLine {
   std::vector<ScriptItem> scripts;
   bool stayInteractive = false;    // -i: the prompt after the scripts
   std::string tracePath;           // --trace ("" = none)
+  bool traceNodes = false;         // --trace-nodes
+  std::string replayTrace;         // --replay TRACE.jsonl: write its replay page, run nothing
+  std::string outputPath;          // -o FILE.html (with --replay)
   uint64_t seed = 1;               // --seed
   bool worstSlides = false;        // --slides worst
   bool timing = false;             // --timing

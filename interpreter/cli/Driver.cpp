@@ -96,6 +96,16 @@ int btsynthMain(const std::vector<std::string>& args, DriverRequest request,
     out << versionText();
     return kExitOk;
   }
+  if (!parsed.commandLine.replayTrace.empty()) {
+    const auto error = request.writeReplay ? request.writeReplay(parsed.commandLine.replayTrace, parsed.commandLine.outputPath)
+                                           : std::optional<std::string>("--replay is not available in this build");
+    if (error) {
+      err << "btsynth: error: " << *error << '\n';
+      return kExitError;
+    }
+    out << "wrote " << parsed.commandLine.outputPath << '\n';
+    return kExitOk;
+  }
   request.commandLine = std::move(parsed.commandLine);
   RunnerStart start =
       makeRunner(request.commandLine, willPrompt(request.commandLine, request.stdinIsTerminal));

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -28,6 +29,8 @@ struct DriverRequest {
   // Where the prompt's greeting goes: the terminal the prompt is on
   // (null = `out`; main() passes stderr when stdout is redirected).
   std::ostream* promptOut = nullptr;
+  // --replay TRACE -o FILE: writes the page; returns the error, if any.
+  std::function<std::optional<std::string>(const std::string& trace, const std::string& page)> writeReplay;
 };
 
 // Whether this command line ends at the prompt: with no script or with -i,

@@ -28,6 +28,7 @@ cli::RunnerStart startSession(const cli::CommandLine& cl, bool interactive) {
   options.worstSlides = cl.worstSlides;
   options.timing = cl.timing;
   options.tracePath = cl.tracePath;
+  options.traceNodes = cl.traceNodes;
   options.colour = cli::useColour(STDERR_FILENO);
   options.renderBackend = cl.renderBackend;
   options.interactive = interactive;
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
                                                     cli::historyPathFromEnvironment());
   };
   request.promptOut = stdoutIsTerminal ? &std::cout : &std::cerr;
+  request.writeReplay = interp::writeReplayOfTrace;
   // The last line of defence: a bug must not end in an uncaught-exception
   // abort with no word to the user.
   try {

@@ -193,6 +193,7 @@ void Executor::buildEngine() {
     if (active_->synth.tree.node(n).kind == bt::NodeKind::SequenceWithMemory) { main_node_ = n; break; }
   engine_ = std::make_unique<bt::Engine>(active_->synth.tree, static_cast<bt::Host&>(*this), active_->synth.oneTimeFlags,
                                          active_->synth.reactions.size());
+  if (trace_nodes_) trace_.tree(time(), node_trace_.begin(active_->name, active_->synth.tree));
 }
 
 void Executor::haltAll() {
@@ -382,6 +383,8 @@ void Executor::tickOnce() {
     const bool atRest = !moving_;
     if (!stale) notePersist();   // q now: the strategy of the right phase decides this tick
     bt::Status s = stale ? bt::Status::Running : engine_->tick();
+    if (trace_nodes_ && !stale)
+      if (check::NodesEvent e = node_trace_.changes(*engine_); !e.set.empty()) trace_.nodes(time(), e);
     if (active_ && engine_ && !stale) {
       const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
       for (size_t r = 0; r < nr; ++r) {

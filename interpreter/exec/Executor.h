@@ -21,6 +21,7 @@
 #include "interpreter/bt/Engine.h"
 #include "interpreter/exec/Failure.h"
 #include "interpreter/exec/Mission.h"
+#include "interpreter/exec/NodeTrace.h"
 #include "interpreter/model/Model.h"
 #include "interpreter/model/Symbols.h"
 #include "interpreter/trace/TraceWriter.h"
@@ -53,6 +54,9 @@ class Executor final : private bt::Host, private WorldView {
   // Γ layer of the current move's attractor (outside it before any),
   // instead of drawn from the seed. The property tests' adversary.
   void setWorstSlides(bool on) { worst_slides_ = on; }
+  // --trace-nodes: a `tree` line whenever a tree is taken up, and after
+  // each tick a `nodes` line with the nodes whose state changed.
+  void setTraceNodes(bool on) { trace_nodes_ = on; }
   // The world changed (built, or an obstacle added): later moves use it.
   void setWorld(const world::GridWorld* world, const Game* game);
   // The robot was declared: it stands at the centre of its cell.
@@ -204,6 +208,8 @@ class Executor final : private bt::Host, private WorldView {
   uint64_t cycles_this_run_ = 0;
   bool collided_ = false;
   std::optional<Failure> halt_cause_;   // set around the executor's own halts
+  bool trace_nodes_ = false;
+  NodeTrace node_trace_;
 };
 
 }  // namespace btsynth::interp

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The commands: run, step, set, check, load, help, export.
+#include <algorithm>
+#include <cassert>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "interpreter/export/ReplayPage.h"
 #include "interpreter/export/DotRender.h"
 #include "interpreter/export/TreeExport.h"
 #include "interpreter/check/Trace.h"
@@ -197,11 +200,82 @@ StmtResult SessionState::doHelp(const lang::Statement& s, const lang::HelpStmt& 
   return std::nullopt;
 }
 
+// export replay "FILE.html" [with winning NAME]: the trace so far as the
+// replay page (export/ReplayPage.h), with that mission's winning set.
+StmtResult SessionState::exportReplay(const lang::Statement& s, const lang::ExportStmt& e) {
+  namespace fs = std::filesystem;
+  if (fs::path(e.path).extension() != ".html")
+    return Diagnostic::error(e.pathRange, "export replay writes one HTML page: the file name must end in .html, not '" +
+                                              fs::path(e.path).filename().string() + "'");
+  std::optional<ReplayWinning> winning;
+  if (e.name) {
+    if (auto d = needWorld(s)) return d;
+    auto named = missionNamed(*e.name);
+    if (auto* d = std::get_if<Diagnostic>(&named)) return *d;
+    const MissionRecord& m = *std::get<MissionRecord*>(named);
+    const auto& g = model_.grid;
+    const size_t n = world_->cellCount();
+    ReplayWinning w;
+    w.mission = m.name;
+    w.rows = g.rows;
+    w.cols = g.cols;
+    w.realizable = m.winning.realizable;
+    // Cells row-major, row 1 first: the page's order.
+    auto at = [&](CellIndex c) {
+      const world::Cell cell = g.cell(c);
+      return size_t(cell.row - 1) * size_t(g.cols) + size_t(cell.col - 1);
+    };
+    if (!m.startCells.empty()) {
+      const world::Cell c = g.cell(*m.startCells.begin());
+      w.start = std::pair<int64_t, int64_t>{c.row, c.col};
+    }
+    w.safe.assign(n, 0);
+    for (CellIndex c = 0; c < n; ++c) w.safe[at(c)] = m.winning.safe.test(c) ? 1 : 0;
+    for (size_t i = 0; i < m.winning.attractors.size(); ++i) {
+      ReplayWinning::Leg leg{m.winning.attractorLabels[i], std::vector<int32_t>(n, -1)};
+      for (CellIndex c = 0; c < n; ++c)
+        if (const uint32_t l = m.winning.attractors[i].layerOf(c); l != kNoLayer)
+          leg.layer[at(c)] = int32_t(std::min<uint32_t>(l, INT32_MAX));
+      w.legs.push_back(std::move(leg));
+    }
+    winning = std::move(w);
+  }
+  const std::string title = load_stack_.empty() ? std::string("btsynth session") : load_stack_.front();
+  ReplayPageResult page = replayPage({title, &trace_.lines(), winning ? &*winning : nullptr});
+  assert(page.ok() && "the session's own trace lines are JSON objects");
+  if (!page.ok()) return Diagnostic::error(e.pathRange, page.error);
+  if (auto err = writeFile(e.path, page.html)) return Diagnostic::error(e.pathRange, *err);
+  out_ << "wrote " << e.path << '\n';
+  return std::nullopt;
+}
+
+std::optional<std::string> writeReplayOfTrace(const std::string& tracePath, const std::string& pagePath) {
+  namespace fs = std::filesystem;
+  if (fs::path(pagePath).extension() != ".html")
+    return "the replay page is one HTML file: '" + pagePath + "' must end in .html";
+  std::ifstream f(tracePath, std::ios::binary);
+  if (!f) return "cannot read the trace '" + tracePath + "': " + std::strerror(errno);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(f, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+  }
+  // The checker's reader first: a line it refuses is named, as `check` would.
+  const check::TraceParseResult parsed = check::parseTraceLines(lines);
+  if (!parsed.ok())
+    return tracePath + ":" + std::to_string(parsed.errors.front().line) + ": " + parsed.errors.front().message;
+  std::erase_if(lines, [](const std::string& l) { return l.find_first_not_of(" \t") == std::string::npos; });
+  ReplayPageResult page = replayPage({fs::path(tracePath).filename().string(), &lines, nullptr});
+  if (!page.ok()) return tracePath + ": " + page.error;
+  return writeFile(pagePath, page.html);
+}
+
 StmtResult SessionState::doExport(const lang::Statement& s, const lang::ExportStmt& e) {
   namespace fs = std::filesystem;
   const std::string ext = fs::path(e.path).extension().string();
   std::string text;
   if (e.what == lang::ExportStmt::What::Counter) return exportCounter(s, e);
+  if (e.what == lang::ExportStmt::What::Replay) return exportReplay(s, e);
   if (e.what == lang::ExportStmt::What::Bt) {
     if (!e.name) return Diagnostic::error(s.range, "which mission? e.g. 'export bt phi1 \"phi1.xml\"'");
     auto named = missionNamed(*e.name);

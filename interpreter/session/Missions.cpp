@@ -399,6 +399,7 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
                                  .btNodes = int64_t(nodes)});
   trace_.winning(exec_->time(), {record->name, int64_t(record->winning.winning.count()), record->winning.realizable,
                                  record->winning.realizable ? std::string() : record->winning.reason});
+  if (options_.traceNodes && nodes) trace_.tree(exec_->time(), NodeTrace::treeEvent(record->name, record->synth.tree));
 
   out_ << "mission " << record->name << ": " << record->spotText << '\n';
   out_ << "  " << report::kTree << ": " << nodes << " nodes";

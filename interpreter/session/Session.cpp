@@ -37,6 +37,7 @@ SessionState::SessionState(SessionOptions options, std::ostream& out, std::ostre
   if (!options_.tracePath.empty()) startupError = trace_.open(options_.tracePath);
   exec_ = std::make_unique<Executor>(model_, symbols_, trace_, out_, options_.seed);
   exec_->setWorstSlides(options_.worstSlides);
+  exec_->setTraceNodes(options_.traceNodes);
   exec_->beforeStart = [this](MissionRecord& m) { return checkStart(m); };
 }
 

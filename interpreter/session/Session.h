@@ -34,11 +34,17 @@ struct SessionOptions {
   bool worstSlides = false;        // --slides worst: each slide the one the strategy likes least
   bool timing = false;             // --timing: print how long each phase took
   std::string tracePath;           // --trace FILE.jsonl ("" = no trace)
+  bool traceNodes = false;         // --trace-nodes: trees and node states in the trace
   bool colour = false;             // diagnostics in colour (a terminal, no NO_COLOR)
   std::string renderBackend = "auto";  // --render auto|osmesa|egl
   bool interactive = false;        // at the prompt: progress on stderr, Ctrl-C cancels
   Limits limits;
 };
+
+// btsynth --replay TRACE.jsonl -o FILE.html: the replay page of a saved
+// trace (export/ReplayPage.h). The error names the trace's first bad line
+// (TRACE:LINE: message) or the file that cannot be read or written.
+std::optional<std::string> writeReplayOfTrace(const std::string& tracePath, const std::string& pagePath);
 
 class SessionState;   // everything a statement can change (interpreter/session/SessionState.h)
 

@@ -108,6 +108,7 @@ class SessionState {
   void showWinning(const MissionRecord& m);
   void showCounter(const MissionRecord& m);
   StmtResult exportCounter(const lang::Statement& s, const lang::ExportStmt& e);
+  StmtResult exportReplay(const lang::Statement& s, const lang::ExportStmt& e);
 
   // Helpers.
   StmtResult needWorld(const lang::Statement& s) const;

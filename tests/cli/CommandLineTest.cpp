@@ -160,3 +160,29 @@ TEST(CommandLine, VersionAndUsageText) {
 
 }  // namespace
 }  // namespace btsynth::cli
+
+namespace btsynth::cli {
+namespace {
+
+TEST(CommandLine, TraceNodesAndReplay) {
+  EXPECT_FALSE(parseOk({"x.bts"}).traceNodes);
+  EXPECT_TRUE(parseOk({"--trace-nodes", "--trace", "t.jsonl", "x.bts"}).traceNodes);
+  EXPECT_EQ(parseError({"--trace-nodes=yes"}), "option '--trace-nodes' takes no argument");
+  CommandLine r = parseOk({"--replay", "t.jsonl", "-o", "t.html"});
+  EXPECT_EQ(r.replayTrace, "t.jsonl");
+  EXPECT_EQ(r.outputPath, "t.html");
+  EXPECT_EQ(parseOk({"--replay=t.jsonl", "--output=p.html"}).outputPath, "p.html");
+  EXPECT_EQ(parseOk({"-op.html", "--replay", "t.jsonl"}).outputPath, "p.html");
+  EXPECT_EQ(parseError({"--replay", "t.jsonl"}), "--replay needs the page to write: -o FILE.html");
+  EXPECT_EQ(parseError({"-o", "p.html", "x.bts"}), "-o names the page that --replay writes; use it with --replay TRACE.jsonl");
+  EXPECT_EQ(parseError({"--replay", "t.jsonl", "-o", "p.html", "x.bts"}),
+            "--replay runs no scripts: give either --replay TRACE.jsonl -o FILE.html or scripts");
+  EXPECT_EQ(parseError({"--replay", ""}), "option '--replay' needs a trace file");
+  EXPECT_EQ(parseError({"--replay"}), "option '--replay' needs an argument");
+  EXPECT_EQ(parseError({"-o"}), "option '-o' needs an argument");
+  // --help still wins.
+  EXPECT_TRUE(parseOk({"--replay", "t.jsonl", "--help"}).help);
+}
+
+}  // namespace
+}  // namespace btsynth::cli

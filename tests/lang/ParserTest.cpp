@@ -415,7 +415,7 @@ TEST(Parser, Export) {
   EXPECT_EQ(e.name->text, "m");
   EXPECT_EQ(e.path, "m.jsonl");
 
-  EXPECT_EQ(errorOf("export"), "expected 'bt', 'counter' or 'world' after 'export'");
+  EXPECT_EQ(errorOf("export"), "expected 'bt', 'counter', 'world' or 'replay' after 'export'");
   EXPECT_EQ(errorOf("export counter"), "expected a mission name after 'counter'");
   EXPECT_EQ(errorOf("export tb phi1 \"x\""), "unknown 'export' target 'tb'; did you mean 'bt'?");
   EXPECT_EQ(errorOf("export bt phi1"), "expected a quoted file name after the mission name");

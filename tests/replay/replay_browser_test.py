@@ -14,6 +14,7 @@ import argparse
 import base64
 import json
 import os
+import re
 import random
 import shutil
 import socket
@@ -361,19 +362,32 @@ def run(cmd, cwd, timeout=60):
         return None, '', 'timed out after %d s' % timeout
 
 
-def make_page(args, repo, script, name, timeout=60):
-    """btsynth --trace-nodes --trace OUT/NAME.jsonl SCRIPT; btsynth --replay ... -o OUT/NAME.html.
+def make_page(args, repo, script, name, timeout=60, with_winning=False):
+    """btsynth --trace-nodes --trace OUT/NAME.jsonl SCRIPT, then the page: with_winning,
+    the session's own `export replay "OUT/NAME.html" with winning M` (M: the script's first
+    mission), else btsynth --replay OUT/NAME.jsonl -o OUT/NAME.html.
     -> (trace path, html path, None) or (None, None, why)."""
     trace = os.path.join(args.out, name + '.jsonl')
     html = os.path.join(args.out, name + '.html')
     for p in (trace, html):
         if os.path.exists(p):
             os.unlink(p)
-    rc, out, err = run([args.btsynth, '--trace-nodes', '--trace', trace, script], repo, timeout)
+    cmd = [args.btsynth, '--trace-nodes', '--trace', trace, script]
+    if with_winning:
+        with open(script, encoding='utf-8') as f:
+            m = re.search(r'^\s*mission\s+([A-Za-z_][A-Za-z0-9_]*)\s*:', f.read(), re.M)
+        if not m:
+            return None, None, 'no mission in ' + script
+        cmd += ['-e', 'export replay "%s" with winning %s' % (html, m.group(1))]
+    rc, out, err = run(cmd, repo, timeout)
     if rc is None:
         return None, None, err
     if not os.path.exists(trace) or os.path.getsize(trace) == 0:
         return None, None, 'no trace (exit %s): %s' % (rc, (err.strip().split('\n') or [''])[-1][:200])
+    if with_winning:
+        if rc != 0 or not os.path.exists(html):
+            return trace, None, 'export replay failed (exit %s): %s' % (rc, err.strip()[:300])
+        return trace, html, None
     rc2, out2, err2 = run([args.btsynth, '--replay', trace, '-o', html], repo, timeout)
     if rc2 != 0 or not os.path.exists(html):
         return trace, None, '--replay failed (exit %s): %s' % (rc2, err2.strip()[:300])
@@ -381,6 +395,7 @@ def make_page(args, repo, script, name, timeout=60):
 
 
 def page_state(b):
+    wait_frame(b)
     return b.js("""return {value: document.getElementById('scrubber').value,
         time: document.getElementById('time').textContent,
         play: document.getElementById('play').textContent,
@@ -775,7 +790,8 @@ def main():
             names = [n for n in names if args.only in n]
         pages = {}
         for name in names:
-            trace_path, html, why = make_page(args, repo, os.path.join(args.samples, name + '.bts'), name)
+            trace_path, html, why = make_page(args, repo, os.path.join(args.samples, name + '.bts'), name,
+                                              with_winning=name in PINNED)
             if why and trace_path is None:
                 print('skip  %s: %s' % (name, why))
                 if name in PINNED:

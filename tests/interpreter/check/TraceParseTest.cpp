@@ -145,6 +145,30 @@ TEST(TraceParse, MalformedLinesAreErrorsWithTheirMessage) {
             "done: field 'cycles' must be an integer from 0 to 9223372036854775807");
 }
 
+// --trace-nodes lines: ids in preorder from 0, parents earlier, known states.
+TEST(TraceParse, TreeAndNodesLines) {
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"tree","mission":"m"})J").message, "tree: missing field 'nodes'");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"tree","mission":"m","nodes":[{"id":1,"kind":"Action","parent":-1}]})J").message,
+            "tree: field 'nodes' node 0 must have 'id' 0");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"tree","mission":"m","nodes":[{"id":0,"kind":"Action","parent":0}]})J").message,
+            "tree: field 'nodes' node 0: 'parent' must be an earlier node (-1 for the root only)");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"tree","mission":"m","nodes":[{"id":0,"kind":"Fallback","parent":-1},)J"
+                    R"J({"id":1,"kind":"Action","parent":-1}]})J").message,
+            "tree: field 'nodes' node 1: 'parent' must be an earlier node (-1 for the root only)");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"tree","mission":"m","nodes":[{"id":0,"kind":3,"parent":-1}]})J").message,
+            "tree: field 'nodes' node 0: 'kind' and 'label' must be strings");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"nodes","mission":"m","set":[[0,"done"]]})J").message,
+            "nodes: field 'set' state 'done' must be idle, running, success or failure");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"nodes","mission":"m","set":[[-1,"idle"]]})J").message,
+            "nodes: field 'set' must be a list of [id, state]");
+  EXPECT_EQ(errorOf(R"J({"t":0,"ev":"nodes","mission":"m","set":{}})J").message,
+            "nodes: field 'set' must be a list of [id, state]");
+  // A label may be absent (an empty label).
+  auto ok = check::parseTraceLine(R"J({"t":0,"ev":"tree","mission":"m","nodes":[{"id":0,"kind":"Fallback","parent":-1}]})J", 1);
+  ASSERT_TRUE(std::holds_alternative<check::TraceEvent>(ok));
+  EXPECT_EQ(std::get<check::TreeEvent>(std::get<check::TraceEvent>(ok).body).nodes.at(0).label, "");
+}
+
 TEST(TraceParse, HugeNumbers) {
   EXPECT_EQ(errorOf(R"J({"t":1e999,"ev":"start","mission":"m"})J").message, "not valid JSON (a number out of range)");
   EXPECT_EQ(errorOf(R"J({"t":0,"ev":"cell","robot":"R","cell":[18446744073709551615,1]})J").message,

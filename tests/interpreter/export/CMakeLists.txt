@@ -3,7 +3,7 @@
 # read back with expat (Debian: libexpat1-dev); Graphviz's parser and `dot`
 # check the DOT where they are installed (libgraphviz-dev, graphviz).
 find_package(EXPAT REQUIRED)
-add_executable(export_tests ExportTest.cpp XmlDom.cpp)
+add_executable(export_tests ExportTest.cpp ReplayExportTest.cpp XmlDom.cpp)
 target_link_libraries(export_tests PRIVATE btsynth_interpreter EXPAT::EXPAT nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(export_tests PRIVATE

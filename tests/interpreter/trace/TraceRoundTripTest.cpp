@@ -97,6 +97,9 @@ TEST(TraceRoundTrip, FailedAndCancelled) {
                   R"J({"t":12.3,"ev":"failed","mission":"m","reason":"walled in","after_change":true})J");
   expectRoundTrip(check::StopEvent{"m", "cancelled while queued", true, false},
                   R"J({"t":12.3,"ev":"cancelled","mission":"m","reason":"cancelled while queued","after_change":false})J");
+  expectRoundTrip(check::StopEvent{"m", "unrealizable after obstacle (2,2): walled in", false, true, "unrealizable_after_change"},
+                  R"J({"t":12.3,"ev":"failed","mission":"m","reason":"unrealizable after obstacle (2,2): walled in",)J"
+                  R"J("after_change":true,"code":"unrealizable_after_change"})J");
 }
 
 TEST(TraceRoundTrip, End) {
@@ -108,6 +111,19 @@ TEST(TraceRoundTrip, Action) {
                   R"J({"t":12.3,"ev":"action","robot":"R","action":"MoveTo(A)","status":"start"})J");
   expectRoundTrip(check::ActionEvent{"R", "Pick(o)", "failure", true},
                   R"J({"t":12.3,"ev":"action","robot":"R","action":"Pick(o)","status":"failure","halted":true})J");
+  expectRoundTrip(check::ActionEvent{"R", "MoveTo(A)", "failure", true, "halted_by_reaction",
+                                     "the reaction G (alarm -> F B) comes first"},
+                  R"J({"t":12.3,"ev":"action","robot":"R","action":"MoveTo(A)","status":"failure","halted":true,)J"
+                  R"J("code":"halted_by_reaction","reason":"the reaction G (alarm -> F B) comes first"})J");
+}
+
+TEST(TraceRoundTrip, TreeAndNodes) {
+  expectRoundTrip(check::TreeEvent{"m", {{0, "ReactiveFallback", "", -1}, {1, "Condition", "T", 0}, {2, "Action", "MoveTo(T)", 0}}},
+                  R"J({"t":12.3,"ev":"tree","mission":"m","nodes":[{"id":0,"kind":"ReactiveFallback","label":"","parent":-1},)J"
+                  R"J({"id":1,"kind":"Condition","label":"T","parent":0},{"id":2,"kind":"Action","label":"MoveTo(T)","parent":0}]})J");
+  expectRoundTrip(check::NodesEvent{"m", {{0, "running"}, {1, "failure"}, {2, "running"}}},
+                  R"J({"t":12.3,"ev":"nodes","mission":"m","set":[[0,"running"],[1,"failure"],[2,"running"]]})J");
+  expectRoundTrip(check::NodesEvent{"m", {}}, R"J({"t":12.3,"ev":"nodes","mission":"m","set":[]})J");
 }
 
 TEST(TraceRoundTrip, CellAndMove) {
