@@ -40,6 +40,7 @@ constexpr Rgba kRobotEdge{26, 35, 126, 255};
 constexpr Rgba kPlanned{216, 27, 96, 255};
 constexpr Rgba kTrajectory{0, 105, 92, 255};
 constexpr Rgba kCounter{230, 81, 0, 255};
+constexpr Rgba kBlockingLine{142, 36, 170, 255};   // what cuts a refused leg (purple)
 constexpr Rgba kText{33, 33, 33, 255};
 constexpr Rgba kLayerText{93, 64, 55, 255};
 constexpr Rgba kLabelBacking{255, 255, 255, 200};
@@ -147,6 +148,7 @@ std::vector<Point2> circle(Point2 centre, double radius, int sides) {
 
 // What the legend lists, in this order; only kinds the scene shows appear.
 enum class LegendKind {
+  Blocking,
   Obstacle,
   Blocked,
   Slippery,
@@ -482,6 +484,7 @@ void ScenePainter::layout() {
   if (robotsHave(&SceneRobot::plannedPath)) entry(LegendKind::Planned, "planned path");
   if (robotsHave(&SceneRobot::trajectory)) entry(LegendKind::Trajectory, "trajectory");
   if (robotsHave(&SceneRobot::counterPath)) entry(LegendKind::Counter, "environment's answer");
+  if (!s_.blocking.empty()) entry(LegendKind::Blocking, "blocks the leg");
   if (!s_.winningLayer.empty())  // header, ramp, ramp ends, "not in W"
     blocks_.push_back({LegendKind::Winning,
                        s_.winningName.empty() ? "winning set" : "winning set " + s_.winningName,
@@ -689,6 +692,10 @@ void ScenePainter::groundOverlays() {
     outlineRegion(g, g.kind == RegionKind::Target ? outlineW * 1.5f : outlineW, line);
   }
 
+  // What blocks a refused mission's failing leg, over everything else on
+  // the ground.
+  if (!s_.blocking.empty()) outlineRegion(SceneRegion{"", s_.blocking, RegionKind::Other}, outlineW * 2.0f, kBlockingLine);
+
   float trajW = std::max(2.0f, cellPx_ / 14.0f), planW = std::max(2.0f, cellPx_ / 20.0f);
   for (const SceneRobot& r : s_.robots) polyline(r.trajectory, trajW, kTrajectory, false);
   for (const SceneRobot& r : s_.robots) {
@@ -866,6 +873,10 @@ void ScenePainter::legend() {
       case LegendKind::Trajectory:
         out_.segment({sx0, cy, 0}, {sx1, cy, 0}, float(ls) * 2.0f, kTrajectory);
         break;
+      case LegendKind::Blocking:
+        out_.rect(sx0, sy0, sx1, sy1, kBlockingLine);
+        out_.rect(sx0 + 2 * ls, sy0 + 2 * ls, sx1 - 2 * ls, sy1 - 2 * ls, kFreeCell);
+        break;
       case LegendKind::Counter:
         out_.segment({sx0, cy, 0}, {sx0 + sw * 0.4f, cy, 0}, float(ls) * 1.5f, kCounter);
         out_.segment({sx0 + sw * 0.65f, cy, 0}, {sx1, cy, 0}, float(ls) * 1.5f, kCounter);
@@ -950,6 +961,8 @@ std::string validateScene(const Scene& s) {
     if (o.shape == ObstacleShape::Cylinder && !(o.radius > 0))
       return "scene: a cylinder obstacle needs a positive radius";
   }
+  for (Cell c : s.blocking)
+    if (!inGrid(s, c)) return "scene: blocking cell " + cellText(c) + " is outside the " + grid();
   for (const SceneRegion& g : s.regions)
     for (Cell c : g.cells)
       if (!inGrid(s, c))

@@ -113,6 +113,9 @@ struct Scene {
   std::vector<bool> slippery;
   std::vector<std::int32_t> winningLayer;  // Γ layer of the cell; -1 = not in W
   std::string winningName;                 // e.g. "phi1", shown in the legend
+  // A refused mission's failing leg: the cells its reason blames (the
+  // zone cells that cut its way, the ice that slides it off), outlined.
+  std::vector<Cell> blocking;
 
   std::vector<SceneObstacle> obstacles;
   std::vector<SceneRegion> regions;

@@ -7,11 +7,13 @@
 //   bench_render [--keep DIR]   also leaves DIR/scenario1_<backend>.png to look at
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "render/Painter.h"
@@ -129,6 +131,54 @@ void BM_PngWrite800(benchmark::State& state) {
   std::remove(path.c_str());
 }
 
+// A big world (issue 14: 10^4 x 10^4 within 2 s and 500 MiB): N x N cells,
+// two walls, a zone, a slippery square and a target, the robot with its
+// path; drawn by level of detail (no grid lines under a few pixels a cell,
+// cells aggregated to pixels). Reported: the snapshot's time (PNG
+// included) and the process's peak resident memory after it (the scene's
+// per-cell layers included; ru_maxrss).
+Scene bigWorld(int n) {
+  Scene s;
+  s.rows = s.cols = n;
+  s.width = 800;
+  s.height = 600;
+  s.title = "big world";
+  const std::size_t cells = std::size_t(n) * std::size_t(n);
+  s.blocked.assign(cells, false);
+  s.slippery.assign(cells, false);
+  for (int r = n / 10; r < n * 8 / 10; ++r)
+    for (int c = n / 10; c < n / 10 + std::max(1, n / 100); ++c) s.blocked[s.cellIndex({r, c})] = true;
+  for (int c = n / 20; c < n * 9 / 10; ++c)
+    for (int r = n * 3 / 10; r < n * 3 / 10 + std::max(1, n / 100); ++r) s.blocked[s.cellIndex({r, c})] = true;
+  for (int r = 1; r <= n / 20; ++r)
+    for (int c = 1; c <= n / 20; ++c) s.slippery[s.cellIndex({r, c})] = true;
+  SceneRegion zone{"Z", {}, RegionKind::Restricted};
+  for (int r = n / 2; r < n / 2 + n / 10; ++r)
+    for (int c = n / 2; c < n / 2 + n / 8; ++c) zone.cells.push_back({r, c});
+  s.regions = {std::move(zone), {"T", {{n - 1, n - 1}}, RegionKind::Target}};
+  SceneRobot robot{"R", s.cellCentre({1, 1}), 0.3, {}, {}};
+  robot.plannedPath = {s.cellCentre({1, 1}), s.cellCentre({n, 1}), s.cellCentre({n - 1, n - 1})};
+  s.robots = {robot};
+  return s;
+}
+
+void BM_SnapshotBigWorld_Osmesa(benchmark::State& state) {
+  const Scene scene = bigWorld(int(state.range(0)));
+  const std::string path = "/tmp/bench_render_big." + std::to_string(getpid()) + ".png";
+  for (auto _ : state) {
+    RenderResult r = renderToPng({scene, path, BackendChoice::Osmesa});
+    if (!r.ok) {
+      state.SkipWithError(r.error.c_str());
+      break;
+    }
+  }
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  state.counters["peak_rss_MiB"] = double(u.ru_maxrss) / 1024.0;
+  state.counters["cells"] = double(scene.rows) * double(scene.cols);
+  std::remove(path.c_str());
+}
+
 constexpr int kRepetitions = 9;
 
 BENCHMARK(BM_Snapshot800_Osmesa)
@@ -142,6 +192,8 @@ BENCHMARK(BM_Snapshot800_Egl)
     ->ReportAggregatesOnly(true)
     ->Iterations(5);
 BENCHMARK(BM_Paint800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SnapshotBigWorld_Osmesa)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(3)
+    ->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK(BM_RenderNoPng800_Osmesa)->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_PngWrite800)->Unit(benchmark::kMillisecond)->Iterations(20);
 

@@ -176,9 +176,19 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       }
       sc.robots.push_back(std::move(rb));
     }
-    const std::optional<size_t> shownLeg =
+    std::optional<size_t> shownLeg =
         winning ? legToShow(*winning, winning == exec_->active(), exec_->currentMotion(), exec_->restCell())
                 : std::nullopt;
+    // A refused mission: the leg its reason names, and what blocks it.
+    if (winning && !winning->winning.realizable && winning->winning.failingMove)
+      if (auto it = winning->winning.attractorOf.find(*winning->winning.failingMove);
+          it != winning->winning.attractorOf.end()) {
+        shownLeg = it->second;
+        for (CellIndex c : winning->winning.blocking) {
+          const world::Cell cell = g.cell(c);
+          sc.blocking.push_back({int(cell.row), int(cell.col)});
+        }
+      }
     if (shownLeg) {
       const WinningResult& w = winning->winning;
       const Attractor* a = &w.attractors[*shownLeg];

@@ -458,6 +458,12 @@ class Solver {
     const std::vector<ResponseDemand> demands = demandsFor(action, within);
     if (!demands.empty()) request.demands = &demands;
     const CutResult cut = cutOf(request);
+    if (!res_.failingMove) {
+      res_.failingMove = action;
+      std::vector<CellIndex> blamed(cut.cut.begin(), cut.cut.end());
+      for (const Slide& sl : cut.slides) blamed.push_back(sl.from);
+      res_.blocking = CellSet(std::move(blamed));
+    }
     std::vector<std::string> parts;
     if (!cut.walled.empty()) {
       std::string by = cut.cut.empty() ? "" : owners(cut.cut, st, {});

@@ -74,6 +74,11 @@ struct WinningResult {
   std::vector<std::string> why;
   std::optional<CounterPlay> counter;         // when not realizable, if one was made
   std::string counterNote;                    // ... else why not
+  // When not realizable because a move cannot be forced: the first such
+  // move whyUnreachable explained, and the cells its reason blames (the cut's
+  // zone cells, the ice that slides it off), for `snapshot ... with winning`.
+  std::optional<uint32_t> failingMove;
+  CellSet blocking;
   CellBits winning;                           // W: the union of the attractors (or the safe set)
   CellBits safe;                              // the safe set at the mission's start
   std::vector<Attractor> attractors;          // one per motion action used
