@@ -150,3 +150,33 @@ TEST(ReplayPage, ReplayOfASavedTrace) {
 
 }  // namespace
 }  // namespace btsynth
+
+namespace btsynth {
+namespace {
+
+// --trace-nodes only adds lines: the checker's report of a run is the same
+// with and without them (docs/trace-check.md, "What is read").
+TEST(ReplayPage, NodeStatesChangeNoVerdict) {
+  auto report = [](bool nodes) {
+    std::ostringstream out, err;
+    interp::SessionOptions options;
+    options.traceNodes = nodes;
+    interp::Session session(options, out, err);
+    const RunStatus st = session.runSource(lang::SourceBuffer(
+        "<test>", "load \"" + std::string(BTSYNTH_SOURCE_DIR) + "/samples/03_reaction.bts\"\ncheck patrol\n"));
+    EXPECT_EQ(st, RunStatus::Ok) << err.str();
+    size_t extra = 0;
+    for (const auto& l : session.traceLines())
+      extra += l.find("\"ev\":\"tree\"") != std::string::npos || l.find("\"ev\":\"nodes\"") != std::string::npos;
+    return std::pair{out.str(), extra};
+  };
+  const auto [with, added] = report(true);
+  const auto [without, none] = report(false);
+  EXPECT_GT(added, 3u);
+  EXPECT_EQ(none, 0u);
+  EXPECT_EQ(with, without);
+  EXPECT_NE(with.find("  ok   "), std::string::npos) << with;
+}
+
+}  // namespace
+}  // namespace btsynth
