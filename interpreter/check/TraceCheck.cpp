@@ -129,6 +129,7 @@ CheckReport checkRun(const std::vector<TraceEvent>& events, size_t startIndex, b
       close = j + 1;
       rep.stopped = true;
       rep.stopReason = st->cancelled ? "cancelled" : st->reason;
+      rep.stopCode = st->code;
       rep.stopAfterChange = st->afterChange;
       rep.verdict = st->cancelled ? MissionVerdict::Cancelled : MissionVerdict::Failed;
       break;
@@ -285,7 +286,10 @@ std::string CheckReport::text() const {
   for (const ConjunctReport& c : conjuncts) out += c.line() + "\n";
   std::string how;
   if (done) how = recurs ? "done after " + std::to_string(cycles) + (cycles == 1 ? " cycle" : " cycles") : "done";
-  else if (stopped) how = verdict == MissionVerdict::Cancelled || stopReason == "cancelled" ? "cancelled" : "failed: " + stopReason;
+  else if (stopped)
+    how = verdict == MissionVerdict::Cancelled || stopReason == "cancelled"
+              ? "cancelled"
+              : "failed" + (stopCode.empty() ? std::string() : " (" + stopCode + ")") + ": " + stopReason;
   else if (loopFrom) how = "repeating from t=" + timeText(*loopFrom, tick) + " for ever";
   else if (!endedBy.empty()) how = "ended by the start of " + endedBy;
   else if (lastRunEnd == "cap") how = "still running when the run stopped at the tick cap";

@@ -55,6 +55,7 @@ struct CheckReport {
   std::string lastRunEnd;       // the reason of the last `end` line in the window (a run stopped)
   bool stopped = false;         // closed by its `failed` or `cancelled` line
   std::string stopReason;
+  std::string stopCode;         // its `code`, when the line has one
   bool stopAfterChange = false; // ... which a change of the session caused
   bool recurs = false;          // has a G F conjunct (the summary names cycles)
   std::optional<double> loopFrom;   // closed by a `loop` line: the run from then on repeats

@@ -211,6 +211,7 @@ void Executor::stopActive(MissionRecord::Status status, const Failure& why, bool
   const std::string& reason = why.reason;
   m.status = status;
   m.failure = reason;
+  m.failureCode = why.code;
   m.endTick = now_;
   m.pending.reset();
   trace_.stop(time(), {m.name, reason, cancelled, afterChange, failureCodeName(why.code)});

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "interpreter/exec/Failure.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
 #include "interpreter/winning/WinningRegion.h"
 #include "lang/Classifier.h"
@@ -43,6 +44,7 @@ struct MissionRecord : MissionPlan {
   lang::ClassifiedMission classified;
   enum class Status { Unrealizable, Queued, Running, Done, Failed, Cancelled } status = Status::Queued;
   std::string failure;           // Failed: why
+  FailureCode failureCode = FailureCode::TreeFailed;   // Failed: why, as the trace's code
   uint64_t cycles = 0;           // completed G F cycles
   // Per conjunct of `classified`: an F conjunct whose body held at an
   // observation since the mission started (a re-plan drops it).

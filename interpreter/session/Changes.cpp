@@ -56,6 +56,7 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   }
   m.status = MissionRecord::Status::Failed;
   m.failure = "unrealizable from " + cause + ": " + p->reason;
+  m.failureCode = FailureCode::UnrealizableAtStart;
   trace_.replan(exec_->time(), {m.name, cause, false, int64_t(winningCount(p->winning)), p->reason});
   trace_.stop(exec_->time(), {m.name, m.failure, false, true, failureCodeName(FailureCode::UnrealizableAtStart)});
   return Executor::StartCheck::Failed;

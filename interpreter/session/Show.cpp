@@ -195,7 +195,8 @@ void SessionState::showMissions() {
     out_ << "  " << m->name << std::string(nameWidth - m->name.size() + 2, ' ') << statuses[i]
          << std::string(statusWidth - statuses[i].size() + 2, ' ') << m->spotText << '\n';
     if (m->status == MissionRecord::Status::Failed)
-      out_ << "  " << std::string(nameWidth + 2, ' ') << "why: " << m->failure << '\n';
+      out_ << "  " << std::string(nameWidth + 2, ' ') << "why (" << failureCodeName(m->failureCode) << "): " << m->failure
+           << '\n';
   }
 }
 
