@@ -196,7 +196,17 @@ void CollisionScene::insertMany(ObstacleId firstId, const std::vector<ObstacleSh
   for (size_t i = 0; i < shapes.size(); ++i) {
     objects.push_back(impl_->makeEntry(ObstacleId(firstId + i), shapes[i]).object.get());
   }
-  // Into an empty manager this builds the tree top-down in one go.
+  // Into an empty manager registerObjects builds the tree top-down in one
+  // go. A batch at least as large as what is there is built the same way,
+  // with everything else: inserted one by one (and setup()'s rebalancing)
+  // the tree degrades, and a wall of 7*10^5 cells took 187 s and 1.7 GB.
+  // Batches that double the scene cost O(n log n) in all.
+  const size_t before = impl_->live_ - shapes.size();
+  if (before > 0 && shapes.size() >= before) {
+    impl_->manager_.clear();
+    for (size_t id = 0; id < firstId; ++id)
+      if (impl_->entries_[id].object) objects.push_back(impl_->entries_[id].object.get());
+  }
   impl_->manager_.registerObjects(objects);
   impl_->manager_.setup();
 }

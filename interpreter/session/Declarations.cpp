@@ -2,6 +2,7 @@
 // The declaration statements: world, obstacle, region, slippery, robot,
 // object, fact, input, action. Each checks everything before it changes
 // anything.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -74,21 +75,29 @@ StmtResult SessionState::doObstacleCells(const lang::Statement& s, const lang::O
     ob.label = o.name ? o.name->text : "obstacle " + cellText(c);
     added.push_back(ob);
   }
-  // Each cell is an FCL object: 10^5 of them take seconds. Ctrl-C at the
-  // prompt takes back what was added; a terminal sees how far it got.
+  // Each cell is an FCL object. They go in in batches that at least double
+  // the world's obstacles (CollisionScene::insertMany then builds the broad
+  // phase in one go: O(n log n) in all; one by one, 7*10^5 cells took 187 s).
+  // Ctrl-C at the prompt takes back what was added; a terminal sees how far
+  // it got.
   std::vector<world::ObstacleId> ids;
   ProgressLine progress(err_, watchedTerminal());
-  for (const auto& ob : added) {
-    if ((ids.size() & 1023) == 1023) {
-      if (cancel_.load(std::memory_order_relaxed)) {
-        for (auto id : ids) world_->removeObstacle(id);
-        return Diagnostic::error(s.keywordRange, "interrupted while adding " + std::to_string(added.size()) +
-                                                     " obstacle cells; none is added");
-      }
-      progress.show("adding obstacles: " + std::to_string(ids.size()) + " of " + std::to_string(added.size()) +
-                    " cells");
-    }
-    ids.push_back(world_->addObstacle(ob));
+  auto interrupted = [&] {
+    for (auto id : ids)
+      if (world_->obstacleAlive(id)) world_->removeObstacle(id);
+    return Diagnostic::error(s.keywordRange, "interrupted while adding " + std::to_string(added.size()) +
+                                                 " obstacle cells; none is added");
+  };
+  for (size_t done = 0; done < added.size();) {
+    if (cancel_.load(std::memory_order_relaxed)) return interrupted();
+    if (done) progress.show("adding obstacles: " + std::to_string(done) + " of " + std::to_string(added.size()) + " cells");
+    const size_t batch = std::min(added.size() - done, std::max<size_t>(4096, world_->obstacleSlots()));
+    const auto first = world::ObstacleId(world_->obstacleSlots());
+    const std::vector<world::Obstacle> part(added.begin() + ptrdiff_t(done), added.begin() + ptrdiff_t(done + batch));
+    const bool whole = world_->addObstacles(part, &cancel_);
+    for (size_t i = 0; i < batch; ++i) ids.push_back(world::ObstacleId(first + i));
+    if (!whole) return interrupted();
+    done += batch;
   }
   progress.clear();
   const size_t first = model_.obstacles.size();
