@@ -368,6 +368,7 @@ void Executor::tickOnce() {
     for (size_t r = 0; r < nr; ++r) {
       q[r] = active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this);
       ReactionLatch& l = latches_[r];
+      l.rose = q[r] && !l.previous;
       if (q[r] && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
       else if (q[r]) l.owed = true;
       l.previous = q[r];
@@ -402,15 +403,26 @@ void Executor::tickOnce() {
         l.wasPending = engine_->pending(uint32_t(r));
       }
       // A mission of F goals whose last goal succeeded now, with a trigger
-      // owed (raised while its answer waited for this progress), is not
-      // done: the next ticks answer it (the reaction comes first in the
+      // unanswered (raised while its answer waited for this progress), is
+      // not done: the next ticks answer it (the reaction comes first in the
       // root), and the goals, remembered by their OneTime flags, succeed
       // again at once (found by review's fuzz without this: `G (alarm ->
       // F B1) & F T1` VIOLATED, an alarm raised on the last leg never
-      // answered).
+      // answered). Only a trigger the checker counts, q rising with s not
+      // holding since: a q that merely stays true is answered already, and
+      // waiting for it made missions with two reactions to a held alarm
+      // shuttle between their answers for ever (found in review).
+      for (size_t r = 0; r < nr; ++r) {
+        ReactionLatch& l = latches_[r];
+        if (l.rose) l.unanswered = true;
+        if (active_->spec.items[active_->synth.reactions[r].item].body.eval(*this)) l.unanswered = false;
+      }
       if (s == bt::Status::Success && !active_->recurring())
         for (size_t r = 0; r < nr; ++r)
-          if (engine_->pending(uint32_t(r))) s = bt::Status::Running;
+          if (latches_[r].unanswered) {
+            if (!engine_->pending(uint32_t(r))) engine_->trigger(uint32_t(r));
+            s = bt::Status::Running;
+          }
     }
     if (active_ && atRest) {
       // A pass that ends now starts again (a G F cycle) at the next tick with
@@ -501,8 +513,8 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     // of its steps, and not of the halted one's reaction) comes first.
     for (size_t other = 0; other < runs_.size(); ++other) {
       if (other == id || !runs_[other].started) continue;
-      const std::optional<size_t> r = reactionOf(id);
-      halt_cause_ = r && r != reactionOf(uint32_t(other))
+      const std::optional<size_t> r = reactionRunning(id);
+      halt_cause_ = r && r != reactionRunning(uint32_t(other))
                         ? Failure{FailureCode::HaltedByReaction,
                                   "the reaction " + active_->spec.items[active_->synth.reactions[*r].item].text +
                                       " comes first"}
@@ -561,11 +573,13 @@ void Executor::halt(uint32_t id) {
   say(a.label + " is halted: " + why.reason);
 }
 
-std::optional<size_t> Executor::reactionOf(uint32_t action) const {
+std::optional<size_t> Executor::reactionRunning(uint32_t action) const {
   const SynthesizedMission& synth = active_->synth;
-  for (size_t r = 0; r < synth.reactions.size(); ++r)
+  for (size_t r = 0; r < synth.reactions.size(); ++r) {
+    if (!engine_ || !engine_->pending(uint32_t(r))) continue;
     for (size_t k = synth.reactions[r].steps.begin; k < synth.reactions[r].steps.end; ++k)
       if (synth.plan.steps[k].action == action) return r;
+  }
   return std::nullopt;
 }
 
@@ -714,8 +728,10 @@ void Executor::enforceResponses(bool movedThisTick, bool cycleEnd, const std::ve
   // move of lowest layer of the strategies that go on (at a cycle's end
   // `next`, else the current move's).
   if (stayingAnswersResponses()) return;
+  halt_cause_ = Failure{FailureCode::Preempted, "a next-step response makes the robot move now"};
   for (size_t id = 0; id < runs_.size(); ++id)
     if (runs_[id].started && !active_->synth.plan.actions[id].isMotion()) halt(static_cast<uint32_t>(id));
+  halt_cause_.reset();
   std::vector<const Attractor*> goOn = next;
   if (!cycleEnd && current_motion_ >= 0)
     if (const Attractor* a = strategyFor(uint32_t(current_motion_))) goOn.push_back(a);

@@ -146,8 +146,9 @@ class Executor final : private bt::Host, private WorldView {
   // the engine's last tick pass it by (a pending reaction, the condition
   // or action that decided, bt::Engine::decider).
   Failure haltCause() const;
-  // The reaction whose answer has `action` among its steps, if any.
-  std::optional<size_t> reactionOf(uint32_t action) const;
+  // The reaction whose answer runs `action` now: the first pending one (the
+  // root ticks them in order) with the action among its steps, if any.
+  std::optional<size_t> reactionRunning(uint32_t action) const;
   // Builds the engine for the running mission's current tree.
   void buildEngine();
   void haltAll();
@@ -201,6 +202,10 @@ class Executor final : private bt::Host, private WorldView {
     bool owed = false;         // q held since the last answer
     bool wasPending = false;
     bool hold = false;         // answered since the main tree last made progress
+    bool rose = false;         // q rose at this tick (false at the previous one)
+    // A trigger (q rising, as the checker counts them) that s has not
+    // answered yet: a mission of F goals does not end while one is.
+    bool unanswered = false;
   };
   std::vector<ReactionLatch> latches_;
   std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals
