@@ -39,8 +39,8 @@ PINNED = {
     '03_reaction': [0, 45, 130, 260, 442],
     'paper_scenario1': [0, 57, 150, 300],
 }
-PIXEL_TOLERANCE = 24      # a pixel differs when a channel differs by more than this
-DIFF_FRACTION = 0.01      # a picture fails when more than this fraction of pixels differ
+PIXEL_TOLERANCE = 2       # as the snapshot goldens (render/ImageCompare.h): a channel off by more than 2
+DIFF_FRACTION = 0.001     # ... on more than 0.1 % of the pixels fails the picture
 BIG_READY_LIMIT_MS = 2000
 
 results = []  # (ok, name, detail)
