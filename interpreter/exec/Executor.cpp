@@ -514,11 +514,8 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     for (size_t other = 0; other < runs_.size(); ++other) {
       if (other == id || !runs_[other].started) continue;
       const std::optional<size_t> r = reactionRunning(id);
-      halt_cause_ = r && r != reactionRunning(uint32_t(other))
-                        ? Failure{FailureCode::HaltedByReaction,
-                                  "the reaction " + active_->spec.items[active_->synth.reactions[*r].item].text +
-                                      " comes first"}
-                        : Failure{FailureCode::Preempted, a.label + " runs instead"};
+      halt_cause_ = r && r != reactionRunning(uint32_t(other)) ? reactionFirst(*r)
+                                                                : Failure{FailureCode::Preempted, a.label + " runs instead"};
       halt(static_cast<uint32_t>(other));
     }
     halt_cause_.reset();
@@ -583,13 +580,14 @@ std::optional<size_t> Executor::reactionRunning(uint32_t action) const {
   return std::nullopt;
 }
 
+Failure Executor::reactionFirst(size_t r) const {
+  return {FailureCode::HaltedByReaction,
+          "the reaction " + active_->spec.items[active_->synth.reactions[r].item].text + " comes first"};
+}
+
 Failure Executor::haltCause() const {
   if (halt_cause_) return *halt_cause_;
   const SynthesizedMission& synth = active_->synth;
-  auto reaction = [&](size_t r) {
-    return Failure{FailureCode::HaltedByReaction,
-                   "the reaction " + active_->spec.items[synth.reactions[r].item].text + " comes first"};
-  };
   if (!engine_ || !engine_->halting()) return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
   // The engine's sweep: what made the last tick pass the action by.
   const bt::Tree& tree = synth.tree;
@@ -602,7 +600,7 @@ Failure Executor::haltCause() const {
     work.pop_back();
     if (!engine_->reached(n)) continue;
     if (tree.node(n).kind == bt::NodeKind::NotTriggered && engine_->state(n) == bt::NodeState::Failure)
-      return reaction(tree.node(n).payload);
+      return reactionFirst(tree.node(n).payload);
     for (uint32_t i = 0; i < tree.node(n).count; ++i) work.push_back(tree.child(n, i));
   }
   const bt::NodeId leaf = engine_->lastLeaf(*branch);

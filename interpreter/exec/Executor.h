@@ -146,6 +146,8 @@ class Executor final : private bt::Host, private WorldView {
   // the engine's last tick pass it by (a pending reaction, the condition
   // or action that decided, bt::Engine::decider).
   Failure haltCause() const;
+  // Reaction r's answer took over: the halt's failure.
+  Failure reactionFirst(size_t r) const;
   // The reaction whose answer runs `action` now: the first pending one (the
   // root ticks them in order) with the action among its steps, if any.
   std::optional<size_t> reactionRunning(uint32_t action) const;
