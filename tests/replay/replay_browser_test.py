@@ -478,23 +478,7 @@ def check_pinned(b, args, name, trace):
         pos_ok = st['value'] == str(tick) and st['time'] == 't = %.1f s' % (tick * T)
         report(pos_ok, '%s @%d: scrubber' % (name, tick), 'value %s, %r' % (st['value'], st['time']))
         # node states: the DOM against the trace
-        want = node_states_at(trace, tick)
-        got = {}
-        for m, nid, s in st['nodes']:
-            got.setdefault(m, {})[nid] = s
-        bad = []
-        for m, sts in want.items():
-            g = got.get(m, {})
-            if len(g) != len(sts):
-                bad.append('%s: %d nodes drawn, %d in the tree' % (m, len(g), len(sts)))
-                continue
-            for i, s in enumerate(sts):
-                if g.get(i) != s:
-                    bad.append('%s node %d: page %s, trace %s' % (m, i, g.get(i), s))
-        for m in got:
-            if m not in want:
-                bad.append('%s: drawn but has no tree at this tick' % m)
-        nn = sum(len(v) for v in want.values())
+        bad, nn, want = node_mismatches(st['nodes'], trace, tick)
         report(not bad and (nn > 0 or tick == 0 or not any(o['ev'] == 'tree' for o in trace)),
                '%s @%d: node states' % (name, tick),
                '; '.join(bad[:5]) if bad else '%d nodes of %d trees match the trace' % (nn, len(want)))
@@ -620,18 +604,31 @@ def huge_trace(path):
     write_jsonl(path, lines)
 
 
-def check_node_dom(b, trace, tick):
-    st = page_state(b)
+def node_mismatches(page_nodes, trace, tick):
+    """The page's [mission, id, status] triples against the trace's states at tick:
+    -> (what differs, nodes in the trace's trees, those states by mission)."""
     want = node_states_at(trace, tick)
     got = {}
-    for m, nid, s in st['nodes']:
+    for m, nid, s in page_nodes:
         got.setdefault(m, {})[nid] = s
     bad = []
     for m, sts in want.items():
+        g = got.get(m, {})
+        if len(g) != len(sts):
+            bad.append('%s: %d nodes drawn, %d in the tree' % (m, len(g), len(sts)))
+            continue
         for i, s in enumerate(sts):
-            if got.get(m, {}).get(i) != s:
-                bad.append('%s node %d: page %s, trace %s' % (m, i, got.get(m, {}).get(i), s))
-    return bad, sum(len(v) for v in want.values())
+            if g.get(i) != s:
+                bad.append('%s node %d: page %s, trace %s' % (m, i, g.get(i), s))
+    for m in got:
+        if m not in want:
+            bad.append('%s: drawn but has no tree at this tick' % m)
+    return bad, sum(len(v) for v in want.values()), want
+
+
+def check_node_dom(b, trace, tick):
+    bad, nn, _ = node_mismatches(page_state(b)['nodes'], trace, tick)
+    return bad, nn
 
 
 def check_edges(b, args, repo):

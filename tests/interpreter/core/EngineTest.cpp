@@ -6,6 +6,7 @@
 
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "interpreter/bt/Engine.h"
@@ -424,6 +425,20 @@ TEST(EngineVisited, CountsEveryNodeTicked) {
 namespace btsynth::interp::test {
 namespace {
 
+// A FakeHost that, at each halt, asks the engine which branch decided it.
+struct HaltSpy final : bt::Host {
+  FakeHost& inner;
+  bt::Engine* engine = nullptr;
+  std::optional<NodeId> decided;
+  explicit HaltSpy(FakeHost& h) : inner(h) {}
+  bool condition(uint32_t id) override { return inner.condition(id); }
+  Status action(uint32_t id, bool fresh) override { return inner.action(id, fresh); }
+  void halt(uint32_t id) override {
+    inner.halt(id);
+    decided = engine->decidingBranch(*engine->halting());
+  }
+};
+
 // After a tick every node it reached has the state it returned; the rest
 // are idle. A Fallback that a condition now satisfies passes its running
 // action by: the engine halts it, and the deciding branch is the condition.
@@ -439,42 +454,24 @@ TEST(EngineNodeState, ReachedNodesHoldTheirResultAndTheDeciderIsTheCondition) {
   h.conds[0] = false;
   h.script[0] = {R};
   h.script[1] = {R};
-  bt::Engine e(b.tree, h, 0, 0);
+  HaltSpy spy(h);
+  bt::Engine e(b.tree, spy, 0, 0);
+  spy.engine = &e;
   EXPECT_EQ(e.tick(), R);
   EXPECT_EQ(e.state(root), bt::NodeState::Running);
   EXPECT_EQ(e.state(c0), bt::NodeState::Failure);
   EXPECT_EQ(e.state(a0), bt::NodeState::Running);
   EXPECT_EQ(e.state(a1), bt::NodeState::Idle);   // not reached
-  h.take();
   // The condition now holds: a0 is passed by and halted; a1 starts.
   h.conds[0] = true;
-  struct Spy final : bt::Host {
-    FakeHost& inner;
-    bt::Engine* engine = nullptr;
-    std::optional<NodeId> decided;
-    explicit Spy(FakeHost& h) : inner(h) {}
-    bool condition(uint32_t id) override { return inner.condition(id); }
-    Status action(uint32_t id, bool fresh) override { return inner.action(id, fresh); }
-    void halt(uint32_t id) override {
-      inner.halt(id);
-      decided = engine->decidingBranch(*engine->halting());
-    }
-  };
-  (void)a1;
-  Spy spy(h);
-  bt::Engine e2(b.tree, spy, 0, 0);
-  spy.engine = &e2;
-  h.conds[0] = false;
-  e2.tick();
-  h.conds[0] = true;
-  e2.tick();
+  e.tick();
   EXPECT_EQ(h.take(), "c0 a0* c0 a1* h0");
   ASSERT_TRUE(spy.decided.has_value());
   EXPECT_EQ(*spy.decided, c0);
-  EXPECT_EQ(e2.lastLeaf(fb), c0);
-  EXPECT_EQ(e2.state(c0), bt::NodeState::Success);
-  EXPECT_EQ(e2.state(a0), bt::NodeState::Idle);
-  EXPECT_EQ(e2.state(a1), bt::NodeState::Running);
+  EXPECT_EQ(e.lastLeaf(fb), c0);
+  EXPECT_EQ(e.state(c0), bt::NodeState::Success);
+  EXPECT_EQ(e.state(a0), bt::NodeState::Idle);
+  EXPECT_EQ(e.state(a1), bt::NodeState::Running);
 }
 
 // In a ReactiveSequence whose first branch now runs an action (a
@@ -491,27 +488,15 @@ TEST(EngineNodeState, AnEarlierRunningBranchDecides) {
   h.conds[0] = true;
   h.script[0] = {R};
   h.script[1] = {R};
-  std::optional<NodeId> decided;
-  struct Spy final : bt::Host {
-    FakeHost& inner;
-    bt::Engine* engine = nullptr;
-    std::optional<NodeId>* out;
-    Spy(FakeHost& h, std::optional<NodeId>* o) : inner(h), out(o) {}
-    bool condition(uint32_t id) override { return inner.condition(id); }
-    Status action(uint32_t id, bool fresh) override { return inner.action(id, fresh); }
-    void halt(uint32_t id) override {
-      inner.halt(id);
-      *out = engine->decidingBranch(*engine->halting());
-    }
-  } spy(h, &decided);
+  HaltSpy spy(h);
   bt::Engine e(b.tree, spy, 0, 0);
   spy.engine = &e;
   e.tick();   // c0 holds: a1 runs
   h.conds[0] = false;
   e.tick();   // a0 runs first: a1 is halted
   EXPECT_EQ(h.take(), "c0 a1* c0 a0* h1");
-  ASSERT_TRUE(decided.has_value());
-  EXPECT_EQ(*decided, first);
+  ASSERT_TRUE(spy.decided.has_value());
+  EXPECT_EQ(*spy.decided, first);
   EXPECT_EQ(e.lastLeaf(first), a0);
   EXPECT_FALSE(e.halting().has_value());   // only while halting
 }

@@ -314,13 +314,12 @@ TEST(ExactGame, TheIcyEndOfALegIsAvoided) {
 // decides), on the way (the robot's move was chosen with the bit clear and
 // ends with it set), or at the arrival, wherever Q_k holds; such a q
 // surely holds nowhere.
-struct MaskGame {
-  const BruteGame& b;
+// The bits of those games (MaskGame, PhasedInputGame): bit k is set once
+// q_k has held, a state is c * 2^K + bits.
+struct PhaseBits {
   std::vector<Cells> q, y;   // Q_k, Y_k
   std::vector<bool> input;
-  Cells z;
   uint32_t width() const { return uint32_t(1) << q.size(); }
-  uint32_t states() const { return uint32_t(b.size()) * width(); }
   uint32_t bitsWhere(uint32_t c, bool inputs) const {
     uint32_t out = 0;
     for (size_t k = 0; k < q.size(); ++k)
@@ -330,12 +329,21 @@ struct MaskGame {
   uint32_t forced(uint32_t c) const { return bitsWhere(c, false); }
   uint32_t raisable(uint32_t c) const { return bitsWhere(c, true); }
   uint32_t start(uint32_t c) const { return c * width() + forced(c); }
-  bool safe(uint32_t st) const {
-    const uint32_t c = st / width(), bits = st % width();
-    if (!b.isFree(c) || z[c]) return false;
+  // No Y_k of a set bit holds at c.
+  bool keepsY(uint32_t c, uint32_t bits) const {
     for (size_t k = 0; k < y.size(); ++k)
       if ((bits >> k & 1) && y[k][c]) return false;
     return true;
+  }
+  // Cell sets as state sets: every bits of each cell.
+  std::vector<Cells> overStates(const std::vector<Cells>& cellSets, uint32_t states) const {
+    std::vector<Cells> out;
+    for (const Cells& t : cellSets) {
+      Cells f(states);
+      for (uint32_t st = 0; st < states; ++st) f[st] = t[st / width()];
+      out.push_back(std::move(f));
+    }
+    return out;
   }
   // Whether `ok` holds for bits | R, for every subset R of `free`.
   template <class F> static bool everyRaise(uint32_t bits, uint32_t free, F&& ok) {
@@ -343,6 +351,16 @@ struct MaskGame {
       if (!ok(bits | r)) return false;
       if (!r) return true;
     }
+  }
+};
+
+struct MaskGame : PhaseBits {
+  const BruteGame& b;
+  Cells z;
+  uint32_t states() const { return uint32_t(b.size()) * width(); }
+  bool safe(uint32_t st) const {
+    const uint32_t c = st / width(), bits = st % width();
+    return b.isFree(c) && !z[c] && keepsY(c, bits);
   }
   Cells cpre(const Cells& x) const {
     Cells out(states(), false);
@@ -364,13 +382,7 @@ struct MaskGame {
   Cells buchi(const std::vector<Cells>& targets) const {
     Cells within(states());
     for (uint32_t st = 0; st < states(); ++st) within[st] = safe(st);
-    std::vector<Cells> sets;
-    for (const Cells& t : targets) {
-      Cells f(states());
-      for (uint32_t st = 0; st < states(); ++st) f[st] = t[st / width()];
-      sets.push_back(std::move(f));
-    }
-    return generalizedBuchi(within, sets, [&](const Cells& x) { return cpre(x); }, within);
+    return generalizedBuchi(within, overStates(targets, states()), [&](const Cells& x) { return cpre(x); }, within);
   }
   Cells reach(const Cells& target) const {
     const uint32_t w = width();
@@ -427,7 +439,7 @@ TEST(ExactGame, PersistResponseMatchesTheOneBitGame) {
     const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
     BruteGame b(*d.state.world());
-    MaskGame g{b, {Cells(n, false)}, {Cells(n, false)}, {input}, Cells(n, false)};
+    MaskGame g{{{Cells(n, false)}, {Cells(n, false)}, {input}}, b, Cells(n, false)};
     for (uint32_t c : q) g.q[0][c] = true;
     for (uint32_t c : y) g.y[0][c] = true;
     for (uint32_t c : s.zones[0]) g.z[c] = true;
@@ -530,7 +542,7 @@ TEST(ExactGame, PersistResponsesMatchTheMaskGame) {
     const MissionRecord* m = d.state.mission("m");
     ASSERT_NE(m, nullptr);
     BruteGame b(*d.state.world());
-    MaskGame g{b, {}, {}, inputs, Cells(n, false)};
+    MaskGame g{{{}, {}, inputs}, b, Cells(n, false)};
     for (size_t k = 0; k < conjuncts; ++k) {
       g.q.emplace_back(n, false);
       g.y.emplace_back(n, false);
@@ -1058,27 +1070,12 @@ TEST(ExactGame, FGoalsInAnyOrderMatchTheVisitGame) {
 // input, those the environment raises there, at rest, where the robot sees
 // it, or while the robot is on its way from or to a Q_k cell, where it does
 // not: MaskGame), and Y_k is unsafe once bit k is set.
-struct PhasedInputGame {
+struct PhasedInputGame : PhaseBits {
   const InputGame& in;
-  std::vector<Cells> q, y;
-  std::vector<bool> input;
-  uint32_t width() const { return uint32_t(1) << q.size(); }
   uint32_t states() const { return uint32_t(in.b.size()) * width(); }
-  uint32_t bitsWhere(uint32_t c, bool inputs) const {
-    uint32_t out = 0;
-    for (size_t k = 0; k < q.size(); ++k)
-      if (q[k][c] && input[k] == inputs) out |= uint32_t(1) << k;
-    return out;
-  }
-  uint32_t forced(uint32_t c) const { return bitsWhere(c, false); }
-  uint32_t raisable(uint32_t c) const { return bitsWhere(c, true); }
-  uint32_t start(uint32_t c) const { return c * width() + forced(c); }
   bool safe(const Cells& base, uint32_t st) const {
     const uint32_t c = st / width(), bits = st % width();
-    if (!base[c] || !in.b.isFree(c)) return false;
-    for (size_t k = 0; k < y.size(); ++k)
-      if ((bits >> k & 1) && y[k][c]) return false;
-    return true;
+    return base[c] && in.b.isFree(c) && keepsY(c, bits);
   }
   Cells cpre(const Cells& x) const {
     Cells out(states(), false);
@@ -1086,7 +1083,7 @@ struct PhasedInputGame {
       const uint32_t c = st / width(), bits = st % width();
       if (!in.b.isFree(c)) continue;
       const uint32_t w = width();
-      if (!MaskGame::everyRaise(bits, raisable(c) & ~bits, [&](uint32_t v) { return v == bits || x[c * w + v]; }))
+      if (!PhaseBits::everyRaise(bits, raisable(c) & ~bits, [&](uint32_t v) { return v == bits || x[c * w + v]; }))
         continue;
       bool every = true;
       for (unsigned v = 0; v < 4 && every; ++v) {
@@ -1095,7 +1092,7 @@ struct PhasedInputGame {
           bool ok = true;
           for (uint32_t n : act)
             ok = ok &&
-                 MaskGame::everyRaise(bits | forced(n), (raisable(c) | raisable(n)) & ~bits,
+                 PhaseBits::everyRaise(bits | forced(n), (raisable(c) | raisable(n)) & ~bits,
                                       [&](uint32_t r) { return bool(x[n * w + r]); }) &&
                  (!in.due(0, c, v) || in.answer[0][n]) && (!in.due(1, c, v) || in.answer[1][n]);
           some = some || ok;
@@ -1109,13 +1106,7 @@ struct PhasedInputGame {
   Cells buchi(const Cells& base, const std::vector<Cells>& targets) const {
     Cells within(states());
     for (uint32_t st = 0; st < states(); ++st) within[st] = safe(base, st);
-    std::vector<Cells> sets;
-    for (const Cells& t : targets) {
-      Cells f(states());
-      for (uint32_t st = 0; st < states(); ++st) f[st] = t[st / width()];
-      sets.push_back(std::move(f));
-    }
-    return generalizedBuchi(within, sets, [&](const Cells& x) { return cpre(x); }, within);
+    return generalizedBuchi(within, overStates(targets, states()), [&](const Cells& x) { return cpre(x); }, within);
   }
 };
 
@@ -1186,7 +1177,7 @@ TEST(ExactGame, PersistWithResponsesMatchesThePhasedInputGame) {
       game.answer[r] = Cells(n, negated[r]);
       for (uint32_t c : r == 0 ? a1 : a2) game.answer[r][c] = !negated[r];
     }
-    PhasedInputGame phasedGame{game, {}, {}, inputs};
+    PhasedInputGame phasedGame{{{}, {}, inputs}, game};
     for (size_t k = 0; k < persists; ++k) {
       phasedGame.q.emplace_back(n, false);
       phasedGame.y.emplace_back(n, false);
