@@ -360,15 +360,15 @@ void Executor::tickOnce() {
     // reached again). The trigger is then answered from where the leg
     // ends, a cell the solver's walk covers (reactionsFixpoint). A mission
     // of F goals waits the same way (an alarm pulsed faster than its leg
-    // left F P open for ever); a trigger still owed when its last goal
-    // succeeds keeps it running until answered (below).
+    // left F P open for ever); a trigger still unanswered when its last
+    // goal succeeds keeps it running until answered (below).
     const size_t nr = active_->synth.reactions.size();
     const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
-    std::vector<uint8_t> q(nr, 0);
+    std::vector<uint8_t> q(nr, 0), rose(nr, 0);
     for (size_t r = 0; r < nr; ++r) {
       q[r] = active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this);
       ReactionLatch& l = latches_[r];
-      l.rose = q[r] && !l.previous;
+      rose[r] = q[r] && !l.previous;
       if (q[r] && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
       else if (q[r]) l.owed = true;
       l.previous = q[r];
@@ -414,7 +414,7 @@ void Executor::tickOnce() {
       // shuttle between their answers for ever (found in review).
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
-        if (l.rose) l.unanswered = true;
+        if (rose[r]) l.unanswered = true;
         if (active_->spec.items[active_->synth.reactions[r].item].body.eval(*this)) l.unanswered = false;
       }
       if (s == bt::Status::Success && !active_->recurring())
@@ -511,9 +511,9 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     // pre-empted (the engine's own sweep would notice only after this tick).
     // The cause is the new action's branch: a reaction's answer (an action
     // of its steps, and not of the halted one's reaction) comes first.
+    const std::optional<size_t> r = reactionRunning(id);
     for (size_t other = 0; other < runs_.size(); ++other) {
       if (other == id || !runs_[other].started) continue;
-      const std::optional<size_t> r = reactionRunning(id);
       halt_cause_ = r && r != reactionRunning(uint32_t(other)) ? reactionFirst(*r)
                                                                 : Failure{FailureCode::Preempted, a.label + " runs instead"};
       halt(static_cast<uint32_t>(other));
@@ -588,11 +588,12 @@ Failure Executor::reactionFirst(size_t r) const {
 Failure Executor::haltCause() const {
   if (halt_cause_) return *halt_cause_;
   const SynthesizedMission& synth = active_->synth;
-  if (!engine_ || !engine_->halting()) return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  const Failure tookOver{FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  if (!engine_ || !engine_->halting()) return tookOver;
   // The engine's sweep: what made the last tick pass the action by.
   const bt::Tree& tree = synth.tree;
   const std::optional<bt::NodeId> branch = engine_->decidingBranch(*engine_->halting());
-  if (!branch) return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  if (!branch) return tookOver;
   // A reaction's latch that failed in that branch: its answer runs first.
   std::vector<bt::NodeId> work{*branch};
   while (!work.empty()) {
@@ -614,7 +615,7 @@ Failure Executor::haltCause() const {
       return {FailureCode::Preempted, tree.label(leaf) + " runs instead"};
     default: break;
   }
-  return {FailureCode::Preempted, "a higher-priority branch of the tree took over"};
+  return tookOver;
 }
 
 void Executor::applyEffects(const GroundAction& a) {

@@ -204,7 +204,6 @@ class Executor final : private bt::Host, private WorldView {
     bool owed = false;         // q held since the last answer
     bool wasPending = false;
     bool hold = false;         // answered since the main tree last made progress
-    bool rose = false;         // q rose at this tick (false at the previous one)
     // A trigger (q rising, as the checker counts them) that s has not
     // answered yet: a mission of F goals does not end while one is.
     bool unanswered = false;
