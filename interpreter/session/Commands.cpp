@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The commands: run, step, set, check, load, help, export.
-#include <algorithm>
 #include <cassert>
 #include <cerrno>
 #include <chrono>
@@ -220,24 +219,15 @@ StmtResult SessionState::exportReplay(const lang::Statement& s, const lang::Expo
     w.rows = g.rows;
     w.cols = g.cols;
     w.realizable = m.winning.realizable;
-    // Cells row-major, row 1 first: the page's order.
-    auto at = [&](CellIndex c) {
-      const world::Cell cell = g.cell(c);
-      return size_t(cell.row - 1) * size_t(g.cols) + size_t(cell.col - 1);
-    };
     if (!m.startCells.empty()) {
       const world::Cell c = g.cell(*m.startCells.begin());
       w.start = std::pair<int64_t, int64_t>{c.row, c.col};
     }
+    // Cells in index order, which is the page's (row-major, row 1 first).
     w.safe.assign(n, 0);
-    for (CellIndex c = 0; c < n; ++c) w.safe[at(c)] = m.winning.safe.test(c) ? 1 : 0;
-    for (size_t i = 0; i < m.winning.attractors.size(); ++i) {
-      ReplayWinning::Leg leg{m.winning.attractorLabels[i], std::vector<int32_t>(n, -1)};
-      for (CellIndex c = 0; c < n; ++c)
-        if (const uint32_t l = m.winning.attractors[i].layerOf(c); l != kNoLayer)
-          leg.layer[at(c)] = int32_t(std::min<uint32_t>(l, INT32_MAX));
-      w.legs.push_back(std::move(leg));
-    }
+    for (CellIndex c = 0; c < n; ++c) w.safe[c] = m.winning.safe.test(c) ? 1 : 0;
+    for (size_t i = 0; i < m.winning.attractors.size(); ++i)
+      w.legs.push_back({m.winning.attractorLabels[i], layersByCell(m.winning.attractors[i], n)});
     winning = std::move(w);
   }
   const std::string title = load_stack_.empty() ? std::string("btsynth session") : load_stack_.front();

@@ -202,9 +202,7 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
               a = &whole->second;
               label += " alone";
             }
-      sc.winningLayer.assign(world_->cellCount(), -1);
-      for (CellIndex c = 0; c < world_->cellCount(); ++c)
-        if (a->layerOf(c) != kNoLayer) sc.winningLayer[c] = int32_t(std::min<uint32_t>(a->layerOf(c), INT32_MAX));
+      sc.winningLayer = layersByCell(*a, world_->cellCount());
       sc.winningName = winning->name + " " + label;
     }
     // A refused mission: its counter-strategy's losing run, from its start.

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <atomic>
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -135,6 +136,14 @@ struct Attractor {
   // The Γ layer of c, kNoLayer outside: what callers read.
   uint32_t layerOf(CellIndex c) const { return cells.test(c) ? layers.get(c) : kNoLayer; }
 };
+// Every cell's Γ layer in index order (row-major), -1 outside: what the
+// snapshots and the replay page draw.
+inline std::vector<int32_t> layersByCell(const Attractor& a, size_t cellCount) {
+  std::vector<int32_t> out(cellCount, -1);
+  for (CellIndex c = 0; c < cellCount; ++c)
+    if (const uint32_t l = a.layerOf(c); l != kNoLayer) out[c] = int32_t(std::min<uint32_t>(l, INT32_MAX));
+  return out;
+}
 // The highest of c's layers in `strategies` (kNoLayer outside any; 0 with
 // none): how the shield ranks a push that every one of them must go on
 // from (the push at a G F cycle's end, WinningRegion.cpp's run() and
