@@ -110,6 +110,17 @@ struct RobotStmt {            // robot NAME at CELL [radius R] [speed V]
   std::optional<double> radius;
   std::optional<double> speed;
 };
+// agent NAME at CELL [radius R] [moves 4|8] [every K steps] [in REGION]
+//       [chases ROBOT]: an agent the environment moves (issue 12)
+struct AgentStmt {
+  Name name;
+  CellRef at;
+  std::optional<double> radius;
+  std::optional<int> moves;
+  std::optional<uint32_t> every;
+  std::optional<Name> region;
+  std::optional<Name> chases;
+};
 struct ObjectStmt {           // object NAME at CELL
   Name name;
   CellRef at;
@@ -200,7 +211,7 @@ struct QuitStmt {};
 
 using StatementBody = std::variant<
     WorldStmt, ObstacleCellsStmt, ObstacleBoxStmt, ObstacleCylinderStmt, RegionStmt,
-    SlipperyStmt, RobotStmt, ObjectStmt, FactStmt, InputStmt, ActionStmt, MissionStmt,
+    SlipperyStmt, RobotStmt, AgentStmt, ObjectStmt, FactStmt, InputStmt, ActionStmt, MissionStmt,
     RemoveStmt, CancelStmt, SaveStmt, RunStmt, StepStmt, SetStmt, ShowStmt, ExportStmt, SnapshotStmt,
     CheckStmt, LoadStmt, HelpStmt, QuitStmt>;
 

@@ -162,6 +162,27 @@ remove fact ATOM
 
   See also: object, action, mission.
 )~"},
+    Topic{"agent", true, "add an agent the environment moves: free or chasing the robot",
+          R"~(agent NAME at CELL [radius R] [moves 4|8] [every K steps] [in REGION]
+      [chases ROBOT]
+
+  Adds an agent that the environment moves (a person, a forklift, a beast).
+  It steps while the robot does: each time the robot moves to a neighbouring
+  cell or waits one step, the agent makes one move of its set (4 or 8
+  neighbours, default the world's, or stays), on one step in K (default 1).
+  `in REGION` keeps it inside a region's cells. Free (the default), it may
+  take any allowed move; `chases ROBOT` makes it step towards the robot in
+  every coordinate where it is 2 or more cells away. Its footprint is a
+  cylinder of radius R metres (default 0.3): the robot must never touch it,
+  so every mission keeps away from it by construction. Missions are solved
+  as one game over the robot's and the agent's cells; one agent per world.
+
+  Examples:
+    agent B at (7,8) moves 8 every 2 steps chases R
+    agent F at (3,1) moves 4 in aisle
+
+  See also: robot, mission.
+)~"},
     Topic{"object", true, "place an object that actions can pick and place",
           R"~(object NAME at CELL
 

@@ -24,7 +24,8 @@ const std::vector<std::string_view>& allKeywords() {
          {"3d",     "box",     "bt",      "by",       "cell",  "cycle",   "cycles",
           "cylinder", "eff",   "emits",   "every",    "facts", "false",   "missions",
           "moves",  "pre",     "radius",  "s",        "sec",   "seconds", "size",
-          "speed",  "takes",   "tick",    "ticks",    "top",   "true",    "view",
+          "speed",  "steps",   "takes",   "tick",    "ticks",    "top",   "true",    "view",
+          "chases", "in",
           "winning", "with",   "yaw"})
       w.push_back(option);
     std::sort(w.begin(), w.end());

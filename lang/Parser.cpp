@@ -103,6 +103,7 @@ class StatementParser {
   StatementBody parseRegion();
   StatementBody parseSlippery();
   StatementBody parseRobot();
+  StatementBody parseAgent();
   StatementBody parseObject();
   StatementBody parseFact();
   StatementBody parseInput();
@@ -359,6 +360,37 @@ StatementBody StatementParser::parseRobot() {
       r.speed = expectPositive("speed");
   }
   return r;
+}
+
+// agent ::= 'agent' NAME 'at' cell { 'radius' NUMBER | 'moves' ('4' | '8')
+//           | 'every' INT ['steps'] | 'in' NAME | 'chases' NAME }
+StatementBody StatementParser::parseAgent() {
+  AgentStmt a;
+  a.name = expectName("expected an agent name after 'agent'");
+  cx_.expectWord("at", "expected 'at' after the agent name");
+  if (!cx_.check(TokenKind::LParen)) cx_.failHere("expected a cell '(row, col)' after 'at'");
+  a.at = parseCell(cx_);
+  OptionSet options("agent", "option", {"radius", "moves", "every", "in", "chases"});
+  for (std::string_view o; !(o = options.next(cx_)).empty();) {
+    if (o == "radius") {
+      a.radius = expectPositive("radius");
+    } else if (o == "moves") {
+      const Token& t = expectNumber(cx_, "expected 4 or 8 after 'moves'");
+      if (t.number != 4 && t.number != 8) cx_.failAt(t.range, "'moves' must be 4 or 8");
+      a.moves = static_cast<int>(t.number);
+    } else if (o == "every") {
+      const Token& t = expectNumber(cx_, "expected a number of steps after 'every'");
+      if (!t.whole || t.number < 1 || t.number > 64)
+        cx_.failAt(t.range, "'every' must be a whole number of steps from 1 to 64");
+      a.every = static_cast<uint32_t>(t.number);
+      cx_.acceptWord("steps") || cx_.acceptWord("step");
+    } else if (o == "in") {
+      a.region = expectName("expected a region name after 'in'");
+    } else {
+      a.chases = expectName("expected the robot's name after 'chases'");
+    }
+  }
+  return a;
 }
 
 // object ::= 'object' NAME 'at' cell

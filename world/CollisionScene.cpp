@@ -243,4 +243,12 @@ bool CollisionScene::anyCapsuleContact(const Eigen::Vector2d& a, const Eigen::Ve
 uint64_t CollisionScene::narrowPhaseQueries() const { return impl_->queries_; }
 size_t CollisionScene::liveObstacles() const { return impl_->live_; }
 
+bool footprintsTouch(const Eigen::Vector2d& a, double ra, const Eigen::Vector2d& b, double rb) {
+  const fcl::Cylinderd ca(ra, kFootprintHeight), cb(rb, kFootprintHeight);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(&ca, planarTransform(a, 0), &cb, planarTransform(b, 0), request, result);
+  return result.isCollision();
+}
+
 }  // namespace btsynth::world

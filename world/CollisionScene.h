@@ -22,6 +22,11 @@
 
 namespace btsynth::world {
 
+// Two footprints (cylinders of radius ra at a and rb at b) in contact, as
+// FCL's narrow phase answers it: the executor's test of the robot against
+// an environment agent each tick.
+bool footprintsTouch(const Eigen::Vector2d& a, double ra, const Eigen::Vector2d& b, double rb);
+
 class CollisionScene {
  public:
   // `footprintRadius` is the robot radius already inflated by the touching

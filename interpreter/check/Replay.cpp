@@ -43,6 +43,11 @@ const RobotState* Replay::robot(const std::string& name) const {
   return it == robots_.end() ? nullptr : &it->second;
 }
 
+const AgentTrack* Replay::agent(const std::string& name) const {
+  auto it = agents_.find(name);
+  return it == agents_.end() ? nullptr : &it->second;
+}
+
 bool Replay::isRobot(const std::string& name) const {
   return robots_.count(name) != 0 || (world_ && world_->hasRobot(name));
 }
@@ -74,6 +79,7 @@ void Replay::violation(const TraceEvent& e, std::string message) {
 
 void Replay::apply(const TraceEvent& e) {
   checkTime(e);
+  if (step_ && e.t > step_->t + kTimeEpsilon) settleStep(e);
   // Emitted events hold only at their instant: a later time clears them.
   if (!started_ || e.t > now_ + kTimeEpsilon) emits_.clear();
   if (!started_ || e.t > now_) now_ = e.t;
@@ -127,6 +133,7 @@ void Replay::checkPlace(const TraceEvent& e, GridCell c, const std::string& what
 }
 
 void Replay::finish() {
+  if (step_) settleStep(TraceEvent{0, step_->t, {}});
   for (const Deferred& d : deferred_)
     violations_.push_back(GridViolation{d.line, d.t, d.what + " " + cellText(d.cell) +
                                                          ", but the trace has no world line"});
@@ -134,9 +141,14 @@ void Replay::finish() {
 }
 
 void Replay::applyCell(const TraceEvent& e, const CellEvent& c) {
+  if (!c.agent.empty()) {
+    applyAgentCell(e, c);
+    return;
+  }
   auto [it, fresh] = robots_.try_emplace(c.robot);
   if (fresh) robot_order_.push_back(c.robot);
   RobotState& r = it->second;
+  const std::optional<GridCell> departed = r.move ? std::optional<GridCell>(r.move->from) : std::nullopt;
   // An arrival where the move said was checked with the move.
   bool checked = false;
   if (r.move) {
@@ -154,6 +166,94 @@ void Replay::applyCell(const TraceEvent& e, const CellEvent& c) {
   r.cell = c.cell;
   r.mayPlace = false;
   if (!checked) checkPlace(e, c.cell, c.robot + " is in", true);
+  // A step with agents in the world: judged once their answers at this
+  // instant are in (settleStep).
+  if (world_ && !world_->agents.empty() && departed) step_ = Step{c.robot, *departed, c.cell, e.t, e.line, {}};
+}
+
+bool Replay::touchesAgent(const std::string& robot, GridCell rFrom, GridCell rTo, const TraceAgent& a,
+                          GridCell aFrom, GridCell aTo) const {
+  double radius = 0;
+  for (const TraceRobot& r : world_->robots)
+    if (r.name == robot) radius = r.radius;
+  // The agent relative to the robot, o + t v for t in [0, 1], in metres.
+  const double s = world_->cellSide;
+  const double ox = double(aFrom.col - rFrom.col) * s, oy = double(aFrom.row - rFrom.row) * s;
+  const double vx = double((aTo.col - aFrom.col) - (rTo.col - rFrom.col)) * s;
+  const double vy = double((aTo.row - aFrom.row) - (rTo.row - rFrom.row)) * s;
+  const double vv = vx * vx + vy * vy;
+  const double t = vv > 0 ? std::clamp(-(ox * vx + oy * vy) / vv, 0.0, 1.0) : 0.0;
+  const double dx = ox + t * vx, dy = oy + t * vy;
+  const double reach = radius + a.radius;
+  return dx * dx + dy * dy <= reach * reach * (1 + 1e-9);
+}
+
+void Replay::meetingViolation(const TraceEvent& e, const std::string& robot, GridCell rFrom, GridCell rTo,
+                              const TraceAgent& a, GridCell aFrom, GridCell aTo) {
+  if (rTo == aTo) {
+    violation(e, robot + " meets the agent " + a.name + " in " + cellText(rTo));
+    return;
+  }
+  if (!touchesAgent(robot, rFrom, rTo, a, aFrom, aTo)) return;
+  auto part = [&](const std::string& who, GridCell f, GridCell t) {
+    return who + (f == t ? " staying in " + cellText(f) : " moving " + cellText(f) + " -> " + cellText(t));
+  };
+  violation(e, "collision: " + part(robot, rFrom, rTo) + " touches " + part("the agent " + a.name, aFrom, aTo));
+}
+
+void Replay::applyAgentCell(const TraceEvent& e, const CellEvent& c) {
+  const TraceAgent* a = world_ ? world_->agent(c.agent) : nullptr;
+  if (!a) {
+    violation(e, "the agent " + c.agent + " is not in the world line's agents");
+    return;
+  }
+  AgentTrack& track = agents_[c.agent];
+  const std::optional<GridCell> before = track.cell;
+  track.cell = c.cell;
+  if (!world_->inside(c.cell)) {
+    violation(e, "the agent " + c.agent + " is in " + cellText(c.cell) + ", outside the " + gridText(*world_) + " grid");
+    return;
+  }
+  if (world_->isBlocked(c.cell)) violation(e, "the agent " + c.agent + " is in " + cellText(c.cell) + ", which is blocked");
+  if (!a->region.empty()) {
+    const std::vector<GridCell>* cells = world_->region(a->region);
+    if (!cells || !std::binary_search(cells->begin(), cells->end(), c.cell))
+      violation(e, "the agent " + c.agent + " leaves its region " + a->region + " for " + cellText(c.cell));
+  }
+  const std::string robot = firstRobot();
+  const RobotState* r = this->robot(robot);
+  if (!before) {
+    if (r && r->cell && *r->cell == c.cell) violation(e, "the agent " + c.agent + " is placed on " + robot);
+    return;
+  }
+  ++track.steps;
+  const int64_t dr = std::llabs(c.cell.row - before->row), dc = std::llabs(c.cell.col - before->col);
+  if (!(a->moves == 8 ? dr <= 1 && dc <= 1 : dr + dc <= 1))
+    violation(e, "the agent " + c.agent + " moves from " + cellText(*before) + " to " + cellText(c.cell) +
+                     ", which is not a " + std::to_string(a->moves) + "-neighbour");
+  if (!r || !r->cell) return;
+  if (step_ && step_->robot == robot && std::fabs(step_->t - e.t) <= kTimeEpsilon) {
+    step_->moved.insert(c.agent);
+    meetingViolation(e, robot, step_->from, step_->to, *a, *before, c.cell);
+  } else if (r->move) {
+    violation(e, "the agent " + c.agent + " steps while " + robot + " is between cells (out of step)");
+  } else {
+    meetingViolation(e, robot, *r->cell, *r->cell, *a, *before, c.cell);
+  }
+}
+
+void Replay::settleStep(const TraceEvent& e) {
+  Step st = std::move(*step_);
+  step_.reset();
+  for (const TraceAgent& a : world_->agents) {
+    if (st.moved.count(a.name)) continue;
+    auto it = agents_.find(a.name);
+    const GridCell at = it != agents_.end() && it->second.cell ? *it->second.cell : a.cell;
+    TraceEvent when = e;
+    when.t = st.t;
+    when.line = st.line;
+    meetingViolation(when, st.robot, st.from, st.to, a, at, at);
+  }
 }
 
 bool Replay::checkStep(const TraceEvent& e, const std::string& robot, GridCell from, GridCell to,

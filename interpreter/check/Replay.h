@@ -37,6 +37,12 @@ struct RobotState {
   uint64_t arrivals = 0;            // moves completed
 };
 
+// An environment agent as the trace has it (issue 12).
+struct AgentTrack {
+  std::optional<GridCell> cell;
+  uint64_t steps = 0;               // cells entered after the first
+};
+
 class Replay {
  public:
   void apply(const TraceEvent& event);
@@ -49,6 +55,8 @@ class Replay {
   size_t applied() const { return applied_; }
 
   const RobotState* robot(const std::string& name) const;
+  const AgentTrack* agent(const std::string& name) const;
+  const std::map<std::string, AgentTrack>& agents() const { return agents_; }
   bool isRobot(const std::string& name) const;
   // The first robot the current world lists, else the first robot seen.
   std::string firstRobot() const;
@@ -69,6 +77,18 @@ class Replay {
   void applyWorld(const TraceEvent& e, const WorldEvent& w);
   void applyCell(const TraceEvent& e, const CellEvent& c);
   void applyMove(const TraceEvent& e, const MoveEvent& m);
+  // An agent's cell: a neighbour of its last (in its region, not blocked),
+  // and, with the robot's step at the same instant, never touching it.
+  void applyAgentCell(const TraceEvent& e, const CellEvent& c);
+  // The robot's step that ended at `step_` is judged against the agents
+  // that did not move in it, once the trace has moved past its instant.
+  void settleStep(const TraceEvent& e);
+  // The footprints of `robot` moving rFrom -> rTo and agent `a` moving
+  // aFrom -> aTo in the same step (at constant speeds) touch.
+  bool touchesAgent(const std::string& robot, GridCell rFrom, GridCell rTo, const TraceAgent& a, GridCell aFrom,
+                    GridCell aTo) const;
+  void meetingViolation(const TraceEvent& e, const std::string& robot, GridCell rFrom, GridCell rTo,
+                        const TraceAgent& a, GridCell aFrom, GridCell aTo);
   void applyFact(const TraceEvent& e, const FactEvent& f);
   // A robot's position or an object's location cell must lie on the grid
   // (and, for a robot, not be blocked); before any world line the check
@@ -93,6 +113,16 @@ class Replay {
   std::set<std::string> facts_;
   std::set<std::string> emits_;
   std::map<std::string, bool> inputs_;
+  std::map<std::string, AgentTrack> agents_;
+  // The robot's last arrival, while agents may still answer at its instant.
+  struct Step {
+    std::string robot;
+    GridCell from, to;
+    double t = 0;
+    size_t line = 0;                 // of its arrival
+    std::set<std::string> moved;     // agents whose cell line came at t
+  };
+  std::optional<Step> step_;
   std::vector<Deferred> deferred_;
   std::vector<GridViolation> violations_;
   double now_ = 0;

@@ -34,6 +34,12 @@ bool TraceWorld::hasRobot(const std::string& name) const {
   return std::any_of(robots.begin(), robots.end(), [&](const TraceRobot& r) { return r.name == name; });
 }
 
+const TraceAgent* TraceWorld::agent(const std::string& name) const {
+  for (const TraceAgent& a : agents)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
 bool TraceWorld::hasInput(const std::string& name) const {
   return std::find(inputs.begin(), inputs.end(), name) != inputs.end();
 }
@@ -179,6 +185,43 @@ class Fields {
     return true;
   }
 
+  // agents ::= [{name, cell, radius, moves, every, [chases], [region]}, ...]
+  bool agents(const char* key, std::vector<TraceAgent>& out, bool required) {
+    const json* v = find(key, required);
+    if (!v) return false;
+    if (!v->is_array()) return fail(key, "must be a list of agents");
+    for (const json& a : *v) {
+      TraceAgent agent;
+      if (!a.is_object()) return fail(key, "must be a list of {name, cell, radius, moves, every}");
+      auto get = [&](const char* field) { auto it = a.find(field); return it == a.end() ? nullptr : &*it; };
+      const json* name = get("name");
+      if (!name || !name->is_string()) return fail(key, "each agent needs a string 'name'");
+      agent.name = name->get_ref<const std::string&>();
+      const std::string who = "agent '" + agent.name + "': ";
+      std::optional<GridCell> c = get("cell") ? asCell(*get("cell")) : std::nullopt;
+      if (!c) return fail(key, who + "'cell' must be [row, col]");
+      agent.cell = *c;
+      const json* radius = get("radius");
+      if (!radius || !radius->is_number() || !(radius->get<double>() > 0) || !std::isfinite(radius->get<double>()))
+        return fail(key, who + "'radius' must be a positive number");
+      agent.radius = radius->get<double>();
+      std::optional<int64_t> moves = get("moves") ? asInteger(*get("moves"), 4, 8) : std::nullopt;
+      if (!moves || (*moves != 4 && *moves != 8)) return fail(key, who + "'moves' must be 4 or 8");
+      agent.moves = int(*moves);
+      std::optional<int64_t> every = get("every") ? asInteger(*get("every"), 1, 64) : std::nullopt;
+      if (!every) return fail(key, who + "'every' must be an integer from 1 to 64");
+      agent.every = *every;
+      for (auto [field, dst] : {std::pair{"chases", &agent.chases}, std::pair{"region", &agent.region}}) {
+        const json* f = get(field);
+        if (!f) continue;
+        if (!f->is_string()) return fail(key, who + "'" + field + "' must be a string");
+        *dst = f->get_ref<const std::string&>();
+      }
+      out.push_back(std::move(agent));
+    }
+    return true;
+  }
+
   bool robots(const char* key, std::vector<TraceRobot>& out, bool required) {
     const json* v = find(key, required);
     if (!v) return false;
@@ -263,7 +306,7 @@ class Fields {
 
 // Each reader fills one kind's struct; required fields are the ones the
 // checker relies on (docs/trace-check.md, "What is read").
-// world ::= rows cols [cell] [moves] [blocked] [regions] [slippery] [tick] [inputs] [robots]
+// world ::= rows cols [cell] [moves] [blocked] [regions] [slippery] [tick] [inputs] [robots] [agents]
 EventBody readWorld(Fields& f, const TraceLimits& limits) {
   auto w = std::make_shared<TraceWorld>();
   int64_t moves = 4;
@@ -278,6 +321,7 @@ EventBody readWorld(Fields& f, const TraceLimits& limits) {
   if (f.number("tick", w->tick, false) && !(w->tick > 0)) f.fail("tick", "must be positive");
   f.strings("inputs", w->inputs, false);
   f.robots("robots", w->robots, false);
+  f.agents("agents", w->agents, false);
   return WorldEvent{std::move(w)};
 }
 
@@ -367,7 +411,8 @@ EventBody readBody(const std::string& ev, Fields& f, const TraceLimits& limits) 
   }
   if (ev == "cell") {
     CellEvent c;
-    f.str("robot", c.robot, true);
+    f.str("agent", c.agent, false);
+    f.str("robot", c.robot, c.agent.empty());
     f.cell("cell", c.cell, true);
     return c;
   }

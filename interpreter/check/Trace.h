@@ -42,6 +42,20 @@ struct TraceRobot {
 };
 
 // The grid rules a `world` line sets up; it replaces the previous one.
+// An agent the environment moves (issue 12): where it starts, its
+// footprint and the rule of its moves (docs/semantics.md, "Environment
+// agents").
+struct TraceAgent {
+  std::string name;
+  GridCell cell;                  // its start
+  double radius = 0;
+  int moves = 8;                  // 4 or 8 neighbours, and staying
+  int64_t every = 1;              // it moves on one step in `every`
+  std::string chases;             // the robot it chases, or empty (free)
+  std::string region;             // the region it keeps to, or empty
+  friend bool operator==(const TraceAgent&, const TraceAgent&) = default;
+};
+
 struct TraceWorld {
   int64_t rows = 0, cols = 0;
   double cellSide = 1.0;
@@ -52,6 +66,7 @@ struct TraceWorld {
   double tick = kDefaultTick;                      // seconds
   std::vector<std::string> inputs;                 // as listed
   std::vector<TraceRobot> robots;                  // as listed
+  std::vector<TraceAgent> agents;                  // as listed
 
   bool inside(GridCell c) const { return c.row >= 1 && c.row <= rows && c.col >= 1 && c.col <= cols; }
   bool isBlocked(GridCell c) const;
@@ -59,6 +74,7 @@ struct TraceWorld {
   const std::vector<GridCell>* region(const std::string& name) const;
   bool hasRobot(const std::string& name) const;
   bool hasInput(const std::string& name) const;
+  const TraceAgent* agent(const std::string& name) const;
   friend bool operator==(const TraceWorld&, const TraceWorld&) = default;
 };
 
@@ -100,7 +116,8 @@ struct LoopEvent      { double from = 0;
 // failure, `code` and `reason` say why (a project addition).
 struct ActionEvent    { std::string robot, action, status; bool halted = false; std::string code, reason;
                         friend bool operator==(const ActionEvent&, const ActionEvent&) = default; };
-struct CellEvent      { std::string robot; GridCell cell;
+// A robot's cell, or with `agent` an environment agent's (then `robot` is empty).
+struct CellEvent      { std::string robot; GridCell cell; std::string agent = {};
                         friend bool operator==(const CellEvent&, const CellEvent&) = default; };
 // `to` is where the robot will arrive; `intended` differs only on a slippery
 // `from` (the environment chose). Absent `intended` reads as `to`.

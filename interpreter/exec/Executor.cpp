@@ -8,6 +8,7 @@
 
 #include "interpreter/model/SimTime.h"
 #include "interpreter/winning/Fixpoints.h"
+#include "world/CollisionScene.h"
 
 namespace btsynth::interp {
 
@@ -73,6 +74,49 @@ void Executor::placeRobot(CellIndex cell) {
   if (world_) pose_ = world_->cellCentre(cell);
   trajectory_.assign(1, cell);
   trace_.cell(time(), {robotName(), gridCell(cell)});
+}
+
+void Executor::placeAgent(size_t agent, CellIndex cell) {
+  if (agents_.size() <= agent) agents_.resize(agent + 1);
+  AgentRun& a = agents_[agent];
+  a.placed = true;
+  a.cell = a.next = cell;
+  a.phase = 0;
+  if (world_) a.pose = a.from = a.to = world_->cellCentre(cell);
+  a.trajectory.assign(1, cell);
+  trace_.cell(time(), {"", gridCell(cell), model_.agents.at(agent).name});
+}
+
+AgentState Executor::agentState() const {
+  if (agents_.empty() || !agents_.front().placed) return {};
+  return {uint32_t(agents_.front().cell), agents_.front().phase};
+}
+
+void Executor::startAgentStep(const AgentPlan& plan, CellIndex to) {
+  const CellIndex from = robot_cell_;
+  if (to == from) {
+    // A wait: the step lasts as long as a move to a side neighbour.
+    waiting_ = true;
+    moving_ = true;
+    move_to_ = from;
+    move_from_ = move_target_ = world_->cellCentre(from);
+    move_length_ = model_.grid.cellSize;
+    move_done_ = 0;
+  } else {
+    int dir = -1;
+    const uint8_t mask = game_->moveMask(from);
+    for (int d = 0; d < game_->directions() && dir < 0; ++d)
+      if ((mask & (1u << d)) && game_->step(from, d) == to) dir = d;
+    assert(dir >= 0 && "the product game's moves are the world's");
+    waiting_ = false;
+    startMove(dir);
+  }
+  agent_step_ = true;
+  AgentRun& a = agents_.front();
+  const std::vector<uint32_t> answers = plan.answers(agentState(), uint32_t(to));
+  a.next = answers.size() == 1 ? answers.front() : answers[rng_() % answers.size()];
+  a.from = world_->cellCentre(a.cell);
+  a.to = world_->cellCentre(a.next);
 }
 
 void Executor::placeObject(uint32_t object, CellIndex cell) {
@@ -441,6 +485,12 @@ void Executor::tickOnce() {
     }
     if (!stale) noteWitnessed();
     if (s != bt::Status::Running && active_) finishPass(s);
+    // With an agent the world does not wait: a tick at rest on which the
+    // tree started no step (a G F cycle just ended) is a step in which the
+    // robot keeps to the cycle's region while the agent moves.
+    if (active_ && !moving_ && active_->recurring())
+      if (AgentPlan* plan = phase().agentPlan.get())
+        if (auto to = plan->holdCell(uint32_t(robot_cell_), agentState())) startAgentStep(*plan, CellIndex(*to));
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
   ++now_;
@@ -500,7 +550,7 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   if (collided_) {
     collided_ = false;
     run.started = false;
-    const Failure why{FailureCode::Collision, "the robot touched an obstacle"};
+    const Failure why{FailureCode::Collision, "the robot touched " + collided_with_};
     traceAction(a, "failure", false, &why);
     say(a.label + " fails: " + why.reason);
     return bt::Status::Failure;
@@ -531,7 +581,17 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
       say(a.label + " succeeds at " + cellText(robot_cell_));
       return bt::Status::Success;
     }
-    const Attractor* attr = strategyFor(id);
+    if (AgentPlan* plan = phase().agentPlan.get()) {
+      // With an agent: the leg's rank in the product game decides.
+      const std::optional<size_t> leg = plan->legOf(id);
+      const std::optional<uint32_t> to = leg ? plan->nextCell(*leg, uint32_t(robot_cell_), agentState()) : std::nullopt;
+      if (to) {
+        current_motion_ = static_cast<int>(id);
+        startAgentStep(*plan, CellIndex(*to));
+        return bt::Status::Running;
+      }
+    }
+    const Attractor* attr = phase().agentPlan ? nullptr : strategyFor(id);
     int dir = attr ? strategyMove(*game_, *attr, robot_cell_) : -1;
     if (dir < 0) {
       run.started = false;
@@ -756,12 +816,44 @@ void Executor::advanceMotion() {
   if (auto hit = world_->footprintCollision(pose_)) {
     trace_.collision(time(), {robotName(), world_->obstacle(*hit).label});
     collided_ = true;
+    collided_with_ = "an obstacle";
+  }
+  if (agent_step_) {
+    // The agents move in step: the same share of their step as the robot.
+    const double share = arrived ? 1.0 : move_done_ / move_length_;
+    const double radius = model_.robot ? model_.robot->radius : 0;
+    for (size_t i = 0; i < agents_.size(); ++i) {
+      AgentRun& a = agents_[i];
+      if (!a.placed) continue;
+      a.pose = a.from + (a.to - a.from) * share;
+      if (world::footprintsTouch(pose_, radius, a.pose, model_.agents[i].radius)) {
+        trace_.collision(time(), {robotName(), model_.agents[i].name});
+        collided_ = true;
+        collided_with_ = "the agent " + model_.agents[i].name;
+      }
+    }
   }
   if (!arrived) return;
   moving_ = false;
-  robot_cell_ = move_to_;
-  trajectory_.push_back(robot_cell_);
-  trace_.cell(time(), {robotName(), gridCell(robot_cell_)});
+  if (!waiting_) {
+    robot_cell_ = move_to_;
+    trajectory_.push_back(robot_cell_);
+    trace_.cell(time(), {robotName(), gridCell(robot_cell_)});
+  }
+  waiting_ = false;
+  if (agent_step_) {
+    agent_step_ = false;
+    for (size_t i = 0; i < agents_.size(); ++i) {
+      AgentRun& a = agents_[i];
+      if (!a.placed) continue;
+      if (a.next != a.cell) {
+        a.cell = a.next;
+        a.trajectory.push_back(a.cell);
+        trace_.cell(time(), {"", gridCell(a.cell), model_.agents[i].name});
+      }
+      a.phase = (a.phase + 1) % model_.agents[i].every;
+    }
+  }
   // A move that reaches its target succeeds on arrival, before the next
   // tick's conditions move on to the next action.
   if (active_ && current_motion_ >= 0) {

@@ -25,6 +25,7 @@
 #include "interpreter/model/Model.h"
 #include "interpreter/model/Symbols.h"
 #include "interpreter/trace/TraceWriter.h"
+#include "interpreter/winning/AgentGame.h"
 #include "interpreter/winning/Game.h"
 
 namespace btsynth::interp {
@@ -62,6 +63,14 @@ class Executor final : private bt::Host, private WorldView {
   // The robot was declared: it stands at the centre of its cell.
   void placeRobot(CellIndex cell);
   void placeObject(uint32_t object, CellIndex cell);
+  // An environment agent was declared (Model::agents[agent]): it stands at
+  // the centre of its cell, its wait phase 0.
+  void placeAgent(size_t agent, CellIndex cell);
+  // Where the first agent is and its wait phase (what the product game
+  // starts from); the agents' poses and cells visited, for pictures.
+  AgentState agentState() const;
+  Eigen::Vector2d agentPose(size_t agent) const { return agents_.at(agent).pose; }
+  const std::vector<CellIndex>& agentTrajectory(size_t agent) const { return agents_.at(agent).trajectory; }
   // Takes a placed object away (a refused `object` statement, `remove object`).
   void unplaceObject(uint32_t object);
   void moveObject(uint32_t object, CellIndex cell);
@@ -129,6 +138,11 @@ class Executor final : private bt::Host, private WorldView {
   // push that starts a G F cycle again: the solver checks that push in every
   // phase it may lead to, WinningRegion.cpp's run()).
   void startMove(int dir, bool limits = true);
+  // In a world with agents: the robot's step to `to` (its own cell: it
+  // waits one step) and, in step with it, each agent's answer, drawn from
+  // the plan's game (the seed chooses uniformly among the answers its rule
+  // allows).
+  void startAgentStep(const AgentPlan& plan, CellIndex to);
   bool shieldAllows(CellIndex from, int dir, bool limits = true) const;
   // At a G F cycle's end (`cycleEnd`) the push follows what runs next: the
   // cycle's first move, or without one the guards of held places
@@ -213,6 +227,18 @@ class Executor final : private bt::Host, private WorldView {
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
   bool collided_ = false;
+  std::string collided_with_;   // what the robot touched
+  // The environment's agents (Model::agents), moving in step with the robot.
+  struct AgentRun {
+    bool placed = false;
+    CellIndex cell = 0, next = 0;
+    uint32_t phase = 0;
+    Eigen::Vector2d pose{0, 0}, from{0, 0}, to{0, 0};
+    std::vector<CellIndex> trajectory;
+  };
+  std::vector<AgentRun> agents_;
+  bool agent_step_ = false;     // the current move (or wait) is a step of the product game
+  bool waiting_ = false;        // ... in which the robot stays
   std::optional<Failure> halt_cause_;   // set around the executor's own halts
   bool trace_nodes_ = false;
   NodeTrace node_trace_;

@@ -6,6 +6,7 @@ namespace btsynth::interp {
 Model::NameKind Model::kindOf(const std::string& name) const {
   if (regions.count(name)) return NameKind::Region;
   if (robot && robot->name == name) return NameKind::Robot;
+  if (agent(name)) return NameKind::Agent;
   if (objects.count(name)) return NameKind::Object;
   if (inputs.count(name)) return NameKind::Input;
   if (action(name)) return NameKind::Action;
@@ -19,11 +20,18 @@ const ActionSchema* Model::action(const std::string& name) const {
   return nullptr;
 }
 
+const Agent* Model::agent(const std::string& name) const {
+  for (const auto& a : agents)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
 const char* nameKindNoun(Model::NameKind k) {
   switch (k) {
     case Model::NameKind::None: return "not declared";
     case Model::NameKind::Region: return "a region";
     case Model::NameKind::Robot: return "the robot";
+    case Model::NameKind::Agent: return "an agent";
     case Model::NameKind::Object: return "an object";
     case Model::NameKind::Input: return "an input";
     case Model::NameKind::Action: return "an action";

@@ -30,6 +30,18 @@ struct Robot {
   double speed = 1.0;         // metres per second
 };
 
+// An agent the environment moves (issue 12; docs/semantics.md,
+// "Environment agents").
+struct Agent {
+  std::string name;
+  CellIndex start = 0;
+  double radius = 0.3;        // metres
+  bool moves8 = true;
+  uint32_t every = 1;         // it moves on one step in `every`
+  std::optional<std::string> region;   // confined to its cells
+  bool chases = false;        // towards the robot, else free
+};
+
 struct Object {
   std::string name;
   CellIndex start = 0;
@@ -68,15 +80,17 @@ struct Model {
   std::map<std::string, Region> regions;
   std::set<CellIndex> slippery;
   std::optional<Robot> robot;
+  std::vector<Agent> agents;                    // at most one for now
   std::map<std::string, Object> objects;
   std::set<std::string> initialFacts;           // ground atoms in canonical form
   std::map<std::string, lang::SourceRange> inputs;
   std::vector<ActionSchema> actions;
 
   // Which kind of thing a name denotes, for "wrong kind" diagnostics.
-  enum class NameKind { None, Region, Robot, Object, Input, Action, Mission, Obstacle };
+  enum class NameKind { None, Region, Robot, Agent, Object, Input, Action, Mission, Obstacle };
   NameKind kindOf(const std::string& name) const;
   const ActionSchema* action(const std::string& name) const;
+  const Agent* agent(const std::string& name) const;
 };
 
 const char* nameKindNoun(Model::NameKind k);    // "a region", "the robot", ...

@@ -10,6 +10,7 @@
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/winning/WinningRegion.h"
+#include "lang/Keywords.h"
 
 namespace btsynth::interp {
 
@@ -242,6 +243,60 @@ StmtResult SessionState::doRobot(const lang::Statement& s, const lang::RobotStmt
   }
   traceWorldIfStale();
   exec_->placeRobot(robot.start);
+  return std::nullopt;
+}
+
+StmtResult SessionState::doAgent(const lang::Statement& s, const lang::AgentStmt& a) {
+  if (auto e = needWorld(s)) return e;
+  if (!model_.robot)
+    return Diagnostic::error(a.name.range, "declare the robot before an agent: missions keep the robot away from it");
+  if (!model_.agents.empty())
+    return Diagnostic::error(a.name.range, "an agent is already declared (" + model_.agents.front().name +
+                                               "); this version plays against one agent per world");
+  // A mission solved without the agent would not keep away from it.
+  for (const auto& m : missions_)
+    if (m->status == MissionRecord::Status::Queued || m->status == MissionRecord::Status::Running)
+      return Diagnostic::error(s.keywordRange, "the mission " + m->name + " was solved without agents; an agent "
+                                                   "must be declared before the missions that meet it (cancel " +
+                                                   m->name + " first)");
+  if (auto e = checkNewName(a.name)) return e;
+  if (auto e = cellInGrid(a.at)) return e;
+  Agent agent;
+  agent.name = a.name.text;
+  agent.start = indexOf(a.at);
+  agent.radius = a.radius.value_or(0.3);
+  agent.moves8 = a.moves.value_or(model_.grid.moves) == 8;
+  agent.every = a.every.value_or(1);
+  agent.chases = a.chases.has_value();
+  if (a.chases && a.chases->text != model_.robot->name)
+    return Diagnostic::error(a.chases->range, lang::quoted(a.chases->text) + " is " +
+                                                  nameKindNoun(model_.kindOf(a.chases->text)) +
+                                                  "; an agent chases the robot (" + model_.robot->name + ")");
+  if (a.region) {
+    auto it = model_.regions.find(a.region->text);
+    if (it == model_.regions.end())
+      return Diagnostic::error(a.region->range, lang::quoted(a.region->text) + " is " +
+                                                    nameKindNoun(model_.kindOf(a.region->text)) + ", not a region");
+    if (!it->second.cells.contains(agent.start))
+      return Diagnostic::error(a.at.range, "the agent starts at " + cellText(agent.start) + ", outside its region " +
+                                               a.region->text);
+    agent.region = a.region->text;
+  }
+  const double side = model_.grid.cellSize;
+  if (!(model_.robot->radius + agent.radius < side))
+    return Diagnostic::error(s.range, "the robot's radius and the agent's (" + number(model_.robot->radius) + " + " +
+                                          number(agent.radius) + " m) must add up to less than the cell side (" +
+                                          number(side) + " m): footprints in neighbouring cells would touch");
+  if (!world_->isFree(agent.start))
+    return Diagnostic::error(a.at.range, "the agent " + agent.name + " at " + cellText(agent.start) +
+                                             " would stand in an obstacle");
+  if (agent.start == exec_->robotCell() || agent.start == exec_->restCell())
+    return Diagnostic::error(a.at.range, "the agent " + agent.name + " at " + cellText(agent.start) +
+                                             " would stand on the robot " + model_.robot->name);
+  model_.agents.push_back(agent);
+  world_trace_stale_ = true;   // the world line lists the agents
+  traceWorldIfStale();
+  exec_->placeAgent(model_.agents.size() - 1, agent.start);
   return std::nullopt;
 }
 

@@ -13,6 +13,7 @@
 #include "interpreter/session/Progress.h"
 #include "interpreter/session/SessionState.h"
 #include "interpreter/synthesis/MissionSynthesis.h"
+#include "interpreter/winning/AgentGame.h"
 #include "interpreter/winning/VisitGame.h"
 #include "interpreter/winning/WinningRegion.h"
 #include "lang/Classifier.h"
@@ -230,6 +231,20 @@ SessionState::Planned SessionState::planInOrders(const std::string& name, const 
     }
   }
   // No order wins (or too many to try). A strategy may still choose the
+  // next goal as the run goes. Against an agent that game is not solved
+  // (the visit game below is the robot's alone): say so.
+  if (!model_.agents.empty()) {
+    p.winning.undecided = true;
+    p.winning.reason = (orders <= kMaxGoalOrders ? "refused in each of the " + std::to_string(orders) +
+                                                       " orders of its F goals (" + goalTexts(spec) + ")"
+                                                 : "refused in the written order of its F goals (" +
+                                                       goalTexts(spec) + "; more than " +
+                                                       std::to_string(kMaxGoalOrders) + " orders: not tried)") +
+                       " against the agent; a strategy that chooses the next goal as the run goes may win (not "
+                       "solved with an agent yet). In the written order: " + p.winning.reason;
+    return p;
+  }
+  // No order wins (or too many to try). A strategy may still choose the
   // next goal as the run goes. Where the mission is G conjuncts and F goals
   // of places, with moves only, the game of the goals visited decides it.
   if (auto visit = visitGame(spec, p.synth, start, startCells)) {
@@ -344,7 +359,15 @@ SessionState::Planned SessionState::planOnce(const std::string& name, const Miss
       progress.show(buf);
     };
   }
-  p.winning = getWinningRegion(req);
+  if (!model_.agents.empty()) {
+    // With an agent: one game over the robot's and the agent's cells, from
+    // where the agent is now (a queued mission is checked again when it
+    // starts, from where the agent then is: beforeStart).
+    AgentRequest agentReq{&req, exec_->agentState()};
+    p.winning = getAgentWinningRegion(agentReq);
+  } else {
+    p.winning = getWinningRegion(req);
+  }
   progress.clear();
   cost_.safetyMs += p.winning.safetyMs;
   cost_.reachMs += p.winning.reachMs;

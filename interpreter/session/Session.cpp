@@ -110,6 +110,7 @@ StmtResult SessionState::execute(const lang::Statement& s, const lang::SourceBuf
         else if constexpr (std::is_same_v<T, lang::RegionStmt>) return doRegion(s, body);
         else if constexpr (std::is_same_v<T, lang::SlipperyStmt>) return doSlippery(s, body);
         else if constexpr (std::is_same_v<T, lang::RobotStmt>) return doRobot(s, body);
+        else if constexpr (std::is_same_v<T, lang::AgentStmt>) return doAgent(s, body);
         else if constexpr (std::is_same_v<T, lang::ObjectStmt>) return doObject(s, body);
         else if constexpr (std::is_same_v<T, lang::FactStmt>) return doFact(s, body);
         else if constexpr (std::is_same_v<T, lang::InputStmt>) return doInput(s, body);
@@ -307,6 +308,9 @@ check::TraceWorld SessionState::traceWorld() const {
   w.tick = SimTime::kTickSeconds;
   for (const auto& [n, r] : model_.inputs) w.inputs.push_back(n);
   if (model_.robot) w.robots.push_back({model_.robot->name, model_.robot->radius, model_.robot->speed});
+  for (const Agent& a : model_.agents)
+    w.agents.push_back({a.name, cell(a.start), a.radius, a.moves8 ? 8 : 4, int64_t(a.every),
+                        a.chases && model_.robot ? model_.robot->name : "", a.region.value_or("")});
   return w;
 }
 

@@ -76,6 +76,7 @@ class SessionState {
   StmtResult doRegion(const lang::Statement& s, const lang::RegionStmt& r);
   StmtResult doSlippery(const lang::Statement& s, const lang::SlipperyStmt& r);
   StmtResult doRobot(const lang::Statement& s, const lang::RobotStmt& r);
+  StmtResult doAgent(const lang::Statement& s, const lang::AgentStmt& a);
   StmtResult doObject(const lang::Statement& s, const lang::ObjectStmt& o);
   StmtResult doFact(const lang::Statement& s, const lang::FactStmt& f);
   StmtResult doInput(const lang::Statement& s, const lang::InputStmt& i);

@@ -63,17 +63,30 @@ void TraceWriter::emitLine(const Line& line) {
   lines_.push_back(std::move(text));
 }
 
-// world ::= rows cols cell moves blocked regions slippery tick inputs robots
+// world ::= rows cols cell moves blocked regions slippery tick inputs robots [agents]
 nlohmann::ordered_json TraceWriter::worldFields(const check::TraceWorld& w) {
   nlohmann::ordered_json regions = nlohmann::ordered_json::object();
   for (const auto& [name, cells] : w.regions) regions[name] = cellsJson(cells);
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (const auto& r : w.robots)
     robots.push_back(nlohmann::ordered_json{{"name", r.name}, {"radius", r.radius}, {"speed", r.speed}});
-  return nlohmann::ordered_json{{"rows", w.rows}, {"cols", w.cols}, {"cell", w.cellSide}, {"moves", w.moves},
-                                {"blocked", cellsJson(w.blocked)}, {"regions", std::move(regions)},
-                                {"slippery", cellsJson(w.slippery)}, {"tick", w.tick}, {"inputs", w.inputs},
-                                {"robots", std::move(robots)}};
+  nlohmann::ordered_json out{{"rows", w.rows}, {"cols", w.cols}, {"cell", w.cellSide}, {"moves", w.moves},
+                             {"blocked", cellsJson(w.blocked)}, {"regions", std::move(regions)},
+                             {"slippery", cellsJson(w.slippery)}, {"tick", w.tick}, {"inputs", w.inputs},
+                             {"robots", std::move(robots)}};
+  // Only where there are agents: traces of worlds without them are as before.
+  if (!w.agents.empty()) {
+    nlohmann::ordered_json agents = nlohmann::ordered_json::array();
+    for (const auto& a : w.agents) {
+      nlohmann::ordered_json j{{"name", a.name}, {"cell", cellJson(a.cell)}, {"radius", a.radius},
+                               {"moves", a.moves}, {"every", a.every}};
+      if (!a.chases.empty()) j["chases"] = a.chases;
+      if (!a.region.empty()) j["region"] = a.region;
+      agents.push_back(std::move(j));
+    }
+    out["agents"] = std::move(agents);
+  }
+  return out;
 }
 
 void TraceWriter::world(SimTime t, const check::TraceWorld& w) {
@@ -161,7 +174,8 @@ void TraceWriter::nodes(SimTime t, const check::NodesEvent& e) {
 
 // cell ::= robot cell
 void TraceWriter::cell(SimTime t, const check::CellEvent& e) {
-  emitLine(Line(t, "cell").with("robot", e.robot).with("cell", cellJson(e.cell)));
+  if (!e.agent.empty()) emitLine(Line(t, "cell").with("agent", e.agent).with("cell", cellJson(e.cell)));
+  else emitLine(Line(t, "cell").with("robot", e.robot).with("cell", cellJson(e.cell)));
 }
 
 // move ::= robot from to intended

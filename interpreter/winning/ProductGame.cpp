@@ -5,6 +5,7 @@
 #include <bit>
 #include <cassert>
 #include <deque>
+#include <stdexcept>
 #include <thread>
 
 namespace btsynth::interp {
@@ -99,6 +100,27 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     const int32_t col = int32_t(c % size_t(spec_.cols));
     if (col + 1 < spec_.cols) setBit(notLastCol_.data(), c);
     if (col > 0) setBit(notFirstCol_.data(), c);
+  }
+  assert(spec_.touch < 1);
+  if (!spec_.robotMoves.empty()) {
+    assert(spec_.robotMoves.size() == n);
+    // Irregular: a free cell whose moves are not every free neighbour.
+    for (uint32_t c = 0; c < n; ++c) {
+      if (!spec_.robotFree[c]) continue;
+      std::vector<uint32_t> all;
+      const int32_t rr = int32_t(c) / spec_.cols, rc = int32_t(c) % spec_.cols;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          if ((dr == 0 && dc == 0) || (!spec_.robotMoves8 && dr != 0 && dc != 0)) continue;
+          const int32_t nr = rr + dr, nc = rc + dc;
+          if (nr < 0 || nc < 0 || nr >= spec_.rows || nc >= spec_.cols) continue;
+          const uint32_t m = uint32_t(nr * spec_.cols + nc);
+          if (spec_.robotFree[m]) all.push_back(m);
+        }
+      std::vector<uint32_t> given = spec_.robotMoves[c];
+      std::sort(given.begin(), given.end());
+      if (given != all) irregular_.push_back(c);
+    }
   }
   // Per agent column and zone: the robot cells whose column is 2 or more
   // before it, within 1, 2 or more after.
@@ -212,7 +234,59 @@ template <class Step> void ProductGame::untilStable(Step&& step) const {
   }
 }
 
+bool touches(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2, int32_t cols, double touch) {
+  // The agent relative to the robot: o + t·v for t in [0, 1].
+  const double ox = double(int32_t(a % uint32_t(cols)) - int32_t(r % uint32_t(cols)));
+  const double oy = double(int32_t(a / uint32_t(cols)) - int32_t(r / uint32_t(cols)));
+  const double vx = double(int32_t(a2 % uint32_t(cols)) - int32_t(a % uint32_t(cols)) -
+                           (int32_t(r2 % uint32_t(cols)) - int32_t(r % uint32_t(cols))));
+  const double vy = double(int32_t(a2 / uint32_t(cols)) - int32_t(a / uint32_t(cols)) -
+                           (int32_t(r2 / uint32_t(cols)) - int32_t(r / uint32_t(cols))));
+  const double vv = vx * vx + vy * vy;
+  const double t = vv > 0 ? std::clamp(-(ox * vx + oy * vy) / vv, 0.0, 1.0) : 0.0;
+  const double dx = ox + t * vx, dy = oy + t * vy;
+  // Touching counts (FCL reports contact at distance 0).
+  return dx * dx + dy * dy <= touch * touch + 1e-9;
+}
+
+bool ProductGame::moveWins(const ProductSet& x, uint32_t r, uint32_t r2, uint32_t a, uint32_t phase) const {
+  if (r2 == a) return false;   // into the agent's cell
+  const uint32_t next = (phase + 1) % spec_.every;
+  bool ok = true;
+  forEachAnswer(a, phase, r2, [&](uint32_t a2) {
+    ok = ok && a2 != r2 && test(x, r2, a2, next) &&
+         (spec_.touch <= 0 || !touches(r, r2, a, a2, spec_.cols, spec_.touch));
+  });
+  return ok;
+}
+
+bool ProductGame::cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_t phase) const {
+  if (!spec_.robotFree[r] || !spec_.agentFree[a]) return false;
+  bool wins = false;
+  forEachRobotMove(r, [&](uint32_t r2) { wins = wins || moveWins(x, r, r2, a, phase); });
+  return wins;
+}
+
 void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
+  cpreWords(x, b, out, scratch);
+  andInto(out, robotFree_.data(), wpb_);   // the robot stands on a free cell
+  const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
+  if (!spec_.agentFree[a]) return;
+  auto fix = [&](uint32_t r) {
+    if (cpreState(x, r, a, phase)) setBit(out, r);
+    else clearBit(out, r);
+  };
+  for (uint32_t r : irregular_) fix(r);
+  if (spec_.touch <= 0) return;
+  // Within 2 cells of the agent in both coordinates (farther, a step of
+  // each closes at most 2 and leaves a cell between the centres).
+  const int32_t ar = int32_t(a) / spec_.cols, ac = int32_t(a) % spec_.cols;
+  for (int32_t rr = std::max(0, ar - 2); rr <= std::min(spec_.rows - 1, ar + 2); ++rr)
+    for (int32_t rc = std::max(0, ac - 2); rc <= std::min(spec_.cols - 1, ac + 2); ++rc)
+      fix(uint32_t(rr * spec_.cols + rc));
+}
+
+void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
   if (!spec_.agentFree[a]) {
     for (size_t i = 0; i < wpb_; ++i) out[i] = 0;
@@ -300,12 +374,28 @@ ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
 }
 
 ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& within, ProductStats* stats) const {
+  return attractorImpl(target, within, stats, nullptr);
+}
+
+ProductSet ProductGame::rankedAttractor(const ProductSet& target, const ProductSet& within,
+                                        std::vector<uint32_t>& rank) const {
+  return attractorImpl(target, within, nullptr, &rank);
+}
+
+ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet& within, ProductStats* stats,
+                                      std::vector<uint32_t>* rank) const {
   ProductSet y(blocks(), wpb_);
+  const size_t n = cells();
+  if (rank) rank->assign(blocks() * n, kNoRank);
   for (size_t b = 0; b < blocks(); ++b) {
     const uint64_t* t = target.block(b);
     const uint64_t* s = within.block(b);
     uint64_t* w = y.block(b);
-    for (size_t i = 0; i < wpb_; ++i) w[i] = t[i] & s[i];
+    for (size_t i = 0; i < wpb_; ++i) {
+      w[i] = t[i] & s[i];
+      if (rank)
+        for (uint64_t f = w[i]; f; f &= f - 1) (*rank)[b * n + i * 64 + size_t(std::countr_zero(f))] = 0;
+    }
   }
   // Chaotic iteration from the target: monotone, so it reaches the least
   // fixpoint. A block already holding all of `within` cannot grow.
@@ -322,6 +412,11 @@ ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& wi
     bool grew = false;
     for (size_t i = 0; i < wpb_; ++i) {
       const uint64_t v = w[i] | (next[i] & s[i]);
+      if (rank && v != w[i]) {
+        // Read from y before this update: every answer ranks lower.
+        if (updates >= kNoRank) throw std::length_error("an attractor needs more than 2^32 block updates");
+        for (uint64_t f = v & ~w[i]; f; f &= f - 1) (*rank)[b * n + i * 64 + size_t(std::countr_zero(f))] = uint32_t(updates);
+      }
       grew = grew || v != w[i];
       w[i] = v;
     }

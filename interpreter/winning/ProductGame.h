@@ -36,7 +36,23 @@ struct ProductSpec {
   // keeps that rule, the moves that keep it in one such coordinate, else it
   // stays (4 moves cannot close two coordinates at once).
   Behaviour behaviour = Behaviour::Free;
+  // The sum of the robot's and the agent's footprint radii, in cells (0:
+  // cells only). Both move between cell centres in one step, in step with
+  // each other; a robot move whose swept footprint would touch the agent's
+  // for one of its answers is unsafe (touches()). Must be below 1: two
+  // centres a cell or more apart at the end of a step cannot touch.
+  double touch = 0;
+  // Where the robot may move from each cell (besides staying), when the
+  // world's abstraction forbids some moves between free cells (a diagonal
+  // that cuts an obstacle's corner): rows*cols lists of cells, or empty
+  // for every free neighbour.
+  std::vector<std::vector<uint32_t>> robotMoves;
 };
+
+// Whether the robot moving r -> r2 and the agent a -> a2 in the same step
+// (both at constant speed, cell centres, `cols` columns) come within
+// `touch` cells of each other.
+bool touches(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2, int32_t cols, double touch);
 
 // A set of product states, block (φ, a) after block.
 class ProductSet {
@@ -80,6 +96,12 @@ class ProductGame {
   ProductSet cpre(const ProductSet& x, ProductStats* stats = nullptr) const;
   // μY. within ∩ (target ∪ CPre(Y)).
   ProductSet attractor(const ProductSet& target, const ProductSet& within, ProductStats* stats = nullptr) const;
+  // The same, with each state's rank: 0 in the target, else the number of
+  // the block update that added it (a move from it lands, whatever the
+  // agent answers, in states of lower rank: the strategy's progress
+  // measure). kNoRank outside. rank[block * cells() + robot].
+  static constexpr uint32_t kNoRank = 0xFFFFFFFFu;
+  ProductSet rankedAttractor(const ProductSet& target, const ProductSet& within, std::vector<uint32_t>& rank) const;
   // νZ. ∩_i μY. safe ∩ ((goal_i ∩ CPre(Z)) ∪ CPre(Y)): safe for ever and
   // every goal (robot cells, each rows*cols) visited infinitely often.
   ProductSet buchi(const std::vector<std::vector<uint8_t>>& goals, ProductStats* stats = nullptr) const;
@@ -94,6 +116,26 @@ class ProductGame {
     const Answers& z = answers_[a].zone[phase == 0 ? zoneOf(a, rAfter) : kWaitZone];
     for (uint8_t i = 0; i < z.count; ++i) f(z.cell[i]);
   }
+  // The robot's moves from r: f(r2) for staying and each move.
+  template <class F> void forEachRobotMove(uint32_t r, F&& f) const {
+    f(r);
+    if (!spec_.robotMoves.empty()) {
+      for (uint32_t n : spec_.robotMoves[r]) f(n);
+      return;
+    }
+    const int32_t rr = int32_t(r) / spec_.cols, rc = int32_t(r) % spec_.cols;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((dr == 0 && dc == 0) || (!spec_.robotMoves8 && dr != 0 && dc != 0)) continue;
+        const int32_t nr = rr + dr, nc = rc + dc;
+        if (nr < 0 || nc < 0 || nr >= spec_.rows || nc >= spec_.cols) continue;
+        const uint32_t n = uint32_t(nr * spec_.cols + nc);
+        if (spec_.robotFree[n]) f(n);
+      }
+  }
+  // Whether the robot's move r -> r2 is safe against every answer of the
+  // agent from (a, phase) and every answer's state is in x.
+  bool moveWins(const ProductSet& x, uint32_t r, uint32_t r2, uint32_t a, uint32_t phase) const;
 
  private:
   // The agent's answers from a, by where the robot is after its move: for
@@ -109,10 +151,17 @@ class ProductGame {
   };
   int zoneOf(uint32_t a, uint32_t r) const;
   size_t blocks() const { return cells() * spec_.every; }
-  // CPre of block b into out (wpb_ words).
+  // CPre of block b into out (wpb_ words): word-parallel, then the robot
+  // cells near the agent (touch > 0) and the irregular ones state by state.
   void cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
+  // CPre of one state, move by move.
+  bool cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_t phase) const;
+  // The word-parallel part.
+  void cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
   // The blocks whose CPre reads block b.
   template <class F> void forEachReader(size_t b, F&& f) const;
+  ProductSet attractorImpl(const ProductSet& target, const ProductSet& within, ProductStats* stats,
+                           std::vector<uint32_t>* rank) const;
   // Runs `step` over a worklist of blocks until no block changes.
   template <class Step> void untilStable(Step&& step) const;
 
@@ -126,6 +175,7 @@ class ProductGame {
   static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread
   std::vector<uint64_t> zoneMasks_;          // per (agent cell, zone): its robot cells (free), if kept
   std::vector<uint8_t> zoneUsed_;            // ... and whether it has any
+  std::vector<uint32_t> irregular_;          // robot cells whose moves spec_.robotMoves restricts
   std::vector<AgentAnswers> answers_;        // per agent cell
   std::vector<std::vector<uint32_t>> from_;  // per agent cell: the cells whose answers may reach it
 };

@@ -24,6 +24,8 @@
 
 namespace btsynth::interp {
 
+class AgentPlan;   // AgentGame.h: the mission over the product with an agent
+
 struct WinningRequest {
   const Game* game = nullptr;
   const Model* model = nullptr;
@@ -102,6 +104,10 @@ struct WinningResult {
   // intersection of their answers (Fixpoints.h: the push at a cycle's end).
   std::vector<ResponseDemand> responseLimits;
   double safetyMs = 0, reachMs = 0;           // for --timing
+  // In a world with an environment agent (AgentGame.h): the product game
+  // and the legs' strategy, which the executor follows instead of
+  // `attractors` (empty then). Set when realizable.
+  std::shared_ptr<AgentPlan> agentPlan;
   // G (q -> G s) solved exactly (docs/semantics.md, "G (q -> G s),
   // exactly"): the conjuncts whose q has not held yet (spec items; bit k of
   // a phase's mask is persistItems[k]), this result's phase (the bits whose

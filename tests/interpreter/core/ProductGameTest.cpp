@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 #include <cstdlib>
 #include <random>
 
@@ -55,6 +58,27 @@ struct Brute {
     if (out.empty()) out.push_back(a);
     return out;
   }
+  // The footprints touch during the step: sampled at 2 001 instants (the
+  // threshold s.touch is kept away from every distance a grid step can
+  // make, so sampling decides as the exact minimum would).
+  // (Sampled once per relative start and motion: the answer depends on no more.)
+  bool sweptTouch(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2) const {
+    if (s.touch <= 0) return false;
+    const std::array<int, 4> key{rowOf(a) - rowOf(r), colOf(a) - colOf(r),
+                                 (rowOf(a2) - rowOf(a)) - (rowOf(r2) - rowOf(r)),
+                                 (colOf(a2) - colOf(a)) - (colOf(r2) - colOf(r))};
+    if (auto it = touchMemo.find(key); it != touchMemo.end()) return it->second;
+    bool touched = false;
+    for (int k = 0; k <= 2000 && !touched; ++k) {
+      const double t = k / 2000.0;
+      const double ry = rowOf(r) + t * (rowOf(r2) - rowOf(r)), rx = colOf(r) + t * (colOf(r2) - colOf(r));
+      const double ay = rowOf(a) + t * (rowOf(a2) - rowOf(a)), ax = colOf(a) + t * (colOf(a2) - colOf(a));
+      touched = std::hypot(ry - ay, rx - ax) <= s.touch;
+    }
+    touchMemo.emplace(key, touched);
+    return touched;
+  }
+  mutable std::map<std::array<int, 4>, bool> touchMemo;
   bool safe(uint32_t st) const {
     const uint32_t r = st % n(), a = (st / n()) % n();
     return s.agentFree[a] && s.robotFree[r] && r != a;
@@ -66,11 +90,15 @@ struct Brute {
         if (!s.agentFree[a]) continue;
         for (uint32_t r = 0; r < n(); ++r)
           for (auto [dr, dc] : moves(s.robotMoves8)) {
-            if (!inside(rowOf(r) + dr, colOf(r) + dc)) continue;
+            if (!s.robotFree[r] || !inside(rowOf(r) + dr, colOf(r) + dc)) continue;
             const uint32_t r2 = uint32_t((rowOf(r) + dr) * s.cols + colOf(r) + dc);
             if (!s.robotFree[r2] || r2 == a) continue;
+            if (!s.robotMoves.empty() && r2 != r &&
+                std::find(s.robotMoves[r].begin(), s.robotMoves[r].end(), r2) == s.robotMoves[r].end())
+              continue;
             bool all = true;
-            for (uint32_t a2 : answers(a, ph, r2)) all = all && a2 != r2 && x[id(r2, a2, (ph + 1) % s.every)];
+            for (uint32_t a2 : answers(a, ph, r2))
+              all = all && a2 != r2 && x[id(r2, a2, (ph + 1) % s.every)] && !sweptTouch(r, r2, a, a2);
             if (all) { out[id(r, a, ph)] = true; break; }
           }
       }
@@ -211,6 +239,23 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
     for (size_t c = 0; c < n; ++c) {
       s.robotFree[c] = rng() % 6 != 0;
       s.agentFree[c] = rng() % 8 != 0;
+    }
+    // Footprints (the robot's radius plus the agent's, in cells) and, in
+    // one game in three, moves the world forbids (a diagonal cutting a
+    // corner): each free neighbour kept with probability 3/4.
+    const double touches[4] = {0, 0.3, 0.5, 0.75};
+    s.touch = touches[rng() % 4];
+    if (rng() % 3 == 0) {
+      s.robotMoves.assign(n, {});
+      for (uint32_t c = 0; c < n; ++c)
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            if ((dr == 0 && dc == 0) || (!s.robotMoves8 && dr != 0 && dc != 0)) continue;
+            const int32_t nr = int32_t(c) / s.cols + dr, nc = int32_t(c) % s.cols + dc;
+            if (nr < 0 || nc < 0 || nr >= s.rows || nc >= s.cols) continue;
+            const uint32_t m = uint32_t(nr * s.cols + nc);
+            if (s.robotFree[m] && rng() % 4 != 0) s.robotMoves[c].push_back(m);
+          }
     }
     std::vector<std::vector<uint8_t>> goals(1 + rng() % 3, std::vector<uint8_t>(n, 0));
     for (auto& g : goals) g[rng() % n] = 1;
