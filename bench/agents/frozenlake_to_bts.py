@@ -56,7 +56,7 @@ def main():
     n = inst["size"]
     cell = lambda rc: "(%d,%d)" % rc
     out = sys.stdout
-    src = a.instance or "--random %d --seed %d" % (a.random, a.seed)
+    src = (a.instance or "--random %d --seed %d" % (a.random, a.seed)) + " --cycles %d" % a.cycles
     out.write("# FrozenLake+ %dx%d (EffBT's game; bench/agents/frozenlake_to_bts.py %s).\n" % (n, n, src))
     out.write("# The robot crosses a frozen lake: never into a hole, never meeting the beast,\n"
               "# which chases it and moves every other step; every goal visited again and again.\n")

@@ -275,8 +275,10 @@ StmtResult SessionState::doAgent(const lang::Statement& s, const lang::AgentStmt
   if (a.region) {
     auto it = model_.regions.find(a.region->text);
     if (it == model_.regions.end())
-      return Diagnostic::error(a.region->range, lang::quoted(a.region->text) + " is " +
-                                                    nameKindNoun(model_.kindOf(a.region->text)) + ", not a region");
+      return Diagnostic::error(a.region->range, model_.kindOf(a.region->text) == Model::NameKind::None
+                                                    ? lang::quoted(a.region->text) + " is not a declared region"
+                                                    : lang::quoted(a.region->text) + " is " +
+                                                          nameKindNoun(model_.kindOf(a.region->text)) + ", not a region");
     if (!it->second.cells.contains(agent.start))
       return Diagnostic::error(a.at.range, "the agent starts at " + cellText(agent.start) + ", outside its region " +
                                                a.region->text);

@@ -254,8 +254,13 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
       w.reason = "from " + at + " with " + b + ", the agent can force a meeting or a G conjunct's cells, whatever the robot does";
     else if (!cycle.empty() && !game.test(terminal, c, a0.cell, a0.phase) && fLegs == 0)
       w.reason = "from " + at + " with " + b + ", the agent can keep the robot from visiting every G F goal for ever";
-    else
-      w.reason = "from " + at + " with " + b + ", the agent can keep the robot from its goals in the tree's order";
+    else {
+      std::string order;
+      for (size_t k = 0; k < fLegs; ++k) order += (k ? ", then " : "") + synth.plan.actions[goals[k].action].label;
+      if (!cycle.empty()) order += std::string(fLegs ? ", then " : "") + "the G F cycle";
+      w.reason = "from " + at + " with " + b + ", the agent can keep the robot from " + order +
+                 " (in the tree's order), whatever the robot does";
+    }
     break;
   }
   for (size_t k = 0; k < legs.size(); ++k) w.attractorLabels.push_back(synth.plan.actions[legs[k].action].label);

@@ -102,6 +102,31 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     if (col > 0) setBit(notFirstCol_.data(), c);
   }
   assert(spec_.touch < 1);
+  if (spec_.touch > 0) {
+    // The agent at offset (oy, ox) from the robot, up to 2 in each
+    // coordinate: farther, a step of each closes at most 2 and leaves a
+    // cell between the centres, more than `touch`. Moves m (the robot's)
+    // and k (the agent's) are (row, col) steps (m / 3 - 1, m % 3 - 1).
+    touchTable_.assign(25 * 81, 0);
+    for (int32_t oy = -2; oy <= 2; ++oy)
+      for (int32_t ox = -2; ox <= 2; ++ox) {
+        bool needed = false;
+        for (int32_t m = 0; m < 9; ++m)
+          for (int32_t k = 0; k < 9; ++k) {
+            const int32_t ry = m / 3 - 1, rx = m % 3 - 1, ay = oy + k / 3 - 1, ax = ox + k % 3 - 1;
+            // The agent relative to the robot: o + t v, t in [0, 1].
+            const double vy = double((ay - oy) - ry), vx = double((ax - ox) - rx);
+            const double vv = vx * vx + vy * vy;
+            const double t = vv > 0 ? std::clamp(-(double(ox) * vx + double(oy) * vy) / vv, 0.0, 1.0) : 0.0;
+            const double dy = double(oy) + t * vy, dx = double(ox) + t * vx;
+            const bool hit = dy * dy + dx * dx <= spec_.touch * spec_.touch + 1e-9;
+            touchTable_[size_t(((oy + 2) * 5 + ox + 2) * 81 + m * 9 + k)] = hit;
+            // Not ruled out by the cells already: into the agent's cell, or both in one at the end.
+            needed = needed || (hit && !(ry == oy && rx == ox) && !(ay == ry && ax == rx));
+          }
+        if (needed) touchOffsets_.push_back({oy, ox});
+      }
+  }
   if (!spec_.robotMoves.empty()) {
     assert(spec_.robotMoves.size() == n);
     // Irregular: a free cell whose moves are not every free neighbour.
@@ -254,10 +279,19 @@ bool ProductGame::moveWins(const ProductSet& x, uint32_t r, uint32_t r2, uint32_
   const uint32_t next = (phase + 1) % spec_.every;
   bool ok = true;
   forEachAnswer(a, phase, r2, [&](uint32_t a2) {
-    ok = ok && a2 != r2 && test(x, r2, a2, next) &&
-         (spec_.touch <= 0 || !touches(r, r2, a, a2, spec_.cols, spec_.touch));
+    ok = ok && a2 != r2 && test(x, r2, a2, next) && (spec_.touch <= 0 || !touchesAt(r, r2, a, a2));
   });
   return ok;
+}
+
+bool ProductGame::touchesAt(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2) const {
+  const int32_t cols = spec_.cols;
+  const int32_t rr = int32_t(r) / cols, rc = int32_t(r) % cols, ar = int32_t(a) / cols, ac = int32_t(a) % cols;
+  const int32_t oy = ar - rr, ox = ac - rc;
+  if (oy < -2 || oy > 2 || ox < -2 || ox > 2) return false;   // a cell apart at the end (touch < 1)
+  const int32_t m = (int32_t(r2) / cols - rr + 1) * 3 + (int32_t(r2) % cols - rc + 1);
+  const int32_t n = (int32_t(a2) / cols - ar + 1) * 3 + (int32_t(a2) % cols - ac + 1);
+  return touchTable_[size_t(((oy + 2) * 5 + ox + 2) * 81 + m * 9 + n)];
 }
 
 bool ProductGame::cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_t phase) const {
@@ -272,18 +306,19 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   andInto(out, robotFree_.data(), wpb_);   // the robot stands on a free cell
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
   if (!spec_.agentFree[a]) return;
+  // The words' answer allows every move to a free neighbour and rules out
+  // meetings in cells only, so it holds at least the true CPre: a state it
+  // leaves out stays out, one it keeps may fall to the footprints or to the
+  // moves the world forbids.
   auto fix = [&](uint32_t r) {
-    if (cpreState(x, r, a, phase)) setBit(out, r);
-    else clearBit(out, r);
+    if ((out[r >> 6] >> (r & 63) & 1) && !cpreState(x, r, a, phase)) clearBit(out, r);
   };
   for (uint32_t r : irregular_) fix(r);
-  if (spec_.touch <= 0) return;
-  // Within 2 cells of the agent in both coordinates (farther, a step of
-  // each closes at most 2 and leaves a cell between the centres).
   const int32_t ar = int32_t(a) / spec_.cols, ac = int32_t(a) % spec_.cols;
-  for (int32_t rr = std::max(0, ar - 2); rr <= std::min(spec_.rows - 1, ar + 2); ++rr)
-    for (int32_t rc = std::max(0, ac - 2); rc <= std::min(spec_.cols - 1, ac + 2); ++rc)
-      fix(uint32_t(rr * spec_.cols + rc));
+  for (auto [oy, ox] : touchOffsets_) {
+    const int32_t rr = ar - oy, rc = ac - ox;
+    if (rr >= 0 && rc >= 0 && rr < spec_.rows && rc < spec_.cols) fix(uint32_t(rr * spec_.cols + rc));
+  }
 }
 
 void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {

@@ -176,6 +176,12 @@ class ProductGame {
   std::vector<uint64_t> zoneMasks_;          // per (agent cell, zone): its robot cells (free), if kept
   std::vector<uint8_t> zoneUsed_;            // ... and whether it has any
   std::vector<uint32_t> irregular_;          // robot cells whose moves spec_.robotMoves restricts
+  // touches() by the agent's offset from the robot (each coordinate -2..2)
+  // and both moves (-1..1 each): [((oy+2)*5 + ox+2)*81 + robot move*9 + agent move]
+  std::vector<uint8_t> touchTable_;
+  // The offsets where a touch can happen that the cells alone do not rule out.
+  std::vector<std::pair<int32_t, int32_t>> touchOffsets_;
+  bool touchesAt(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2) const;
   std::vector<AgentAnswers> answers_;        // per agent cell
   std::vector<std::vector<uint32_t>> from_;  // per agent cell: the cells whose answers may reach it
 };

@@ -14,7 +14,7 @@ namespace btsynth::lang {
 namespace {
 
 const std::vector<std::string> kStatements = {
-    "world", "obstacle", "region", "slippery", "robot", "object", "fact",  "input", "action", "mission",
+    "world", "obstacle", "region", "slippery", "robot", "agent", "object", "fact",  "input", "action", "mission",
     "remove", "cancel", "save",
     "run",   "step",     "set",    "show",     "export", "snapshot", "check", "load", "help",  "quit"};
 

@@ -182,6 +182,33 @@ TEST(Parser, RobotAndObject) {
             "unexpected 'radius' at the end of the 'object' statement");
 }
 
+TEST(Parser, Agent) {
+  AgentStmt a = single<AgentStmt>("agent B at (7,8)");
+  EXPECT_EQ(a.name.text, "B");
+  EXPECT_EQ(a.at.row, 7);
+  EXPECT_EQ(a.at.col, 8);
+  EXPECT_FALSE(a.radius || a.moves || a.every || a.region || a.chases);
+  a = single<AgentStmt>("agent B at (7,8) moves 4 every 2 steps radius 0.2 in yard chases R");
+  EXPECT_EQ(a.moves, 4);
+  EXPECT_EQ(a.every, 2u);
+  EXPECT_EQ(a.radius, 0.2);
+  ASSERT_TRUE(a.region && a.chases);
+  EXPECT_EQ(a.region->text, "yard");
+  EXPECT_EQ(a.region->range, rangeOf(1, 54, 57));
+  EXPECT_EQ(a.chases->text, "R");
+  EXPECT_EQ(single<AgentStmt>("agent B at (1,1) every 3").every, 3u);
+  EXPECT_EQ(single<AgentStmt>("agent B at (1,1) every 1 step").every, 1u);
+
+  EXPECT_EQ(errorOf("agent"), "expected an agent name after 'agent'");
+  EXPECT_EQ(errorOf("agent B (1,1)"), "expected 'at' after the agent name");
+  EXPECT_EQ(errorOf("agent B at (1,1) moves 5"), "'moves' must be 4 or 8");
+  EXPECT_EQ(errorOf("agent B at (1,1) every 0"), "'every' must be a whole number of steps from 1 to 64");
+  EXPECT_EQ(errorOf("agent B at (1,1) every 2.5"), "'every' must be a whole number of steps from 1 to 64");
+  EXPECT_EQ(errorOf("agent B at (1,1) in"), "expected a region name after 'in'");
+  EXPECT_EQ(errorOf("agent B at (1,1) chases"), "expected the robot's name after 'chases'");
+  EXPECT_EQ(errorOf("agent B at (1,1) chase R"), "unknown option 'chase' for 'agent'; did you mean 'chases'?");
+}
+
 TEST(Parser, FactAndInput) {
   FactStmt f = single<FactStmt>("fact free(R)");
   EXPECT_EQ(atomText(f.atom), "free(R)");
@@ -527,7 +554,7 @@ TEST(Parser, IncompleteInput) {
 TEST(Parser, Keywords) {
   const auto& s = statementKeywords();
   EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
-  EXPECT_EQ(s.size(), 25u);
+  EXPECT_EQ(s.size(), 26u);
   EXPECT_EQ(s.front(), "action");
   EXPECT_EQ(s.back(), "world");
   const auto& all = allKeywords();
@@ -537,7 +564,7 @@ TEST(Parser, Keywords) {
   for (std::string_view k : {"by", "cell", "moves", "box", "cylinder", "size", "yaw", "radius",
                              "speed", "pre", "eff", "emits", "takes", "ticks", "cycles", "bt",
                              "winning", "facts", "missions", "every", "with", "view", "top", "3d",
-                             "true", "false"})
+                             "true", "false", "steps", "chases", "in"})
     EXPECT_TRUE(std::binary_search(all.begin(), all.end(), k)) << k;
 }
 
