@@ -92,7 +92,7 @@ AgentState Executor::agentState() const {
   return {uint32_t(agents_.front().cell), agents_.front().phase};
 }
 
-void Executor::startAgentStep(const AgentPlan& plan, CellIndex to) {
+void Executor::startAgentStep(AgentPlan& plan, CellIndex to, std::optional<size_t> leg) {
   const CellIndex from = robot_cell_;
   if (to == from) {
     // A wait: the step lasts as long as a move to a side neighbour.
@@ -113,8 +113,19 @@ void Executor::startAgentStep(const AgentPlan& plan, CellIndex to) {
   }
   agent_step_ = true;
   AgentRun& a = agents_.front();
-  const std::vector<uint32_t> answers = plan.answers(agentState(), uint32_t(to));
+  const AgentState before = agentState();
+  const std::vector<uint32_t> answers = plan.answers(before, uint32_t(to));
   a.next = answers.size() == 1 ? answers.front() : answers[rng_() % answers.size()];
+  if (worst_slides_ && leg) {
+    std::optional<uint32_t> worst;
+    for (uint32_t c : answers) {
+      const uint32_t r = plan.rank(*leg, uint32_t(to), {c, plan.nextPhase(before.phase)});
+      if (!worst || r > *worst) {
+        worst = r;
+        a.next = c;
+      }
+    }
+  }
   a.from = world_->cellCentre(a.cell);
   a.to = world_->cellCentre(a.next);
 }
@@ -490,7 +501,8 @@ void Executor::tickOnce() {
     // robot keeps to the cycle's region while the agent moves.
     if (active_ && !moving_ && active_->recurring())
       if (AgentPlan* plan = phase().agentPlan.get())
-        if (auto to = plan->holdCell(uint32_t(robot_cell_), agentState())) startAgentStep(*plan, CellIndex(*to));
+        if (auto to = plan->holdCell(uint32_t(robot_cell_), agentState()))
+          startAgentStep(*plan, CellIndex(*to), plan->cycleLeg());
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
   ++now_;
@@ -587,7 +599,7 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
       const std::optional<uint32_t> to = leg ? plan->nextCell(*leg, uint32_t(robot_cell_), agentState()) : std::nullopt;
       if (to) {
         current_motion_ = static_cast<int>(id);
-        startAgentStep(*plan, CellIndex(*to));
+        startAgentStep(*plan, CellIndex(*to), leg);
         return bt::Status::Running;
       }
     }

@@ -53,7 +53,8 @@ class Executor final : private bt::Host, private WorldView {
 
   // Slides chosen by the environment to hurt: the outcome in the highest
   // Γ layer of the current move's attractor (outside it before any),
-  // instead of drawn from the seed. The property tests' adversary.
+  // instead of drawn from the seed; and an agent's answer of highest rank
+  // in the current leg. The property tests' adversary.
   void setWorstSlides(bool on) { worst_slides_ = on; }
   // --trace-nodes: a `tree` line whenever a tree is taken up, and after
   // each tick a `nodes` line with the nodes whose state changed.
@@ -142,7 +143,9 @@ class Executor final : private bt::Host, private WorldView {
   // waits one step) and, in step with it, each agent's answer, drawn from
   // the plan's game (the seed chooses uniformly among the answers its rule
   // allows).
-  void startAgentStep(const AgentPlan& plan, CellIndex to);
+  // With worst slides (setWorstSlides), the agent answers with the state
+  // of highest rank in leg `leg` instead.
+  void startAgentStep(AgentPlan& plan, CellIndex to, std::optional<size_t> leg);
   bool shieldAllows(CellIndex from, int dir, bool limits = true) const;
   // At a G F cycle's end (`cycleEnd`) the push follows what runs next: the
   // cycle's first move, or without one the guards of held places

@@ -40,10 +40,20 @@ std::optional<uint32_t> AgentPlan::nextCell(size_t leg, uint32_t robot, AgentSta
   return bestMove(leg, robot, a, false);
 }
 
-std::optional<uint32_t> AgentPlan::holdCell(uint32_t robot, AgentState a) {
+std::optional<size_t> AgentPlan::cycleLeg() const {
   for (size_t k = 0; k < legs_.size(); ++k)
-    if (legs_[k].recurring) return bestMove(k, robot, a, true);
+    if (legs_[k].recurring) return k;
   return std::nullopt;
+}
+
+std::optional<uint32_t> AgentPlan::holdCell(uint32_t robot, AgentState a) {
+  const std::optional<size_t> leg = cycleLeg();
+  return leg ? bestMove(*leg, robot, a, true) : std::nullopt;
+}
+
+uint32_t AgentPlan::rank(size_t leg, uint32_t robot, AgentState a) {
+  const size_t cells = game_.cells();
+  return ranks(leg)[(size_t(a.phase) * cells + a.cell) * cells + robot];
 }
 
 std::optional<uint32_t> AgentPlan::bestMove(size_t leg, uint32_t robot, AgentState a, bool hold) {
@@ -192,7 +202,8 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   for (size_t i = synth.cycleSteps.begin; i < synth.cycleSteps.end; ++i) addRecurring(synth.plan.steps[i].action);
   if (std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; }) &&
       std::none_of(goals.begin(), goals.end(), [](const Goal& g) { return g.recurring; }))
-    return undecided("the G F goals hold at the start and no move is planned for them");
+    return undecided("the plan takes its G F goals as held where the cycle starts and moves to none of them "
+                     "(with an agent the robot may have to leave them)");
   for (size_t i = 0; i < goals.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (goals[i].action == goals[j].action)

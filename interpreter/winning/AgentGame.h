@@ -52,6 +52,10 @@ class AgentPlan {
   // ended): every answer stays in the cycle's region, the first G F leg
   // made as short as it can be. nullopt outside it or without a cycle.
   std::optional<uint32_t> holdCell(uint32_t robot, AgentState a);
+  // The state's rank in leg `leg` (ProductGame::kNoRank: outside its attractor).
+  uint32_t rank(size_t leg, uint32_t robot, AgentState a);
+  // The first G F leg (holdCell's), if any.
+  std::optional<size_t> cycleLeg() const;
   // The agent's possible answers once the robot moves robot -> to.
   std::vector<uint32_t> answers(AgentState a, uint32_t to) const;
   uint32_t nextPhase(uint32_t phase) const { return (phase + 1) % game_.spec().every; }

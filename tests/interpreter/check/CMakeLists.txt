@@ -2,6 +2,7 @@
 add_executable(check_tests
   AtomTextTest.cpp
   GridRulesTest.cpp
+  AgentRulesTest.cpp
   MissionCheckTest.cpp
   PropertyTest.cpp
   TraceParseTest.cpp

@@ -15,6 +15,7 @@ add_executable(core_tests
   MissionPropertyTest.cpp
   ExactGameTest.cpp
   ProductGameTest.cpp
+  AgentGameTest.cpp
   ProductStrategyTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)

@@ -134,4 +134,18 @@ inline SessionRun runSession(const std::string& text, SessionOptions options = {
   return r;
 }
 
+// Runs `script` then `run 3 cycles` (or `run`) and `check m`: whether the
+// checker passed m (every check line ok, and its verdict satisfied).
+inline bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, bool cycles = true) {
+  auto r = runSession(script + (cycles ? "run 3 cycles\n" : "run\n") + "check m\n", std::move(o));
+  out = r.out + r.err;
+  if (r.status != RunStatus::Ok) return false;
+  bool verdict = false;
+  for (const auto& l : r.lines()) {
+    if (l.rfind("  FAIL", 0) == 0) return false;
+    verdict = verdict || l.rfind(cycles ? "m: satisfied so far" : "m: satisfied (", 0) == 0;
+  }
+  return verdict;
+}
+
 }  // namespace btsynth::interp::test

@@ -136,18 +136,6 @@ Expected solve(const Scene& s, const world::GridWorld& w) {
   return e;
 }
 
-bool runsSatisfy(const std::string& script, SessionOptions o, std::string& out, bool cycles = true) {
-  auto r = runSession(script + (cycles ? "run 3 cycles\n" : "run\n") + "check m\n", std::move(o));
-  out = r.out + r.err;
-  if (r.status != RunStatus::Ok) return false;
-  bool verdict = false;
-  for (const auto& l : r.lines()) {
-    if (l.rfind("  FAIL", 0) == 0) return false;
-    verdict = verdict || l.rfind(cycles ? "m: satisfied so far" : "m: satisfied (", 0) == 0;
-  }
-  return verdict;
-}
-
 // The claims a reason's text makes about single cells, re-checked: "Zk at
 // CELLS" names cells of zone k (the conjunct G !Zk forbids them), and "A may
 // slide to B" names an icy A with B among its successors.
