@@ -60,7 +60,6 @@ add_library(btsynth_winning STATIC
   winning/Cut.cpp
   winning/WinningRegion.cpp
   winning/ProductGame.cpp
-  winning/ProductStrategy.cpp
   winning/AgentGame.cpp
   winning/VisitGame.cpp)
 target_link_libraries(btsynth_winning PUBLIC btsynth_model btsynth_synthesis PRIVATE Threads::Threads)

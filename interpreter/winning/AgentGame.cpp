@@ -10,6 +10,22 @@ namespace btsynth::interp {
 AgentPlan::AgentPlan(ProductGame game, std::vector<Leg> legs, ProductSet first)
     : game_(std::move(game)), legs_(std::move(legs)), first_(std::move(first)) {}
 
+AgentPlan AgentPlan::cycle(ProductGame game, const std::vector<std::vector<uint8_t>>& goals) {
+  ProductSet z = game.buchi(goals);
+  std::vector<Leg> legs;
+  for (size_t k = 0; k < goals.size(); ++k) {
+    ProductSet target = z;
+    const size_t n = game.cells();
+    for (size_t b = 0; b < target.blocks(); ++b) {
+      uint64_t* w = target.block(b);
+      for (size_t c = 0; c < n; ++c)
+        if (!goals[k][c]) w[c >> 6] &= ~(uint64_t{1} << (c & 63));
+    }
+    legs.push_back({uint32_t(k), true, std::move(target), z});
+  }
+  return AgentPlan(std::move(game), std::move(legs), std::move(z));
+}
+
 std::optional<size_t> AgentPlan::legOf(uint32_t action) const {
   for (size_t k = 0; k < legs_.size(); ++k)
     if (legs_[k].action == action) return k;

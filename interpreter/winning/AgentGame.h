@@ -36,6 +36,9 @@ class AgentPlan {
     ProductSet target, within;
   };
   AgentPlan(ProductGame game, std::vector<Leg> legs, ProductSet first);
+  // The plan of a G F cycle alone: every goal (robot cells) visited for
+  // ever, safely; one recurring leg per goal inside the Büchi region.
+  static AgentPlan cycle(ProductGame game, const std::vector<std::vector<uint8_t>>& goals);
 
   const ProductGame& game() const { return game_; }
   const std::vector<Leg>& legs() const { return legs_; }

@@ -16,7 +16,7 @@ add_executable(core_tests
   ExactGameTest.cpp
   ProductGameTest.cpp
   AgentGameTest.cpp
-  ProductStrategyTest.cpp
+  AgentPlanTest.cpp
 )
 target_link_libraries(core_tests PRIVATE btsynth_interpreter GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The robot's strategy in the product game (issue 12) played against a
-// chasing beast that moves every other step (FrozenLake+'s rules), the
+// The robot's strategy in the product game (issue 12: AgentPlan, the
+// executor's, for a G F cycle alone) played against a chasing beast that moves every other step (FrozenLake+'s rules), the
 // beast choosing among the moves its rule allows by a seeded draw: the
 // robot never stands on a hole, never meets the beast (after either move),
 // and visits every goal again and again. In the suite: random 10×10
@@ -13,7 +13,7 @@
 #include <random>
 #include <sstream>
 
-#include "interpreter/winning/ProductStrategy.h"
+#include "interpreter/winning/AgentGame.h"
 
 namespace btsynth::interp::test {
 namespace {
@@ -93,29 +93,35 @@ struct RunCounts {
 
 // One run of `steps` steps; fails the test on a hole, a meeting or a
 // state outside the winning region.
-RunCounts play(const Lake& lake, ProductStrategy& strategy, const ProductGame& game, uint32_t seed, size_t steps) {
+RunCounts play(const Lake& lake, AgentPlan& plan, uint32_t seed, size_t steps) {
   std::mt19937 rng(seed);
-  ProductStrategy::State s{lake.robot, lake.beast, 0};
+  uint32_t robot = lake.robot;
+  AgentState beast{lake.beast, 0};
   size_t goal = 0;
   std::vector<size_t> visits(lake.goals.size(), 0);
   RunCounts out;
   for (size_t t = 0; t < steps; ++t) {
-    const auto to = strategy.move(s, &goal);
+    // As the tree does: a goal whose cell the robot is in is done, the
+    // next one is due; at the only goal the robot holds.
+    for (size_t k = 0; k < lake.goals.size() && lake.goals[goal][robot] && lake.goals.size() > 1; ++k)
+      goal = (goal + 1) % lake.goals.size();
+    auto to = plan.nextCell(goal, robot, beast);
+    if (!to) to = plan.holdCell(robot, beast);
     if (!to) {
       ADD_FAILURE() << "step " << t << ": outside the winning region";
       return out;
     }
     EXPECT_TRUE(lake.spec.robotFree[*to]) << "step " << t << ": on a hole";
-    EXPECT_NE(*to, s.agent) << "step " << t << ": moved onto the beast";
-    std::vector<uint32_t> answers;
-    game.forEachAnswer(s.agent, s.phase, *to, [&](uint32_t a) { answers.push_back(a); });
-    const uint32_t beast = answers[rng() % answers.size()];
-    EXPECT_NE(beast, *to) << "step " << t << ": the beast met the robot";
+    EXPECT_NE(*to, beast.cell) << "step " << t << ": moved onto the beast";
+    const std::vector<uint32_t> answers = plan.answers(beast, *to);
+    const uint32_t next = answers[rng() % answers.size()];
+    EXPECT_NE(next, *to) << "step " << t << ": the beast met the robot";
     if (testing::Test::HasFailure()) return out;
     // A visit: the robot arrives in a goal's cell (the checker's G F).
     for (size_t g = 0; g < lake.goals.size(); ++g)
-      if (lake.goals[g][*to] && !lake.goals[g][s.robot]) ++visits[g];
-    s = {*to, beast, (s.phase + 1) % lake.spec.every};
+      if (lake.goals[g][*to] && !lake.goals[g][robot]) ++visits[g];
+    robot = *to;
+    beast = {next, plan.nextPhase(beast.phase)};
     ++out.steps;
   }
   for (size_t v : visits) out.goalsReached += v;
@@ -123,80 +129,72 @@ RunCounts play(const Lake& lake, ProductStrategy& strategy, const ProductGame& g
   return out;
 }
 
-TEST(ProductStrategy, WinsAgainstAChasingBeastOnRandomLakes) {
+TEST(AgentPlan, WinsAgainstAChasingBeastOnRandomLakes) {
   size_t runs = 0, reached = 0, lakes = 0;
   for (uint32_t seed = 1; seed <= 12; ++seed) {
     const Lake lake = randomLake(10, seed);
-    const ProductGame game(lake.spec);
-    ProductSet win = game.buchi(lake.goals);
-    if (!game.test(win, lake.robot, lake.beast, 0)) continue;
+    AgentPlan plan = AgentPlan::cycle(ProductGame(lake.spec), lake.goals);
+    if (!plan.wins(lake.robot, {lake.beast, 0})) continue;
     ++lakes;
-    ProductStrategy strategy(game, lake.goals, std::move(win));
     for (uint32_t run = 1; run <= 4; ++run) {
       SCOPED_TRACE("lake " + std::to_string(seed) + ", run " + std::to_string(run));
-      const RunCounts c = play(lake, strategy, game, seed * 100 + run, 3000);
+      const RunCounts c = play(lake, plan, seed * 100 + run, 3000);
       if (HasFailure()) return;
       EXPECT_GE(c.minVisits, 3u) << "a goal was not visited again and again";
       reached += c.goalsReached;
       ++runs;
     }
   }
-  std::printf("product strategy: %zu lakes won from the start, %zu runs of 3000 steps, %zu goals reached\n", lakes, runs,
+  std::printf("agent plan: %zu lakes won from the start, %zu runs of 3000 steps, %zu goals reached\n", lakes, runs,
               reached);
   EXPECT_GE(lakes, 6u);
 }
 
 // Every winning state of small random lakes, towards every goal: the move
 // is to a neighbouring (or the same) free cell, never onto the beast, and
-// every answer of the beast stays winning and lands in a lower layer of
-// the goal the strategy now heads for (or, at its only goal, stays winning).
-TEST(ProductStrategy, EveryMoveMakesProgressWhateverTheBeastDoes) {
+// every answer of the beast stays winning and lands in a lower rank of the
+// goal's leg (at the goal, holding: every answer stays winning).
+TEST(AgentPlan, EveryMoveMakesProgressWhateverTheBeastDoes) {
   size_t checked = 0;
   for (uint32_t seed = 1; seed <= 20; ++seed) {
     const Lake lake = randomLake(6, seed);
-    const ProductGame game(lake.spec);
-    ProductSet win = game.buchi(lake.goals);
-    ProductStrategy strategy(game, lake.goals, win);
-    const uint32_t n = uint32_t(game.cells());
+    AgentPlan plan = AgentPlan::cycle(ProductGame(lake.spec), lake.goals);
+    const uint32_t n = uint32_t(plan.game().cells());
     for (uint32_t ph = 0; ph < 2; ++ph)
       for (uint32_t a = 0; a < n; ++a)
         for (uint32_t r = 0; r < n; ++r) {
-          const ProductStrategy::State st{r, a, ph};
-          if (!strategy.wins(st)) continue;
-          for (size_t g0 = 0; g0 < lake.goals.size(); ++g0) {
-            size_t goal = g0;
-            const auto to = strategy.move(st, &goal);
+          const AgentState beast{a, ph};
+          if (!plan.wins(r, beast)) continue;
+          for (size_t goal = 0; goal < lake.goals.size(); ++goal) {
+            const uint32_t here = plan.rank(goal, r, beast);
+            ASSERT_NE(here, ProductGame::kNoRank);
+            const auto to = here > 0 ? plan.nextCell(goal, r, beast) : plan.holdCell(r, beast);
             ASSERT_TRUE(to.has_value());
             const int dr = int(*to / 6) - int(r / 6), dc = int(*to % 6) - int(r % 6);
             ASSERT_TRUE(std::abs(dr) <= 1 && std::abs(dc) <= 1 && lake.spec.robotFree[*to] && *to != a);
-            const uint16_t here = strategy.layer(goal, st);
-            game.forEachAnswer(a, ph, *to, [&](uint32_t a2) {
-              const ProductStrategy::State next{*to, a2, (ph + 1) % 2};
+            for (uint32_t a2 : plan.answers(beast, *to)) {
+              const AgentState next{a2, (ph + 1) % 2};
               ASSERT_NE(a2, *to);
-              ASSERT_TRUE(strategy.wins(next));
-              if (here > 0) {
-                ASSERT_LT(strategy.layer(goal, next), here);
-              }
-            });
+              ASSERT_TRUE(plan.wins(*to, next));
+              if (here > 0) ASSERT_LT(plan.rank(goal, *to, next), here);
+            }
             ++checked;
           }
         }
   }
-  std::printf("product strategy: %zu (state, goal) moves checked\n", checked);
+  std::printf("agent plan: %zu (state, goal) moves checked\n", checked);
   EXPECT_GT(checked, 1000u);
 }
 
-TEST(ProductStrategy, WinsEffBTsLake32Under20Seeds) {
+TEST(AgentPlan, WinsEffBTsLake32Under20Seeds) {
   if (!std::getenv("BTSYNTH_FROZENLAKE_RUNS")) GTEST_SKIP() << "long mode: BTSYNTH_FROZENLAKE_RUNS=1";
   const Lake lake = effbtLake(std::string(BTSYNTH_BENCH_AGENTS_DIR) + "/frozenlake_32.txt");
-  const ProductGame game(lake.spec);
-  ProductSet win = game.buchi(lake.goals);
-  ASSERT_TRUE(game.test(win, lake.robot, lake.beast, 0));
-  ProductStrategy strategy(game, lake.goals, std::move(win));
+  AgentPlan plan = AgentPlan::cycle(ProductGame(lake.spec), lake.goals);
+  ASSERT_TRUE(plan.wins(lake.robot, {lake.beast, 0}));
   size_t least = SIZE_MAX, reached = 0;
   for (uint32_t seed = 1; seed <= 20; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const RunCounts c = play(lake, strategy, game, seed, 10000);
+    const RunCounts c = play(lake, plan, seed, 10000);
     if (HasFailure()) return;
     least = std::min(least, c.minVisits);
     reached += c.goalsReached;
