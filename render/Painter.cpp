@@ -40,6 +40,9 @@ constexpr Rgba kRobotEdge{26, 35, 126, 255};
 constexpr Rgba kPlanned{216, 27, 96, 255};
 constexpr Rgba kTrajectory{0, 105, 92, 255};
 constexpr Rgba kCounter{230, 81, 0, 255};
+constexpr Rgba kAgent{194, 24, 91, 255};            // an environment agent (crimson)
+constexpr Rgba kAgentEdge{136, 14, 79, 255};
+constexpr Rgba kAgentTrajectory{240, 98, 146, 255};
 constexpr Rgba kBlockingLine{142, 36, 170, 255};   // what cuts a refused leg (purple)
 constexpr Rgba kText{33, 33, 33, 255};
 constexpr Rgba kLayerText{93, 64, 55, 255};
@@ -157,6 +160,8 @@ enum class LegendKind {
   Region,
   Object,
   Robot,
+  Agent,
+  AgentTrajectory,
   Planned,
   Trajectory,
   Counter,
@@ -481,6 +486,9 @@ void ScenePainter::layout() {
   if (hasRegion(RegionKind::Other)) entry(LegendKind::Region, "region");
   if (!s_.objects.empty()) entry(LegendKind::Object, "object");
   if (!s_.robots.empty()) entry(LegendKind::Robot, "robot");
+  if (!s_.agents.empty()) entry(LegendKind::Agent, "agent");
+  if (std::any_of(s_.agents.begin(), s_.agents.end(), [](const SceneAgent& a) { return a.trajectory.size() >= 2; }))
+    entry(LegendKind::AgentTrajectory, "agent's trajectory");
   if (robotsHave(&SceneRobot::plannedPath)) entry(LegendKind::Planned, "planned path");
   if (robotsHave(&SceneRobot::trajectory)) entry(LegendKind::Trajectory, "trajectory");
   if (robotsHave(&SceneRobot::counterPath)) entry(LegendKind::Counter, "environment's answer");
@@ -697,6 +705,7 @@ void ScenePainter::groundOverlays() {
   if (!s_.blocking.empty()) outlineRegion(SceneRegion{"", s_.blocking, RegionKind::Other}, outlineW * 2.0f, kBlockingLine);
 
   float trajW = std::max(2.0f, cellPx_ / 14.0f), planW = std::max(2.0f, cellPx_ / 20.0f);
+  for (const SceneAgent& a : s_.agents) polyline(a.trajectory, trajW, kAgentTrajectory, true);
   for (const SceneRobot& r : s_.robots) polyline(r.trajectory, trajW, kTrajectory, false);
   for (const SceneRobot& r : s_.robots) {
     if (r.plannedPath.size() < 2) continue;
@@ -734,6 +743,8 @@ void ScenePainter::solids() {
         prism(obstacleOutline(s_, o), 0.0, obstacleHeight(o), kObstacleTop, kObstacle);
     for (const SceneRobot& r : s_.robots)
       prism(circle(r.pose, r.radius, 32), 0.0, robotHeight(r), kRobot, kRobot);
+    for (const SceneAgent& a : s_.agents)
+      prism(circle(a.pose, a.radius, 32), 0.0, 1.8 * a.radius, kAgent, kAgent);
     for (const SceneObject& o : s_.objects) {
       const SceneRobot* holder = o.held ? robotNamed(o.holder) : nullptr;
       double base = holder ? robotHeight(*holder) : 0.0;
@@ -749,6 +760,12 @@ void ScenePainter::solids() {
     out_.disc(c, radius, 48, kRobotEdge);
     out_.disc(c, std::max(0.0f, radius - edge), 48, kRobot);
   }
+  for (const SceneAgent& a : s_.agents) {
+    ScreenPoint c = proj_.apply(a.pose);
+    float radius = static_cast<float>(a.radius * proj_.scale());
+    out_.disc(c, radius, 48, kAgentEdge);
+    out_.disc(c, std::max(0.0f, radius - edge), 48, kAgent);
+  }
   for (const SceneObject& o : s_.objects) {
     std::vector<Point2> sq = objectSquare(objectCentre(o));
     fillGround(sq, kObjectEdge);
@@ -763,7 +780,7 @@ void ScenePainter::labels() {
   float lineH = float((kGlyphHeight + 3) * ls);
   // Winning-set layer numbers in the lower-right corner of each cell (top view
   // only: in 3-D they would hide under the walls).
-  if (!s_.winningLayer.empty() && !oblique_ && cellPx_ >= 30.0f) {
+  if (!s_.winningLayer.empty() && s_.winningLayered && !oblique_ && cellPx_ >= 30.0f) {
     for (int r = 1; r <= s_.rows; ++r) {
       for (int c = 1; c <= s_.cols; ++c) {
         std::int32_t layer = s_.winningLayer[s_.cellIndex({r, c})];
@@ -819,6 +836,20 @@ void ScenePainter::labels() {
       labelAt(c.x + radius + 2 * ls, c.y - h / 2, name, ls, kRobotEdge);
     }
   }
+  for (const SceneAgent& a : s_.agents) {
+    float w = float(textWidth(a.name, ls)), h = float(textHeight(ls));
+    float radius = float(a.radius * proj_.scale());
+    if (oblique_) {
+      ScreenPoint top = proj_.apply(a.pose, 1.8 * a.radius + objectSide() * 1.5);
+      labelAt(top.x - w / 2, top.y - h - 2 * ls, a.name, ls, kAgentEdge);
+    } else if (w <= 1.5f * radius && h <= radius) {
+      ScreenPoint c = proj_.apply(a.pose);
+      out_.text(std::floor(c.x - w / 2), std::floor(c.y - h / 2), a.name, ls, kWhite);
+    } else {
+      ScreenPoint c = proj_.apply(a.pose);
+      labelAt(c.x + radius + 2 * ls, c.y - h / 2, a.name, ls, kAgentEdge);
+    }
+  }
   if (!title_.empty()) out_.text(float(margin_), float(margin_), title_, titleScale_, kText);
 }
 
@@ -866,6 +897,14 @@ void ScenePainter::legend() {
         out_.disc({cx, cy, 0}, sw / 2, 24, kRobotEdge);
         out_.disc({cx, cy, 0}, sw / 2 - ls, 24, kRobot);
         break;
+      case LegendKind::Agent:
+        out_.disc({cx, cy, 0}, sw / 2, 24, kAgentEdge);
+        out_.disc({cx, cy, 0}, sw / 2 - ls, 24, kAgent);
+        break;
+      case LegendKind::AgentTrajectory:
+        out_.segment({sx0, cy, 0}, {sx0 + sw * 0.4f, cy, 0}, float(ls) * 2.0f, kAgentTrajectory);
+        out_.segment({sx0 + sw * 0.65f, cy, 0}, {sx1, cy, 0}, float(ls) * 2.0f, kAgentTrajectory);
+        break;
       case LegendKind::Planned:
         out_.segment({sx0, cy, 0}, {sx0 + sw * 0.4f, cy, 0}, float(ls) * 1.5f, kPlanned);
         out_.segment({sx0 + sw * 0.65f, cy, 0}, {sx1, cy, 0}, float(ls) * 1.5f, kPlanned);
@@ -893,8 +932,10 @@ void ScenePainter::legend() {
         }
         y += lineH;
         std::string first = "\u03930", last = "\u0393" + std::to_string(top);
-        out_.text(x, y + ls, first, ls, kText);
-        out_.text(x + barW - float(textWidth(last, ls)), y + ls, last, ls, kText);
+        if (s_.winningLayered) {
+          out_.text(x, y + ls, first, ls, kText);
+          out_.text(x + barW - float(textWidth(last, ls)), y + ls, last, ls, kText);
+        }
         y += lineH;
         out_.rect(x, y + ls * 0.5f, x + sw, y + ls * 0.5f + sw, kLegendEdge);
         out_.rect(x + ls, y + ls * 1.5f, x + sw - ls, y + ls * 0.5f + sw - ls, kNotWinning);

@@ -97,6 +97,15 @@ struct SceneRobot {
   bool counterBreaks = false;
 };
 
+// An agent the environment moves (issue 12): its footprint where it is now
+// and the cells it walked, a polyline in world metres.
+struct SceneAgent {
+  std::string name;
+  Point2 pose;
+  double radius = 0.3;
+  std::vector<Point2> trajectory;
+};
+
 // `top` is the plan view; `oblique` is the 3-D view (snapshot ... view 3d) with
 // obstacles extruded, seen from the south-west, above.
 enum class View { Top, Oblique };
@@ -113,6 +122,7 @@ struct Scene {
   std::vector<bool> slippery;
   std::vector<std::int32_t> winningLayer;  // Γ layer of the cell; -1 = not in W
   std::string winningName;                 // e.g. "phi1", shown in the legend
+  bool winningLayered = true;              // false: W only (one shade, no layer numbers)
   // A refused mission's failing leg: the cells its reason blames (the
   // zone cells that cut its way, the ice that slides it off), outlined.
   std::vector<Cell> blocking;
@@ -121,6 +131,7 @@ struct Scene {
   std::vector<SceneRegion> regions;
   std::vector<SceneObject> objects;
   std::vector<SceneRobot> robots;
+  std::vector<SceneAgent> agents;
 
   std::string title;
   View view = View::Top;

@@ -11,6 +11,7 @@
 #include "interpreter/model/SimTime.h"
 #include "interpreter/session/Files.h"
 #include "interpreter/session/SessionState.h"
+#include "interpreter/winning/AgentGame.h"
 #include "interpreter/winning/Fixpoints.h"
 #include "render/Renderer.h"
 
@@ -176,6 +177,18 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
       }
       sc.robots.push_back(std::move(rb));
     }
+    for (size_t i = 0; i < model_.agents.size(); ++i) {
+      render::SceneAgent ag;
+      ag.name = model_.agents[i].name;
+      const auto pose = exec_->agentPose(i);
+      ag.pose = {pose.x(), pose.y()};
+      ag.radius = model_.agents[i].radius;
+      for (CellIndex c : exec_->agentTrajectory(i)) {
+        auto p = world_->cellCentre(c);
+        ag.trajectory.push_back({p.x(), p.y()});
+      }
+      sc.agents.push_back(std::move(ag));
+    }
     std::optional<size_t> shownLeg =
         winning ? legToShow(*winning, winning == exec_->active(), exec_->currentMotion(), exec_->restCell())
                 : std::nullopt;
@@ -189,6 +202,21 @@ StmtResult SessionState::doSnapshot(const lang::Statement& s, const lang::Snapsh
           sc.blocking.push_back({int(cell.row), int(cell.col)});
         }
       }
+    if (winning && !model_.agents.empty()) {
+      // With an agent W depends on where it is: the robot's cells that win
+      // with the agent where it now is (a refused mission: where it was
+      // when refused), one shade (the legs' ranks are no distances).
+      const WinningResult& w = winning->winning;
+      const AgentState at = exec_->agentState();
+      sc.winningLayer.assign(world_->cellCount(), -1);
+      for (CellIndex c = 0; c < world_->cellCount(); ++c)
+        if (w.agentPlan ? w.agentPlan->wins(uint32_t(c), at) : (w.winning.size() > c && w.winning.test(c)))
+          sc.winningLayer[c] = 0;
+      sc.winningName = winning->name + " with " + model_.agents.front().name + " at " +
+                       cellText(w.agentPlan ? CellIndex(at.cell) : w.agentStart.value_or(model_.agents.front().start));
+      sc.winningLayered = false;
+      shownLeg.reset();
+    }
     if (shownLeg) {
       const WinningResult& w = winning->winning;
       const Attractor* a = &w.attractors[*shownLeg];

@@ -263,6 +263,7 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
 
   WinningResult w;
   const AgentState a0 = request.agent;
+  w.agentStart = CellIndex(a0.cell);
   w.safe = CellBits(n);
   w.winning = CellBits(n);
   for (CellIndex c = 0; c < n; ++c) {

@@ -108,6 +108,7 @@ struct WinningResult {
   // and the legs' strategy, which the executor follows instead of
   // `attractors` (empty then). Set when realizable.
   std::shared_ptr<AgentPlan> agentPlan;
+  std::optional<CellIndex> agentStart;        // where the agent stood for this verdict (W is for it)
   // G (q -> G s) solved exactly (docs/semantics.md, "G (q -> G s),
   // exactly"): the conjuncts whose q has not held yet (spec items; bit k of
   // a phase's mask is persistItems[k]), this result's phase (the bits whose
