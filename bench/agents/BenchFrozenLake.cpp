@@ -14,6 +14,11 @@
 // per-state solver's (a worklist of states with a counter per
 // environment state, as explicit-state GR(1) tools do).
 //
+// Two rule sets: with footprints (the robot's and the beast's 0.3 m, which
+// must not touch during a step: what btsynth's missions solve and run,
+// docs/semantics.md) and cells only (EffBT's rules). The per-state check
+// covers both (with footprints by plain sweeps of CPre, up to 8×8).
+//
 // BTSYNTH_BENCH_SMOKE=1: 8×8 and 12×12 only; BTSYNTH_BENCH_HUGE=1 adds
 // 128×128.
 #include <benchmark/benchmark.h>
@@ -103,8 +108,9 @@ Lake generateLake(int32_t n, uint32_t seed) {
   return l;
 }
 
-ProductSpec specOf(const Lake& l) {
+ProductSpec specOf(const Lake& l, bool footprints) {
   ProductSpec s;
+  s.touch = footprints ? 0.6 : 0;   // 0.3 m + 0.3 m in 1 m cells
   s.rows = s.cols = l.n;
   s.robotMoves8 = s.agentMoves8 = true;
   s.robotFree.assign(l.holes.size(), 1);
@@ -204,10 +210,39 @@ struct PerState {
         const uint32_t r2 = uint32_t(nr * s.cols + nc);
         if (!s.robotFree[r2] || r2 == a) continue;
         bool all = true;
-        g.forEachAnswer(a, ph, r2, [&](uint32_t a2) { all = all && a2 != r2 && x[id(r2, a2, (ph + 1) % s.every)]; });
+        g.forEachAnswer(a, ph, r2, [&](uint32_t a2) {
+          all = all && a2 != r2 && x[id(r2, a2, (ph + 1) % s.every)] &&
+                (s.touch <= 0 || !interp::touches(r, r2, a, a2, s.cols, s.touch));
+        });
         if (all) return true;
       }
     return false;
+  }
+  // With footprints the answer depends on where the robot came from, which
+  // the worklist's beast states do not keep: plain sweeps of CPre instead.
+  std::vector<uint8_t> buchiBySweeps(const std::vector<std::vector<uint8_t>>& goals) const {
+    const ProductSet safe = g.safe();
+    const size_t total = size_t(n()) * n() * g.spec().every;
+    std::vector<uint8_t> sf(total), z(total);
+    for (size_t st = 0; st < total; ++st)
+      sf[st] = g.test(safe, uint32_t(st % n()), uint32_t(st / n() % n()), uint32_t(st / (size_t(n()) * n())));
+    z = sf;
+    for (;;) {
+      std::vector<uint8_t> next = z;
+      for (const auto& goal : goals) {
+        std::vector<uint8_t> y(total, 0);
+        for (bool grew = true; grew;) {
+          grew = false;
+          std::vector<uint8_t> y2 = y;
+          for (size_t st = 0; st < total; ++st)
+            if (!y[st] && z[st] && ((goal[st % n()] && cpreOne(z, st)) || cpreOne(y, st))) y2[st] = 1, grew = true;
+          y = std::move(y2);
+        }
+        for (size_t st = 0; st < total; ++st) next[st] = next[st] && y[st];
+      }
+      if (next == z) return z;
+      z = std::move(next);
+    }
   }
 };
 
@@ -215,11 +250,13 @@ struct PerState {
 
 std::string lakePath(int32_t n) { return std::string(BTSYNTH_BENCH_AGENTS_DIR) + "/frozenlake_" + std::to_string(n) + ".txt"; }
 
-// range(0): N; range(1): 1 for EffBT's instance, 0 for a generated one.
+// range(0): N; range(1): 1 for EffBT's instance, 0 for a generated one;
+// range(2): 1 with footprints, 0 cells only.
 void BM_FrozenLake(benchmark::State& state) {
   const int32_t n = int32_t(state.range(0));
   const Lake lake = state.range(1) ? readLake(lakePath(n)) : generateLake(n, uint32_t(n) * 7919u);
-  const ProductGame game(specOf(lake));
+  const bool footprints = state.range(2) != 0;
+  const ProductGame game(specOf(lake, footprints));
   ProductSet win;
   ProductStats stats;
   for (auto _ : state) {
@@ -228,9 +265,9 @@ void BM_FrozenLake(benchmark::State& state) {
     benchmark::DoNotOptimize(win.blocks());
   }
   const bool wins = game.test(win, lake.robot, lake.beast, 0);
-  if (n <= 12) {
+  if (n <= (footprints ? 8 : 12)) {
     const PerState plain{game};
-    const auto expect = plain.buchi(lake.goals);
+    const auto expect = footprints ? plain.buchiBySweeps(lake.goals) : plain.buchi(lake.goals);
     for (uint32_t ph = 0; ph < 2; ++ph)
       for (uint32_t a = 0; a < game.cells(); ++a)
         for (uint32_t r = 0; r < game.cells(); ++r)
@@ -249,7 +286,7 @@ void BM_FrozenLake(benchmark::State& state) {
 void BM_FrozenLakePerState(benchmark::State& state) {
   const int32_t n = int32_t(state.range(0));
   const Lake lake = state.range(1) ? readLake(lakePath(n)) : generateLake(n, uint32_t(n) * 7919u);
-  const ProductGame game(specOf(lake));
+  const ProductGame game(specOf(lake, false));
   const PerState plain{game};
   for (auto _ : state) {
     auto w = plain.buchi(lake.goals);
@@ -258,21 +295,25 @@ void BM_FrozenLakePerState(benchmark::State& state) {
   state.counters["states"] = double(game.states());
 }
 
-struct Size { int32_t n; bool effbt; };
+struct Size { int32_t n; bool effbt; bool footprints; };
 std::vector<Size> sizes() {
-  if (smokeRun()) return {{8, true}, {12, false}};
-  std::vector<Size> s = {{8, true}, {12, false}, {16, false}, {32, true}, {32, false}, {64, false}};
-  if (hugeRun()) s.push_back({128, false});
+  if (smokeRun()) return {{8, true, true}, {8, true, false}, {12, false, false}};
+  std::vector<Size> s = {{8, true, true},   {8, true, false},   {12, false, true}, {12, false, false},
+                         {16, false, true}, {16, false, false}, {32, true, true},  {32, true, false},
+                         {32, false, true}, {64, false, true},  {64, false, false}};
+  if (hugeRun()) s.push_back({128, false, true});
   return s;
 }
 
 void registerAll() {
   for (const Size& s : sizes()) {
-    auto* b = benchmark::RegisterBenchmark("FrozenLake", BM_FrozenLake)->Args({s.n, s.effbt})->Unit(benchmark::kMillisecond)->UseRealTime();
+    auto* b = benchmark::RegisterBenchmark("FrozenLake", BM_FrozenLake)
+                  ->Args({s.n, s.effbt, s.footprints})->Unit(benchmark::kMillisecond)->UseRealTime();
     if (s.n >= 64) b->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
     else medianOf5(b);
-    if (s.n <= 16) medianOf5(benchmark::RegisterBenchmark("FrozenLakePerState", BM_FrozenLakePerState)
-                                  ->Args({s.n, s.effbt})->Unit(benchmark::kMillisecond)->UseRealTime());
+    if (s.n <= 16 && !s.footprints)
+      medianOf5(benchmark::RegisterBenchmark("FrozenLakePerState", BM_FrozenLakePerState)
+                    ->Args({s.n, s.effbt})->Unit(benchmark::kMillisecond)->UseRealTime());
   }
 }
 
@@ -283,18 +324,18 @@ constexpr Peer kEffBT[] = {{8, "0.05 + 0.01 s"}, {16, "2.04 + 2.78 s"}, {32, "13
 
 void summary(const Medians& m) {
   std::printf("\nFrozenLake+ (medians; CPU, wall in brackets; EffBT's figures from its paper, another machine)\n\n");
-  std::printf("| N×N | instance | product states | goals | btsynth: generalized Büchi game | start wins | per-state baseline | EffBT |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| N×N | instance | rules | product states | goals | btsynth: generalized Büchi game | start wins | per-state baseline | EffBT |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const Size& s : sizes()) {
     const std::string key = "/" + std::to_string(s.n) + "/" + std::to_string(int(s.effbt));
-    auto it = m.find("FrozenLake" + key);
+    auto it = m.find("FrozenLake" + key + "/" + std::to_string(int(s.footprints)));
     if (it == m.end()) continue;
-    auto plain = m.find("FrozenLakePerState" + key);
+    auto plain = s.footprints ? m.end() : m.find("FrozenLakePerState" + key);
     const char* peer = "-";
     for (const auto& p : kEffBT)
       if (p.n == s.n && (s.effbt || s.n == 16 || s.n == 64)) peer = p.effbt;
-    std::printf("| %d×%d | %s | %.3g | %.0f | %s | %s | %s | %s |\n", s.n, s.n, s.effbt ? "EffBT's" : "generated",
-                it->second.counters.at("states"), it->second.counters.at("goals"), cpuWallText(it->second).c_str(),
+    std::printf("| %d×%d | %s | %s | %.3g | %.0f | %s | %s | %s | %s |\n", s.n, s.n, s.effbt ? "EffBT's" : "generated",
+                s.footprints ? "footprints" : "cells", it->second.counters.at("states"), it->second.counters.at("goals"), cpuWallText(it->second).c_str(),
                 it->second.counters.at("start_wins") ? "yes" : "no",
                 plain != m.end() ? cpuWallText(plain->second).c_str() : "-", peer);
   }

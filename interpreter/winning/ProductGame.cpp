@@ -177,6 +177,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     AgentAnswers& aa = answers_[a];
     aa.zone[kWaitZone].count = 1;
     aa.zone[kWaitZone].cell[0] = a;
+    aa.zone[kWaitZone].move[0] = 4;   // staying
     if (!spec_.agentFree[a]) continue;
     const int32_t ar = int32_t(a / uint32_t(spec_.cols)), ac = int32_t(a % uint32_t(spec_.cols));
     struct Move { int dr, dc; uint32_t cell; };
@@ -196,11 +197,17 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
       Answers& out = aa.zone[z];
       auto take = [&](auto&& keep) {
         for (const Move& m : valid)
-          if (keep(m)) out.cell[out.count++] = m.cell;
+          if (keep(m)) {
+            out.move[out.count] = uint8_t((m.dr + 1) * 3 + (m.dc + 1));
+            out.cell[out.count++] = m.cell;
+          }
       };
       take([&](const Move& m) { return (!fr || m.dr == fr) && (!fc || m.dc == fc); });
       if (!out.count) take([&](const Move& m) { return (fr && m.dr == fr) || (fc && m.dc == fc); });
-      if (!out.count) out.cell[out.count++] = a;
+      if (!out.count) {
+        out.move[out.count] = 4;
+        out.cell[out.count++] = a;
+      }
       for (uint8_t i = 0; i < out.count; ++i) {
         auto& back = from_[out.cell[i]];
         if (back.empty() || back.back() != a) back.push_back(a);
@@ -277,21 +284,23 @@ bool touches(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2, int32_t cols, dou
 bool ProductGame::moveWins(const ProductSet& x, uint32_t r, uint32_t r2, uint32_t a, uint32_t phase) const {
   if (r2 == a) return false;   // into the agent's cell
   const uint32_t next = (phase + 1) % spec_.every;
-  bool ok = true;
-  forEachAnswer(a, phase, r2, [&](uint32_t a2) {
-    ok = ok && a2 != r2 && test(x, r2, a2, next) && (spec_.touch <= 0 || !touchesAt(r, r2, a, a2));
-  });
-  return ok;
-}
-
-bool ProductGame::touchesAt(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2) const {
-  const int32_t cols = spec_.cols;
-  const int32_t rr = int32_t(r) / cols, rc = int32_t(r) % cols, ar = int32_t(a) / cols, ac = int32_t(a) % cols;
-  const int32_t oy = ar - rr, ox = ac - rc;
-  if (oy < -2 || oy > 2 || ox < -2 || ox > 2) return false;   // a cell apart at the end (touch < 1)
-  const int32_t m = (int32_t(r2) / cols - rr + 1) * 3 + (int32_t(r2) % cols - rc + 1);
-  const int32_t n = (int32_t(a2) / cols - ar + 1) * 3 + (int32_t(a2) % cols - ac + 1);
-  return touchTable_[size_t(((oy + 2) * 5 + ox + 2) * 81 + m * 9 + n)];
+  const Answers& z = answersOf(a, phase, r2);
+  // The footprint table's row for this offset and robot move, if the agent is near.
+  const uint8_t* touch = nullptr;
+  if (spec_.touch > 0) {
+    const int32_t cols = spec_.cols;
+    const int32_t rr = int32_t(r) / cols, rc = int32_t(r) % cols, ar = int32_t(a) / cols, ac = int32_t(a) % cols;
+    const int32_t oy = ar - rr, ox = ac - rc;
+    if (oy >= -2 && oy <= 2 && ox >= -2 && ox <= 2) {
+      const int32_t m = (int32_t(r2) / cols - rr + 1) * 3 + (int32_t(r2) % cols - rc + 1);
+      touch = touchTable_.data() + size_t(((oy + 2) * 5 + ox + 2) * 81 + m * 9);
+    }
+  }
+  for (uint8_t i = 0; i < z.count; ++i) {
+    const uint32_t a2 = z.cell[i];
+    if (a2 == r2 || !test(x, r2, a2, next) || (touch && touch[z.move[i]])) return false;
+  }
+  return true;
 }
 
 bool ProductGame::cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_t phase) const {

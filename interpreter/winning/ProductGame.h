@@ -145,6 +145,7 @@ class ProductGame {
   struct Answers {
     uint8_t count = 0;
     uint32_t cell[9] = {};
+    uint8_t move[9] = {};   // each answer's step, (dr + 1) * 3 + (dc + 1)
   };
   struct AgentAnswers {
     Answers zone[10];
@@ -181,7 +182,10 @@ class ProductGame {
   std::vector<uint8_t> touchTable_;
   // The offsets where a touch can happen that the cells alone do not rule out.
   std::vector<std::pair<int32_t, int32_t>> touchOffsets_;
-  bool touchesAt(uint32_t r, uint32_t r2, uint32_t a, uint32_t a2) const;
+  // The answers' zone for the agent at a once the robot is at rAfter.
+  const Answers& answersOf(uint32_t a, uint32_t phase, uint32_t rAfter) const {
+    return answers_[a].zone[phase == 0 ? zoneOf(a, rAfter) : kWaitZone];
+  }
   std::vector<AgentAnswers> answers_;        // per agent cell
   std::vector<std::vector<uint32_t>> from_;  // per agent cell: the cells whose answers may reach it
 };
