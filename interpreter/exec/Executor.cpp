@@ -290,6 +290,18 @@ void Executor::settle() {
                {FailureCode::UnrealizableAfterChange, "unrealizable after " + p->cause + ": " + p->reason}, true);
     return;
   }
+  // With an agent the plan was checked from where the agent stood when the
+  // change was made; it has moved since (the robot was between cells): the
+  // plan is taken only if it wins from here, with the agent where it is now.
+  if (p->winning.agentPlan && !p->winning.agentPlan->wins(uint32_t(robot_cell_), agentState())) {
+    stopActive(MissionRecord::Status::Failed,
+               {FailureCode::UnrealizableAfterChange,
+                "unrealizable after " + p->cause + ": from " + cellText(robot_cell_) + " with " +
+                    model_.agents.front().name + " at " + cellText(CellIndex(agentState().cell)) +
+                    ", where the change took effect, the agent can keep the robot from its goals"},
+               true);
+    return;
+  }
   halt_cause_ = Failure{FailureCode::Replanned, "re-planned after " + p->cause};
   haltAll();
   halt_cause_.reset();

@@ -71,6 +71,9 @@ class Executor final : private bt::Host, private WorldView {
   // starts from); the agents' poses and cells visited, for pictures.
   AgentState agentState() const;
   Eigen::Vector2d agentPose(size_t agent) const { return agents_.at(agent).pose; }
+  CellIndex agentCell(size_t agent) const { return agents_.at(agent).cell; }
+  // Where its step in progress ends (its cell at rest).
+  CellIndex agentNext(size_t agent) const { return agents_.at(agent).next; }
   const std::vector<CellIndex>& agentTrajectory(size_t agent) const { return agents_.at(agent).trajectory; }
   // Takes a placed object away (a refused `object` statement, `remove object`).
   void unplaceObject(uint32_t object);

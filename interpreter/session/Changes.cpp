@@ -189,6 +189,13 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // review, for a box on an object).
   if (auto object = objectInObstacle())
     return refuse(Diagnostic::error(s.range, "this would leave the object " + *object + " in an obstacle"));
+  // An agent stands on free cells too (where it is, and where its step in
+  // progress ends): the game has no state for it elsewhere.
+  for (size_t i = 0; i < model_.agents.size(); ++i)
+    for (CellIndex c : {exec_->agentCell(i), exec_->agentNext(i)})
+      if (!world_->isFree(c))
+        return refuse(Diagnostic::error(s.range, "this would cover the agent " + model_.agents[i].name + " at " +
+                                                     cellText(c)));
 
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();

@@ -275,9 +275,12 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     if (w.winning.test(c)) continue;
     w.realizable = false;
     const std::string at = cellName(g, c), b = agent.name + " at " + cellName(g, a0.cell);
-    if (!w.safe.test(c))
-      w.reason = c == a0.cell ? "the robot starts on the agent " + agent.name
-                              : "the robot starts at " + at + ", where a G conjunct fails";
+    if (!game.spec().agentFree[a0.cell])
+      w.reason = "the agent " + b + " stands outside the cells it may take";
+    else if (!w.safe.test(c))
+      w.reason = c == a0.cell                 ? "the robot starts on the agent " + agent.name
+                 : !game.spec().robotFree[c] && grid.isFree(c) ? "the robot starts at " + at + ", where a G conjunct fails"
+                                                               : "the robot starts at " + at + ", which is not free";
     else if (!game.test(game.safety(safe), c, a0.cell, a0.phase))
       w.reason = "from " + at + " with " + b + ", the agent can force a meeting or a G conjunct's cells, whatever the robot does";
     else if (!cycle.empty() && !game.test(terminal, c, a0.cell, a0.phase) && fLegs == 0)
