@@ -2,7 +2,7 @@
 // `save "FILE"`: a script that rebuilds the session as it stands now — the
 // world and its obstacles (with their names), regions, slippery cells,
 // inputs (their values, and the changes still scheduled), the robot where it
-// stands (the cell it is arriving at, mid-move), objects where they lie, the
+// stands (the cell it is arriving at, mid-move), the agents likewise, objects where they lie, the
 // action bank, the facts that hold, and the missions still to run (the
 // running one first, then the queue, each as written). Loading it in a new
 // session plans those missions from that state.
@@ -112,6 +112,20 @@ std::string SessionState::sessionScript() const {
     out += "robot " + model_.robot->name + " at " + cellText(exec_->restCell());
     if (model_.robot->radius != 0.3) out += " radius " + number(model_.robot->radius);
     if (model_.robot->speed != 1.0) out += " speed " + number(model_.robot->speed);
+    out += "\n";
+  }
+  // Agents where their step in progress ends, their phase from 0 again (a
+  // script cannot declare a phase: noted in the file when it differs).
+  for (size_t i = 0; i < model_.agents.size(); ++i) {
+    const Agent& a = model_.agents[i];
+    if (exec_->agentState().phase != 0)
+      out += "# " + a.name + " was " + std::to_string(exec_->agentState().phase) + " steps into its wait; it starts over\n";
+    out += "agent " + a.name + " at " + cellText(exec_->agentNext(i));
+    if (a.radius != 0.3) out += " radius " + number(a.radius);
+    out += std::string(" moves ") + (a.moves8 ? "8" : "4");
+    if (a.every != 1) out += " every " + std::to_string(a.every) + " steps";
+    if (a.region) out += " in " + *a.region;
+    if (a.chases && model_.robot) out += " chases " + model_.robot->name;
     out += "\n";
   }
   for (const auto& [name, o] : model_.objects) {

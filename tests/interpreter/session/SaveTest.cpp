@@ -33,8 +33,10 @@ std::string withoutHistory(std::string view) {
   view = view.substr(view.find('\n') + 1);
   for (char& c : view)
     if (c == '+') c = '.';
-  const size_t walked = view.find(", walked ");
-  if (walked != std::string::npos) view.erase(walked, view.find('\n', walked) - walked);
+  for (size_t walked; (walked = view.find(", walked ")) != std::string::npos;) {
+    const size_t end = view.find(" moves", walked);
+    view.erase(walked, end + 6 - walked);
+  }
   return view;
 }
 
@@ -64,6 +66,31 @@ TEST(Save, ALoadedSessionShowsTheSameWorldAndSavesTheSameScript) {
   b.enter("load \"" + (dir / "a.bts").string() + "\"");
   EXPECT_EQ(withoutHistory(b.enter("show world")), withoutHistory(worldA));
   EXPECT_EQ(withoutHistory(b.enter("show facts")), withoutHistory(factsA));
+  b.enter("save \"" + (dir / "b.bts").string() + "\"");
+  EXPECT_EQ(readAfterFirstLine(dir / "b.bts"), readAfterFirstLine(dir / "a.bts"));
+  fs::remove_all(dir);
+}
+
+// With an agent: saved where its step ends, with its rules; the loaded
+// session shows it there and solves the mission with it.
+TEST(Save, AnAgentIsSavedWithItsRules) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("btsynth_save_agent_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  Prompt a;
+  a.enter("world 4 by 6 moves 8\nregion yard = (3,1)..(4,6)\nregion T = (1,6)\nregion H = (2,1)\nrobot R at (1,1)\n"
+          "agent B at (4,6) radius 0.25 moves 4 in yard chases R\naction MoveTo(p) pre - eff at(R, p)\n"
+          "mission m: G F T & G F H\nrun 3.5 s\n");
+  a.enter("save \"" + (dir / "a.bts").string() + "\"");
+  const std::string worldA = a.enter("show world");
+  EXPECT_NE(worldA.find("agent B at"), std::string::npos) << worldA;
+  std::ifstream saved(dir / "a.bts");
+  const std::string text((std::istreambuf_iterator<char>(saved)), {});
+  EXPECT_NE(text.find(" radius 0.25 moves 4 in yard chases R\n"), std::string::npos) << text;
+  Prompt b;
+  const std::string loaded = b.enter("load \"" + (dir / "a.bts").string() + "\"");
+  EXPECT_NE(loaded.find("realizable from"), std::string::npos) << loaded;
+  EXPECT_EQ(withoutHistory(b.enter("show world")), withoutHistory(worldA));
   b.enter("save \"" + (dir / "b.bts").string() + "\"");
   EXPECT_EQ(readAfterFirstLine(dir / "b.bts"), readAfterFirstLine(dir / "a.bts"));
   fs::remove_all(dir);
