@@ -58,6 +58,14 @@ TEST(TraceRoundTrip, World) {
                   R"J("regions":{"A":[[1,1]],"Z":[[2,2],[2,3]]},"slippery":[[4,5]],"tick":0.1,)J"
                   R"J("inputs":["alarm","door"],"robots":[{"name":"R","radius":0.2,"speed":1.5}]})J");
   expectRoundTrip(check::WorldEvent{std::make_shared<check::TraceWorld>(check::TraceWorld{.rows = 1, .cols = 1})});
+  // Agents (issue 12): written only where there are some.
+  w->agents = {{"B", {4, 5}, 0.25, 8, 2, "R", ""}, {"F", {1, 1}, 0.3, 4, 1, "", "A"}};
+  expectRoundTrip(check::WorldEvent{w},
+                  R"J({"t":12.3,"ev":"world","rows":4,"cols":5,"cell":0.5,"moves":8,"blocked":[[1,2],[3,3]],)J"
+                  R"J("regions":{"A":[[1,1]],"Z":[[2,2],[2,3]]},"slippery":[[4,5]],"tick":0.1,)J"
+                  R"J("inputs":["alarm","door"],"robots":[{"name":"R","radius":0.2,"speed":1.5}],)J"
+                  R"J("agents":[{"name":"B","cell":[4,5],"radius":0.25,"moves":8,"every":2,"chases":"R"},)J"
+                  R"J({"name":"F","cell":[1,1],"radius":0.3,"moves":4,"every":1,"region":"A"}]})J");
 }
 
 TEST(TraceRoundTrip, Mission) {
@@ -128,6 +136,7 @@ TEST(TraceRoundTrip, TreeAndNodes) {
 
 TEST(TraceRoundTrip, CellAndMove) {
   expectRoundTrip(check::CellEvent{"R", {3, 4}}, R"J({"t":12.3,"ev":"cell","robot":"R","cell":[3,4]})J");
+  expectRoundTrip(check::CellEvent{"", {5, 4}, "B"}, R"J({"t":12.3,"ev":"cell","agent":"B","cell":[5,4]})J");
   expectRoundTrip(check::MoveEvent{"R", {1, 1}, {2, 1}, {1, 2}},
                   R"J({"t":12.3,"ev":"move","robot":"R","from":[1,1],"to":[2,1],"intended":[1,2]})J");
 }
