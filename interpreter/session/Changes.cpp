@@ -11,6 +11,7 @@
 
 #include "interpreter/exec/Failure.h"
 #include "interpreter/session/SessionState.h"
+#include "interpreter/winning/AgentGame.h"
 #include "interpreter/winning/WinningRegion.h"
 
 namespace btsynth::interp {
@@ -45,6 +46,12 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
     same = now.objects[i].present == predicted &&
            (!predicted || now.objects[i].cells.subsetOf(m.startState.objects[i].cells));
   }
+  // With an agent: planned from where the agent was when the mission was
+  // declared; it starts only from a state its game wins, with the agent
+  // where it now is (found by the session property test with an agent:
+  // a queued mission started outside its winning set).
+  if (same && m.winning.agentPlan && !m.winning.agentPlan->wins(uint32_t(exec_->restCell()), exec_->agentState()))
+    same = false;
   if (same) return Executor::StartCheck::Start;
   const std::string cause = "the state it starts in (not the one predicted)";
   std::unique_ptr<PendingPlan> p = planFromNow(m, cause);

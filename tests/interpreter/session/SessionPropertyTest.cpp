@@ -32,7 +32,9 @@ namespace {
 
 class ScriptMaker {
  public:
-  explicit ScriptMaker(uint64_t seed) : rng_(seed) {}
+  // withAgent: an environment agent (issue 12) joins right after the robot,
+  // and the missions are mostly of the forms solved with one.
+  explicit ScriptMaker(uint64_t seed, bool withAgent = false) : rng_(seed), agent_(withAgent) {}
 
   // The statements of one session, one entry each.
   std::vector<std::string> make() {
@@ -45,6 +47,9 @@ class ScriptMaker {
     s.push_back("input alarm");
     s.push_back("input i1");
     s.push_back("robot R at " + cell());
+    if (agent_)
+      s.push_back("agent B at " + cell() + (coin() ? " moves 4" : " moves 8") + " every " + std::to_string(pick(1, 3)) +
+                  (coin() ? " chases R" : "") + (coin() ? " radius 0.45" : ""));
     s.push_back("action MoveTo(p) pre - eff at(R, p)");
     s.push_back("action Pick(o, p) pre at(R, p), at(o, p) eff holding(R, o), !at(o, p)");
     s.push_back("action Place(o, t) pre at(R, t), holding(R, o) eff at(o, t), !holding(R, o)");
@@ -69,6 +74,13 @@ class ScriptMaker {
   std::string cell() { return "(" + std::to_string(pick(1, rows_)) + "," + std::to_string(pick(1, cols_)) + ")"; }
 
   std::string formula() {
+    // With an agent: G, F and G F of places (the product solves them), and
+    // now and then another form (UNDECIDED: it never runs).
+    static const char* kAgentForms[] = {
+        "F T1", "G !Z1 & F T2", "G !Z1 & G !Z2 & F T1 & F T2", "G !Z1 & G F T1 & G F T2", "G F T3",
+        "F T1 & G F T2", "G !Z2 & F T3 & F T1",
+    };
+    if (agent_ && pick(0, 5) != 0) return kAgentForms[pick(0, int(std::size(kAgentForms)) - 1)];
     static const char* kForms[] = {
         "F T1",
         "G !Z1 & F T2",
@@ -116,6 +128,7 @@ class ScriptMaker {
   }
 
   std::mt19937_64 rng_;
+  bool agent_ = false;
   int rows_ = 3, cols_ = 3;
   int walls_ = 0, objects_ = 0, missions_ = 0;
 };
@@ -125,14 +138,13 @@ uint64_t sessionCount() {
   return 300;
 }
 
-TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
+void checkRandomSessions(bool withAgent, uint64_t count) {
   namespace fs = std::filesystem;
   const fs::path trace = fs::temp_directory_path() / ("btsynth_session_property_" + std::to_string(getpid()) + ".jsonl");
-  const uint64_t count = sessionCount();
   uint64_t failedAfterChange = 0, replans = 0, ran = 0;
   std::map<std::string, uint64_t> codes;   // failure codes seen (trace `code`)
   for (uint64_t seed = 1; seed <= count; ++seed) {
-    ScriptMaker maker(seed);
+    ScriptMaker maker(seed, withAgent);
     const std::vector<std::string> script = maker.make();
     SessionOptions options;
     options.seed = seed;
@@ -184,11 +196,18 @@ TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) {
   // missions stopped by a change.
   EXPECT_GT(ran, count / 2);
   EXPECT_GT(replans, count / 10);
-  std::cout << "[ sessions ] " << count << " sessions, " << ran << " mission runs checked, " << replans
+  std::cout << "[ sessions ] " << count << (withAgent ? " sessions with an agent, " : " sessions, ") << ran << " mission runs checked, " << replans
             << " re-plans, " << failedAfterChange << " runs failed after a change; failure codes:";
   for (const auto& [code, n] : codes) std::cout << " " << code << " " << n;
   std::cout << "\n";
 }
+
+TEST(SessionProperty, EveryRunOfARandomSessionPassesTheChecker) { checkRandomSessions(false, sessionCount()); }
+
+// Issue 12: the same with an environment agent (free or chasing, 4 or 8
+// moves, every 1 to 3 steps, two footprints): every run keeps away from it
+// as the checker judges (no meeting, no touch), whatever the changes.
+TEST(SessionProperty, EveryRunWithAnAgentPassesTheChecker) { checkRandomSessions(true, sessionCount() / 2); }
 
 }  // namespace
 }  // namespace btsynth::interp
