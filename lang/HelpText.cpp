@@ -176,6 +176,8 @@ remove fact ATOM
   cylinder of radius R metres (default 0.3): the robot must never touch it,
   so every mission keeps away from it by construction. Missions are solved
   as one game over the robot's and the agent's cells; one agent per world.
+  G conjuncts may read it: at(B, p), near(R, B) (a king's move apart or one
+  cell) and meets(R, B), e.g. G !near(R, B).
 
   Examples:
     agent B at (7,8) moves 8 every 2 steps chases R

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
 
 #include "interpreter/check/AtomText.h"
 
@@ -73,7 +74,27 @@ bool evalAtom(const lang::Atom& atom, const EvalContext& ctx) {
   } else if (pred == "at" && atom.args.size() == 2 && atom.args[0].kind == lang::Term::Kind::Name) {
     const std::string& who = atom.args[0].name.text;
     if (replay.isRobot(who)) return robotIsIn(who, atom.args[1], replay);
+    // An agent of the world line: its cell from its cell lines (issue 12).
+    if (const TraceWorld* w = replay.world(); w && w->agent(who)) {
+      const AgentTrack* a = replay.agent(who);
+      const GridCell at = a && a->cell ? *a->cell : w->agent(who)->cell;
+      return cellIsIn(at, atom.args[1], replay);
+    }
     if (objectIsIn(who, atom.args[1], replay)) return true;
+  } else if ((pred == "meets" || pred == "near") && atom.args.size() == 2 &&
+             atom.args[0].kind == lang::Term::Kind::Name && atom.args[1].kind == lang::Term::Kind::Name) {
+    // meets(R, B): the robot and the agent in one cell; near(R, B): in one
+    // cell or neighbouring ones (a king's move apart), docs/trace-check.md.
+    const TraceWorld* w = replay.world();
+    const TraceAgent* agent = w ? w->agent(atom.args[1].name.text) : nullptr;
+    const RobotState* r = replay.robot(atom.args[0].name.text);
+    if (agent && replay.isRobot(atom.args[0].name.text)) {
+      if (!r || !r->cell) return false;
+      const AgentTrack* a = replay.agent(agent->name);
+      const GridCell at = a && a->cell ? *a->cell : agent->cell;
+      const int64_t dr = std::llabs(at.row - r->cell->row), dc = std::llabs(at.col - r->cell->col);
+      return pred == "meets" ? dr == 0 && dc == 0 : dr <= 1 && dc <= 1;
+    }
   }
   std::string text = atomText(atom);
   return replay.fact(text) || (ctx.emitsNow && replay.emittedNow(text));
@@ -111,6 +132,16 @@ std::string describeState(const lang::Formula& f, const EvalContext& ctx) {
     if (r && r->cell) parts.push_back(ctx.robot + " in " + cellText(*r->cell));
     else parts.push_back(ctx.robot + " not placed");
   }
+  // Where each agent is, when an atom names it.
+  if (const TraceWorld* w = ctx.replay->world())
+    for (const TraceAgent& agent : w->agents) {
+      bool named = false;
+      for (const lang::Atom* a : atomsOf(f))
+        for (const lang::Term& t : a->args) named = named || (t.kind == lang::Term::Kind::Name && t.name.text == agent.name);
+      if (!named) continue;
+      const AgentTrack* track = ctx.replay->agent(agent.name);
+      parts.push_back(agent.name + " in " + cellText(track && track->cell ? *track->cell : agent.cell));
+    }
   for (const lang::Atom* a : atomsOf(f))
     parts.push_back(atomText(*a) + (evalAtom(*a, ctx) ? " true" : " false"));
   std::string out;

@@ -71,7 +71,6 @@ class Executor final : private bt::Host, private WorldView {
   // starts from); the agents' poses and cells visited, for pictures.
   AgentState agentState() const;
   Eigen::Vector2d agentPose(size_t agent) const { return agents_.at(agent).pose; }
-  CellIndex agentCell(size_t agent) const { return agents_.at(agent).cell; }
   // Where its step in progress ends (its cell at rest).
   CellIndex agentNext(size_t agent) const { return agents_.at(agent).next; }
   const std::vector<CellIndex>& agentTrajectory(size_t agent) const { return agents_.at(agent).trajectory; }
@@ -125,6 +124,11 @@ class Executor final : private bt::Host, private WorldView {
   std::optional<CellIndex> objectCell(uint32_t object) const override;
   bool fact(uint32_t id) const override { return id < facts_.size() && facts_[id]; }
   bool input(uint32_t id) const override { return id < inputs_.size() && inputs_[id]; }
+  std::optional<CellIndex> agentCell(uint32_t agent) const override {
+    if (agent >= agents_.size() || !agents_[agent].placed) return std::nullopt;
+    return agents_[agent].cell;
+  }
+  int32_t gridColumns() const override { return model_.grid.cols; }
   bool event(uint32_t id) const override;
   const std::vector<CellIndex>& trajectory() const { return trajectory_; }
 

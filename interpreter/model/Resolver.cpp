@@ -75,6 +75,12 @@ std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate
       r.cells = *where;
       return r;
     }
+    if (who && model_.agent(who->name)) {
+      r.kind = AtomRef::Kind::AgentIn;
+      r.id = uint32_t(model_.agent(who->name) - model_.agents.data());
+      r.cells = *where;
+      return r;
+    }
     if (who && model_.objects.count(who->name)) {
       r.kind = AtomRef::Kind::ObjectIn;
       r.id = symbols_.objects.intern(who->name);
@@ -84,6 +90,19 @@ std::variant<AtomRef, std::string> Resolver::ground(const std::string& predicate
     if (!who) return "at(" + termText(args[0]) + ", ...) needs the robot or an object first, not a cell";
     return "at(" + who->name + ", ...) needs the robot or an object first, and '" + who->name + "' is " +
            nameKindNoun(model_.kindOf(who->name));
+  }
+  // meets(R, B) and near(R, B): the robot and an environment agent (issue 12).
+  if ((predicate == "meets" || predicate == "near") && args.size() == 2) {
+    const Entity* who = entityOf(args[0]);
+    const Entity* other = entityOf(args[1]);
+    const Agent* agent = other ? model_.agent(other->name) : nullptr;
+    if (agent || (who && model_.agent(who->name))) {
+      if (!agent || !model_.robot || !who || who->name != robot)
+        return predicate + "(ROBOT, AGENT) reads where the robot and an agent are: the robot first, then the agent";
+      r.kind = predicate == "meets" ? AtomRef::Kind::AgentMeets : AtomRef::Kind::AgentNear;
+      r.id = uint32_t(agent - model_.agents.data());
+      return r;
+    }
   }
   if (isEventPredicate(predicate, args.size())) {
     r.kind = AtomRef::Kind::Event;
@@ -108,9 +127,10 @@ std::variant<AtomRef, lang::Diagnostic> Resolver::atom(const lang::Atom& a) cons
       auto k = model_.kindOf(t.name.text);
       if (k == Model::NameKind::None)
         return lang::Diagnostic::error(t.range, "unknown name '" + t.name.text + "'");
-      if (k != Model::NameKind::Region && k != Model::NameKind::Robot && k != Model::NameKind::Object)
+      if (k != Model::NameKind::Region && k != Model::NameKind::Robot && k != Model::NameKind::Object &&
+          k != Model::NameKind::Agent)
         return lang::Diagnostic::error(t.range, "'" + t.name.text + "' is " + nameKindNoun(k) +
-                                                    "; an atom's arguments are the robot, objects, "
+                                                    "; an atom's arguments are the robot, agents, objects, "
                                                     "regions and cells");
     }
     args.push_back(termOf(t));

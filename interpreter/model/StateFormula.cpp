@@ -38,6 +38,18 @@ static bool evalAtom(const AtomRef& a, const WorldView& w) {
     case AtomRef::Kind::Fact: return w.fact(a.id);
     case AtomRef::Kind::Event: return w.event(a.id);
     case AtomRef::Kind::Input: return w.input(a.id);
+    case AtomRef::Kind::AgentIn: {
+      auto c = w.agentCell(a.id);
+      return c && a.cells.contains(*c);
+    }
+    case AtomRef::Kind::AgentMeets: {
+      auto c = w.agentCell(a.id);
+      return c && *c == w.robotCell();
+    }
+    case AtomRef::Kind::AgentNear: {
+      auto c = w.agentCell(a.id);
+      return c && cellsNear(w.robotCell(), *c, w.gridColumns());
+    }
   }
   return false;
 }

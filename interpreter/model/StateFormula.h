@@ -22,16 +22,20 @@
 namespace btsynth::interp {
 
 struct AtomRef {
-  enum class Kind : uint8_t { True, False, RobotIn, ObjectIn, Fact, Event, Input };
+  // AgentIn: at(B, p) of an environment agent; AgentMeets: meets(R, B), the
+  // robot in the agent's cell; AgentNear: near(R, B), in it or a
+  // neighbouring one (a king's move apart). Issue 12.
+  enum class Kind : uint8_t { True, False, RobotIn, ObjectIn, Fact, Event, Input, AgentIn, AgentMeets, AgentNear };
   Kind kind = Kind::True;
-  uint32_t id = 0;            // object, fact, event or input id
-  CellSet cells;              // RobotIn / ObjectIn
+  uint32_t id = 0;            // object, fact, event, input or agent (Model::agents) id
+  CellSet cells;              // RobotIn / ObjectIn / AgentIn
   std::string text;           // as the language writes it, e.g. "at(O, T)"
   // The ground atom in normal form: a bare region `T` becomes at(ROBOT, T),
   // so that goals and effects unify on (predicate, args) alone.
   std::string predicate;
   std::vector<Term> args;
-  bool dependsOnCell() const { return kind == Kind::RobotIn; }
+  bool dependsOnCell() const { return kind == Kind::RobotIn || kind == Kind::AgentMeets || kind == Kind::AgentNear; }
+  bool readsAgent() const { return kind == Kind::AgentIn || kind == Kind::AgentMeets || kind == Kind::AgentNear; }
 };
 
 // What a formula is evaluated against.
@@ -42,7 +46,18 @@ struct WorldView {
   virtual bool fact(uint32_t id) const = 0;
   virtual bool event(uint32_t id) const = 0;
   virtual bool input(uint32_t id) const = 0;
+  // An environment agent's cell (Model::agents[agent]); none in a view without agents.
+  virtual std::optional<CellIndex> agentCell(uint32_t) const { return std::nullopt; }
+  // The grid's columns, for near(R, B).
+  virtual int32_t gridColumns() const { return 1; }
 };
+
+// near(R, B): robot cell r and agent cell a a king's move apart (or one cell).
+inline bool cellsNear(CellIndex r, CellIndex a, int32_t cols) {
+  const int64_t dr = int64_t(r / uint32_t(cols)) - int64_t(a / uint32_t(cols));
+  const int64_t dc = int64_t(r % uint32_t(cols)) - int64_t(a % uint32_t(cols));
+  return dr >= -1 && dr <= 1 && dc >= -1 && dc <= 1;
+}
 
 class StateFormula {
  public:

@@ -199,7 +199,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // An agent stands on free cells too (where it is, and where its step in
   // progress ends): the game has no state for it elsewhere.
   for (size_t i = 0; i < model_.agents.size(); ++i)
-    for (CellIndex c : {exec_->agentCell(i), exec_->agentNext(i)})
+    for (CellIndex c : {*exec_->agentCell(uint32_t(i)), exec_->agentNext(i)})
       if (!world_->isFree(c))
         return refuse(Diagnostic::error(s.range, "this would cover the agent " + model_.agents[i].name + " at " +
                                                      cellText(c)));

@@ -132,7 +132,7 @@ void SessionState::showWorld() {
     if (world_) for (CellIndex c : world_->blockedCells()) grid[c] = '#';
     for (const auto& [name, o] : model_.objects)
       if (auto c = exec_->objectCell(symbols_.objects.find(name))) grid[*c] = '*';
-    for (size_t i = 0; i < model_.agents.size(); ++i) grid[exec_->agentCell(i)] = '&';
+    for (size_t i = 0; i < model_.agents.size(); ++i) grid[*exec_->agentCell(uint32_t(i))] = '&';
     if (model_.robot) grid[exec_->robotCell()] = '@';
     const int width = g.cols >= 10 ? 3 : 2;
     out_ << columnHeader(g.cols, width) << '\n';
@@ -159,7 +159,7 @@ void SessionState::showWorld() {
          << (exec_->trajectory().empty() ? 0 : exec_->trajectory().size() - 1) << " moves\n";
   for (size_t i = 0; i < model_.agents.size(); ++i) {
     const Agent& a = model_.agents[i];
-    out_ << "agent " << a.name << " at " << cellText(exec_->agentCell(i)) << ", walked "
+    out_ << "agent " << a.name << " at " << cellText(*exec_->agentCell(uint32_t(i))) << ", walked "
          << exec_->agentTrajectory(i).size() - 1 << " moves; moves " << (a.moves8 ? 8 : 4) << ", every " << a.every
          << (a.every == 1 ? " step" : " steps") << (a.region ? ", in " + *a.region : std::string())
          << (a.chases ? ", chases " + (model_.robot ? model_.robot->name : std::string("the robot")) : std::string(", free"))

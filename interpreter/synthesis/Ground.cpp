@@ -19,6 +19,11 @@ static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
     // between actions; an input is the environment's and assumed false.
     case AtomRef::Kind::Event:
     case AtomRef::Kind::Input: return negated;
+    // Where the agent is, the plan cannot know: neither it nor its negation
+    // is predicted to hold.
+    case AtomRef::Kind::AgentIn:
+    case AtomRef::Kind::AgentMeets:
+    case AtomRef::Kind::AgentNear: return false;
   }
   return false;
 }

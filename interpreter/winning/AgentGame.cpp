@@ -161,10 +161,24 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   const size_t n = grid.cellCount();
   const auto& g = model.grid;
   // The robot's cells: free, and where every G conjunct holds (in the
-  // prediction; the agent does not change facts or objects).
+  // prediction; the agent does not change facts or objects). A G conjunct
+  // that reads where the agent is holds per state: below.
+  auto readsAgent = [](const StateFormula& f) {
+    for (const auto& a : f.atoms())
+      if (a.readsAgent()) return true;
+    return false;
+  };
   CellBits safeCells(n, true);
-  for (const auto& item : spec.items)
-    if (item.kind == lang::ConjunctKind::Safety) safeCells &= cellsWhere(grid, item.body, req.startState, true);
+  std::vector<const StateFormula*> byAgent;
+  for (const auto& item : spec.items) {
+    if (item.kind != lang::ConjunctKind::Safety) {
+      if (readsAgent(item.body))
+        return undecided("the goal " + item.text + " reads where the agent is (only G conjuncts may)");
+      continue;
+    }
+    if (readsAgent(item.body)) byAgent.push_back(&item.body);
+    else safeCells &= cellsWhere(grid, item.body, req.startState, true);
+  }
   ProductSpec ps;
   ps.rows = g.rows;
   ps.cols = g.cols;
@@ -179,6 +193,24 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   for (CellIndex c = 0; c < n; ++c) {
     ps.robotFree[c] = grid.isFree(c) && safeCells.test(c);
     ps.agentFree[c] = grid.isFree(c) && (!region || region->cells.contains(c));
+  }
+  if (!byAgent.empty()) {
+    // Per agent cell, the robot cells where those conjuncts hold.
+    const size_t wpb = (n + 63) / 64;
+    ps.robotOkByAgent.assign(n * wpb, 0);
+    for (CellIndex a = 0; a < n; ++a) {
+      if (!ps.agentFree[a]) continue;
+      for (CellIndex r = 0; r < n; ++r) {
+        if (!ps.robotFree[r]) continue;
+        bool all = true;
+        for (const StateFormula* f : byAgent) {
+          const std::optional<bool> holds = holdsWhatever(*f, r, AgentCells{a, g.cols}, req.startState, true);
+          if (!holds) return undecided("the G conjunct " + f->text + " reads more inputs than the search allows");
+          all = all && *holds;
+        }
+        if (all) ps.robotOkByAgent[a * wpb + (r >> 6)] |= uint64_t{1} << (r & 63);
+      }
+    }
   }
   ps.robotMoves.assign(n, {});
   for (CellIndex c = 0; c < n; ++c) {
@@ -278,9 +310,9 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     if (!game.spec().agentFree[a0.cell])
       w.reason = "the agent " + b + " stands outside the cells it may take";
     else if (!w.safe.test(c))
-      w.reason = c == a0.cell                 ? "the robot starts on the agent " + agent.name
-                 : !game.spec().robotFree[c] && grid.isFree(c) ? "the robot starts at " + at + ", where a G conjunct fails"
-                                                               : "the robot starts at " + at + ", which is not free";
+      w.reason = c == a0.cell        ? "the robot starts on the agent " + agent.name
+                 : !grid.isFree(c) ? "the robot starts at " + at + ", which is not free"
+                                   : "the robot starts at " + at + ", where a G conjunct fails (with " + b + ")";
     else if (!game.test(game.safety(safe), c, a0.cell, a0.phase))
       w.reason = "from " + at + " with " + b + ", the agent can force a meeting or a G conjunct's cells, whatever the robot does";
     else if (!cycle.empty() && !game.test(terminal, c, a0.cell, a0.phase) && fLegs == 0)

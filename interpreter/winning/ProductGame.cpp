@@ -102,6 +102,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     if (col > 0) setBit(notFirstCol_.data(), c);
   }
   assert(spec_.touch < 1);
+  assert(spec_.robotOkByAgent.empty() || spec_.robotOkByAgent.size() == n * wpb_);
   if (spec_.touch > 0) {
     // The agent at offset (oy, ox) from the robot, up to 2 in each
     // coordinate: farther, a step of each closes at most 2 and leaves a
@@ -231,7 +232,8 @@ ProductSet ProductGame::safe() const {
     for (uint32_t a = 0; a < cells(); ++a) {
       if (!spec_.agentFree[a]) continue;
       uint64_t* w = s.block(blockOf(a, phase));
-      for (size_t i = 0; i < wpb_; ++i) w[i] = robotFree_[i];
+      const uint64_t* ok = spec_.robotOkByAgent.empty() ? nullptr : spec_.robotOkByAgent.data() + size_t(a) * wpb_;
+      for (size_t i = 0; i < wpb_; ++i) w[i] = robotFree_[i] & (ok ? ok[i] : ~uint64_t{0});
       clearBit(w, a);
     }
   return s;

@@ -47,6 +47,10 @@ struct ProductSpec {
   // that cuts an obstacle's corner): rows*cols lists of cells, or empty
   // for every free neighbour.
   std::vector<std::vector<uint32_t>> robotMoves;
+  // G conjuncts that read where the agent is (near(R, B), at(B, p)): per
+  // agent cell, the robot cells where they hold, ((rows*cols + 63) / 64)
+  // words each; empty: wherever the robot is free.
+  std::vector<uint64_t> robotOkByAgent;
 };
 
 // Whether the robot moving r -> r2 and the agent a -> a2 in the same step

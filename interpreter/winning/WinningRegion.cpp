@@ -99,8 +99,13 @@ bool someInputValuation(const StateFormula& f, const std::vector<uint32_t>& inpu
 // places), in prediction `st`, with `eventsNow` just emitted; an input is
 // `input`.
 bool atomHolds(const AtomRef& a, const CellIndex* cell, const PlanState& st, const std::vector<uint32_t>& eventsNow,
-               bool input) {
+               bool input, const AgentCells* agent = nullptr) {
   switch (a.kind) {
+    // Only the product game with an agent asks (holdsWhatever); elsewhere
+    // a mission that reads an agent is never solved (AgentGame.cpp).
+    case AtomRef::Kind::AgentIn: return agent && a.cells.contains(agent->cell);
+    case AtomRef::Kind::AgentMeets: return agent && cell && *cell == agent->cell;
+    case AtomRef::Kind::AgentNear: return agent && cell && cellsNear(*cell, agent->cell, agent->cols);
     case AtomRef::Kind::True: return true;
     case AtomRef::Kind::False: return false;
     case AtomRef::Kind::RobotIn: return cell && a.cells.contains(*cell);
@@ -156,6 +161,22 @@ CellBits cellsWhereIn(const Game& g, const CellBits& free, const StateFormula& f
 }
 
 }  // namespace
+
+std::optional<bool> holdsWhatever(const StateFormula& f, CellIndex robot, const AgentCells& agent,
+                                  const PlanState& st, bool universal) {
+  std::vector<uint32_t> inputs;
+  for (const auto& a : f.atoms())
+    if (a.kind == AtomRef::Kind::Input && std::find(inputs.begin(), inputs.end(), a.id) == inputs.end())
+      inputs.push_back(a.id);
+  uint64_t budget = kInputSearchBudget;
+  auto known = [&](const AtomRef& a) { return atomHolds(a, &robot, st, {}, false, &agent); };
+  try {
+    return universal ? !someInputValuation(f, inputs, known, false, budget)
+                     : someInputValuation(f, inputs, known, true, budget);
+  } catch (const InputSearchTooLarge&) {
+    return std::nullopt;
+  }
+}
 
 CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,
                     const std::vector<uint32_t>& eventsNow) {

@@ -138,6 +138,17 @@ struct WinningResult {
 
 WinningResult getWinningRegion(const WinningRequest& request);
 
+// Where an environment agent is (issue 12), for the atoms that read it.
+struct AgentCells {
+  CellIndex cell = 0;
+  int32_t cols = 1;
+};
+// Whether `f` holds with the robot in `robot` and the agent in `agent`, in
+// the prediction `st`, for every value of its inputs (universal) or some;
+// nullopt when the input search passes its budget (as cellsWhere's).
+std::optional<bool> holdsWhatever(const StateFormula& f, CellIndex robot, const AgentCells& agent,
+                                  const PlanState& st, bool universal);
+
 // The cells where `f` holds in the prediction `st` for every value of the
 // inputs it reads (universal = true) or for some (universal = false).
 CellBits cellsWhere(const Game& g, const StateFormula& f, const PlanState& st, bool universal,

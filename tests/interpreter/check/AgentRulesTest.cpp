@@ -91,5 +91,28 @@ TEST(AgentRules, TheAgentStepsWhileTheRobotIsBetweenCells) {
             Lines{"line 5: the agent B steps while R is between cells (out of step)"});
 }
 
+// Atoms that read the agent (docs/trace-check.md): near(R, B) a king's move
+// apart or in one cell, meets(R, B) in one cell, at(B, p) its cell.
+std::string missionRun(const std::string& formula, const std::string& body) {
+  return kAgentWorld +
+         R"J({"t":0,"ev":"mission","name":"m","formula":")J" + formula + R"J(","status":"synthesized","bt_nodes":3})J" "\n" +
+         R"J({"t":0,"ev":"start","mission":"m"})J" "\n" + robotAt(0, 1, 1) + agentAt(0, 3, 4) + body;
+}
+
+TEST(AgentRules, NearIsAKingsMoveApart) {
+  // B steps (3,4) -> (3,3) -> (2,3): a king's move from R at (1,2) only at the end.
+  const std::string body = step(0, 1, 1, 1, 2) + agentAt(1, 3, 3) + agentAt(2, 2, 3);
+  const std::string report = test::reportOf(missionRun("G !near(R, B)", body), "m");
+  EXPECT_NE(report.find("FAIL G !near(R, B): violated at t=2.0: R in (1,2), B in (2,3), near(R, B) true"), std::string::npos) << report;
+  EXPECT_NE(test::reportOf(missionRun("G !meets(R, B)", body), "m").find("ok   G !meets(R, B)"), std::string::npos);
+}
+
+TEST(AgentRules, AtReadsTheAgentsCell) {
+  const std::string body = agentAt(1, 3, 3);
+  const std::string report = test::reportOf(missionRun("F at(B, yard) & G at(B, (3,4))", body), "m");
+  EXPECT_NE(report.find("ok   F at(B, yard): witnessed at t=0.0"), std::string::npos) << report;
+  EXPECT_NE(report.find("FAIL G at(B, (3,4)): violated at t=1.0"), std::string::npos) << report;
+}
+
 }  // namespace
 }  // namespace btsynth::check

@@ -45,6 +45,8 @@ struct Scene {
   int32_t rows = 0, cols = 0;
   std::string script;                       // up to and with the mission
   std::vector<uint32_t> zone;
+  bool farFromAgent = false;                // G !near(R, B)
+  std::vector<uint32_t> shared;             // G (at(B, K) -> !K): K's cells
   std::vector<std::vector<uint32_t>> reach, recur;   // F goals in written order; G F goals
   uint32_t start = 0, agent = 0;
   bool agentMoves8 = false, chase = false;
@@ -78,6 +80,15 @@ Scene randomScene(uint32_t seed) {
     if (zone) {
       s.zone = someCells(2);
       mission = "G !Z & ";
+    }
+    // G conjuncts that read where the agent is.
+    if (rng() % 5 == 0) {
+      s.farFromAgent = true;
+      mission += "G !near(R, B) & ";
+    }
+    if (rng() % 5 == 0) {
+      s.shared = someCells(3);
+      mission += "G (at(B, K) -> !K) & ";
     }
     auto goal = [&](std::vector<std::vector<uint32_t>>& into, const std::string& name, const char* op) {
       into.push_back(someCells(2));
@@ -125,6 +136,7 @@ Scene randomScene(uint32_t seed) {
       t << "\n";
     };
     if (zone) region("Z", s.zone);
+    if (!s.shared.empty()) region("K", s.shared);
     const char* reachNames[] = {"T", "P"};
     if (s.reach.size() == 2) { region("P", s.reach[0]); region("T", s.reach[1]); }
     else if (s.reach.size() == 1) region(reachNames[0], s.reach[0]);
@@ -226,7 +238,10 @@ struct PlainProduct {
   }
   bool safe(size_t st) const {
     const uint32_t r = uint32_t(st % n), a = uint32_t((st / n) % n);
-    return robotOk[r] && agentOk[a] && r != a;
+    if (!robotOk[r] || !agentOk[a] || r == a) return false;
+    if (s.farFromAgent && std::abs(row(r) - row(a)) <= 1 && std::abs(col(r) - col(a)) <= 1) return false;
+    auto inK = [&](uint32_t c) { return std::find(s.shared.begin(), s.shared.end(), c) != s.shared.end(); };
+    return !(inK(a) && inK(r));
   }
   Cells safeStates() const {
     Cells out(states());
@@ -238,7 +253,7 @@ struct PlainProduct {
     for (uint32_t ph = 0; ph < s.every; ++ph)
       for (uint32_t a = 0; a < n; ++a)
         for (uint32_t r = 0; r < n; ++r) {
-          if (!robotOk[r] || !agentOk[a]) continue;
+          if (!safe(id(r, a, ph))) continue;
           for (const auto& delta : g.actions(r)) {
             const uint32_t r2 = delta.front();   // no ice: one successor
             if (!robotOk[r2] || r2 == a) continue;
@@ -294,7 +309,8 @@ struct PlainProduct {
 };
 
 TEST(AgentGame, MissionsMatchThePlainProductGame) {
-  size_t realizable = 0, unrealizable = 0, undecided = 0, reordered = 0, compared = 0, chase = 0, boxed = 0, heldCycles = 0;
+  size_t realizable = 0, unrealizable = 0, undecided = 0, reordered = 0, compared = 0, chase = 0, boxed = 0, heldCycles = 0,
+         readsAgent = 0;
   const uint32_t count = worldCount();
   for (uint32_t seed = 1; seed <= count; ++seed) {
     const Scene s = randomScene(seed);
@@ -319,6 +335,7 @@ TEST(AgentGame, MissionsMatchThePlainProductGame) {
     }
     chase += s.chase;
     boxed += !s.box.empty();
+    readsAgent += s.farFromAgent || !s.shared.empty();
     // A cycle the plan takes as held after the F goals (each G F goal's
     // cells hold the last F goal's) has no move to come back with: UNDECIDED.
     bool held = !s.recur.empty();
@@ -369,9 +386,9 @@ TEST(AgentGame, MissionsMatchThePlainProductGame) {
   EXPECT_GE(realizable, count / 10);
   EXPECT_GE(unrealizable, count / 10);
   EXPECT_GE(compared, count / 2);
-  std::printf("agent game: %u worlds (%zu chasing, %zu kept to a box): %zu realizable (%zu in the other order), "
+  std::printf("agent game: %u worlds (%zu chasing, %zu kept to a box, %zu with G conjuncts that read the agent): %zu realizable (%zu in the other order), "
               "%zu unrealizable, %zu undecided, %zu undecided for a cycle the plan takes as held; W compared in %zu\n",
-              count, chase, boxed, realizable, reordered, unrealizable, undecided, heldCycles, compared);
+              count, chase, boxed, readsAgent, realizable, reordered, unrealizable, undecided, heldCycles, compared);
 }
 
 }  // namespace
