@@ -149,6 +149,7 @@ void Replay::applyCell(const TraceEvent& e, const CellEvent& c) {
   if (fresh) robot_order_.push_back(c.robot);
   RobotState& r = it->second;
   const std::optional<GridCell> departed = r.move ? std::optional<GridCell>(r.move->from) : std::nullopt;
+  const bool placed = !r.move && (!r.cell || *r.cell != c.cell);
   // An arrival where the move said was checked with the move.
   bool checked = false;
   if (r.move) {
@@ -166,6 +167,14 @@ void Replay::applyCell(const TraceEvent& e, const CellEvent& c) {
   r.cell = c.cell;
   r.mayPlace = false;
   if (!checked) checkPlace(e, c.cell, c.robot + " is in", true);
+  // Placed (not arriving) on an agent: they meet (found in review). An
+  // arrival is judged with the agents' answers (settleStep).
+  if (placed && world_)
+    for (const TraceAgent& a : world_->agents) {
+      auto it = agents_.find(a.name);
+      const GridCell at = it != agents_.end() && it->second.cell ? *it->second.cell : a.cell;
+      if (at == c.cell && (it != agents_.end() && it->second.cell)) violation(e, c.robot + " meets the agent " + a.name + " in " + cellText(at));
+    }
   // A step with agents in the world: judged once their answers at this
   // instant are in (settleStep).
   if (world_ && !world_->agents.empty() && departed) step_ = Step{c.robot, *departed, c.cell, e.t, e.line, {}};
@@ -209,6 +218,11 @@ void Replay::applyAgentCell(const TraceEvent& e, const CellEvent& c) {
   }
   AgentTrack& track = agents_[c.agent];
   const std::optional<GridCell> before = track.cell;
+  // One step an instant (found in review: a two-cell jump split over two
+  // lines at one t passed).
+  if (track.lastAt && std::fabs(*track.lastAt - e.t) <= kTimeEpsilon)
+    violation(e, "the agent " + c.agent + " moves twice at t=" + timeText(e.t, tick()));
+  track.lastAt = e.t;
   track.cell = c.cell;
   if (!world_->inside(c.cell)) {
     violation(e, "the agent " + c.agent + " is in " + cellText(c.cell) + ", outside the " + gridText(*world_) + " grid");
@@ -223,6 +237,9 @@ void Replay::applyAgentCell(const TraceEvent& e, const CellEvent& c) {
   const std::string robot = firstRobot();
   const RobotState* r = this->robot(robot);
   if (!before) {
+    if (c.cell != a->cell)
+      violation(e, "the agent " + c.agent + " is first in " + cellText(c.cell) + ", but the world line starts it in " +
+                       cellText(a->cell));
     if (r && r->cell && *r->cell == c.cell) violation(e, "the agent " + c.agent + " is placed on " + robot);
     return;
   }

@@ -41,6 +41,7 @@ struct RobotState {
 struct AgentTrack {
   std::optional<GridCell> cell;
   uint64_t steps = 0;               // cells entered after the first
+  std::optional<double> lastAt;     // the time of its last cell line
 };
 
 class Replay {

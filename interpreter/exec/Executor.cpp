@@ -448,7 +448,9 @@ void Executor::tickOnce() {
     // and carried into the new plan. (Found by the session property test:
     // a reaction "answered" in a region's old cells, the checker judging
     // the new ones.) The robot only finishes its move.
-    const bool stale = active_->pending && moving_;
+    // A hold step in progress (below) is the cycle's wait: the tree decides
+    // again when it ends, not at every tick of it (each would count a cycle).
+    const bool stale = (active_->pending && moving_) || (hold_step_ && moving_);
     const bool atRest = !moving_;
     if (!stale) notePersist();   // q now: the strategy of the right phase decides this tick
     bt::Status s = stale ? bt::Status::Running : engine_->tick();
@@ -513,8 +515,10 @@ void Executor::tickOnce() {
     // robot keeps to the cycle's region while the agent moves.
     if (active_ && !moving_ && active_->recurring())
       if (AgentPlan* plan = phase().agentPlan.get())
-        if (auto to = plan->holdCell(uint32_t(robot_cell_), agentState()))
+        if (auto to = plan->holdCell(uint32_t(robot_cell_), agentState())) {
           startAgentStep(*plan, CellIndex(*to), plan->cycleLeg());
+          hold_step_ = true;
+        }
   }
   // The physics of this tick: the robot moves from now to now + 0.1 s.
   ++now_;
@@ -842,14 +846,16 @@ void Executor::advanceMotion() {
     collided_ = true;
     collided_with_ = "an obstacle";
   }
-  if (agent_step_) {
-    // The agents move in step: the same share of their step as the robot.
+  {
+    // The agents move in step: the same share of their step as the robot
+    // (outside a step of the product game they stand: a move that began
+    // before the mission, or before an agent joined). Every tick, with FCL.
     const double share = arrived ? 1.0 : move_done_ / move_length_;
     const double radius = model_.robot ? model_.robot->radius : 0;
     for (size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& a = agents_[i];
       if (!a.placed) continue;
-      a.pose = a.from + (a.to - a.from) * share;
+      if (agent_step_) a.pose = a.from + (a.to - a.from) * share;
       if (world::footprintsTouch(pose_, radius, a.pose, model_.agents[i].radius)) {
         trace_.collision(time(), {robotName(), model_.agents[i].name});
         collided_ = true;
@@ -859,6 +865,7 @@ void Executor::advanceMotion() {
   }
   if (!arrived) return;
   moving_ = false;
+  hold_step_ = false;
   if (!waiting_) {
     robot_cell_ = move_to_;
     trajectory_.push_back(robot_cell_);

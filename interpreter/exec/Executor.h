@@ -249,6 +249,7 @@ class Executor final : private bt::Host, private WorldView {
   std::vector<AgentRun> agents_;
   bool agent_step_ = false;     // the current move (or wait) is a step of the product game
   bool waiting_ = false;        // ... in which the robot stays
+  bool hold_step_ = false;      // ... that holdCell chose (no action runs it)
   std::optional<Failure> halt_cause_;   // set around the executor's own halts
   bool trace_nodes_ = false;
   NodeTrace node_trace_;

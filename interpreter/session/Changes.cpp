@@ -50,10 +50,14 @@ Executor::StartCheck SessionState::checkStart(MissionRecord& m) {
   // declared; it starts only from a state its game wins, with the agent
   // where it now is (found by the session property test with an agent:
   // a queued mission started outside its winning set).
-  if (same && m.winning.agentPlan && !m.winning.agentPlan->wins(uint32_t(exec_->restCell()), exec_->agentState()))
+  bool agentMoved = false;
+  if (same && m.winning.agentPlan && !m.winning.agentPlan->wins(uint32_t(exec_->restCell()), exec_->agentState())) {
     same = false;
+    agentMoved = true;
+  }
   if (same) return Executor::StartCheck::Start;
-  const std::string cause = "the state it starts in (not the one predicted)";
+  const std::string cause = agentMoved ? "where " + model_.agents.front().name + " is when it starts"
+                                       : "the state it starts in (not the one predicted)";
   std::unique_ptr<PendingPlan> p = planFromNow(m, cause);
   if (!p) return Executor::StartCheck::NotNow;
   if (p->realizable) {
@@ -199,10 +203,15 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // An agent stands on free cells too (where it is, and where its step in
   // progress ends): the game has no state for it elsewhere.
   for (size_t i = 0; i < model_.agents.size(); ++i)
-    for (CellIndex c : {*exec_->agentCell(uint32_t(i)), exec_->agentNext(i)})
+    for (CellIndex c : {*exec_->agentCell(uint32_t(i)), exec_->agentNext(i)}) {
       if (!world_->isFree(c))
         return refuse(Diagnostic::error(s.range, "this would cover the agent " + model_.agents[i].name + " at " +
                                                      cellText(c)));
+      // ... and in its region (a redefinition may leave it out: found in review).
+      if (const auto& r = model_.agents[i].region; r && !model_.regions.at(*r).cells.contains(c))
+        return refuse(Diagnostic::error(s.range, "this would leave the agent " + model_.agents[i].name + " at " +
+                                                     cellText(c) + " outside its region " + *r));
+    }
 
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();

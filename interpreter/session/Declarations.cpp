@@ -3,6 +3,7 @@
 // object, fact, input, action. Each checks everything before it changes
 // anything.
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -22,6 +23,13 @@ std::string number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// Every digit it needs to read back the same (0.4999999999, not 0.5).
+std::string exactNumber(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -285,10 +293,18 @@ StmtResult SessionState::doAgent(const lang::Statement& s, const lang::AgentStmt
     agent.region = a.region->text;
   }
   const double side = model_.grid.cellSize;
-  if (!(model_.robot->radius + agent.radius < side))
-    return Diagnostic::error(s.range, "the robot's radius and the agent's (" + number(model_.robot->radius) + " + " +
-                                          number(agent.radius) + " m) must add up to less than the cell side (" +
-                                          number(side) + " m): footprints in neighbouring cells would touch");
+  // A clear margin below the side: the game's footprint test counts a
+  // touch within 1e-9 of its reach, and must never at a cell's distance
+  // (found in review: 0.5 + 0.4999999999 m made a realizable mission fail).
+  if (!(model_.robot->radius + agent.radius <= side * (1 - 1e-6)))
+    return Diagnostic::error(s.range, "the robot's radius and the agent's (" + exactNumber(model_.robot->radius) + " + " +
+                                          exactNumber(agent.radius) + " m) must add up to less than the cell side (" +
+                                          number(side) + " m) by a millionth of it at least: footprints in "
+                                          "neighbouring cells would touch");
+  if (exec_->moving())
+    return Diagnostic::error(s.keywordRange, "the robot " + model_.robot->name + " is moving (to " +
+                                                 cellText(exec_->restCell()) +
+                                                 "); an agent joins while the robot is at a cell centre (step, then declare it)");
   if (!world_->isFree(agent.start))
     return Diagnostic::error(a.at.range, "the agent " + agent.name + " at " + cellText(agent.start) +
                                              " would stand in an obstacle");

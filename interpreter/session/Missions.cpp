@@ -459,6 +459,9 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
   if (record->winning.realizable) {
     std::string from;
     for (CellIndex c : record->startCells) from += (from.empty() ? "" : ", ") + cellText(c);
+    // With an agent the verdict is for where it stands now (AgentGame.h).
+    if (record->winning.agentStart && !model_.agents.empty())
+      from += " with " + model_.agents.front().name + " at " + cellText(*record->winning.agentStart);
     out_ << "  " << report::kWinning << ": " << record->winning.winning.count() << " of " << world_->freeCellCount()
          << " free cells; realizable from " << from << '\n';
   } else {
@@ -470,8 +473,13 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
          << ", reachable " << ms(record->winning.reachMs) << '\n';
   if (record->winning.realizable) {
     size_t ahead = exec_->queue().size() + (exec_->active() ? 1 : 0);
+    // Behind another mission, the agent will have moved when it starts: it
+    // is decided again then (checkStart), and may not start.
+    const std::string again = ahead && !model_.agents.empty()
+                                  ? "; decided again when it starts, with " + model_.agents.front().name + " where it is then"
+                                  : "";
     out_ << "  " << report::kQueued << (ahead ? " after " + std::to_string(ahead) + (ahead == 1 ? " mission" : " missions")
-                                 : std::string(": runs next")) << '\n';
+                                 : std::string(": runs next")) << again << '\n';
     record->status = MissionRecord::Status::Queued;
     exec_->enqueue(record.get());
   } else {

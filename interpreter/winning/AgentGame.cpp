@@ -35,7 +35,7 @@ std::optional<size_t> AgentPlan::legOf(uint32_t action) const {
 const std::vector<uint32_t>& AgentPlan::ranks(size_t leg) {
   std::erase(recent_, leg);
   recent_.push_back(leg);
-  if (recent_.size() > 8) {
+  if (recent_.size() > kKeptLegs) {
     ranks_.erase(recent_.front());
     recent_.erase(recent_.begin());
   }
@@ -110,10 +110,11 @@ std::optional<uint32_t> AgentPlan::bestMove(size_t leg, uint32_t robot, AgentSta
 
 namespace {
 
-WinningResult undecided(std::string why) {
+// `notYet`: a form the product does not solve yet (said so), else a limit.
+WinningResult undecided(std::string why, bool notYet = true) {
   WinningResult w;
   w.undecided = true;
-  w.reason = std::move(why) + " (issue 12: not solved over the product with an agent yet)";
+  w.reason = std::move(why) + (notYet ? " (issue 12: not solved over the product with an agent yet)" : "");
   return w;
 }
 
@@ -160,6 +161,13 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
 
   const size_t n = grid.cellCount();
   const auto& g = model.grid;
+  // The product's size: a set is a bit a state, a leg's ranks 4 bytes.
+  const double states = double(n) * double(n) * double(agent.every);
+  if (states > double(kMaxProductStates))
+    return undecided("the game with the agent " + agent.name + " has " + std::to_string(uint64_t(states)) +
+                     " states (" + std::to_string(n) + " cells squared, times every " + std::to_string(agent.every) +
+                     "); the limit is " + std::to_string(kMaxProductStates),
+                     false);
   // The robot's cells: free, and where every G conjunct holds (in the
   // prediction; the agent does not change facts or objects). A G conjunct
   // that reads where the agent is holds per state: below.
@@ -314,7 +322,12 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
                  : !grid.isFree(c) ? "the robot starts at " + at + ", which is not free"
                                    : "the robot starts at " + at + ", where a G conjunct fails (with " + b + ")";
     else if (!game.test(game.safety(safe), c, a0.cell, a0.phase))
-      w.reason = "from " + at + " with " + b + ", the agent can force a meeting or a G conjunct's cells, whatever the robot does";
+      w.reason = "from " + at + " with " + b + ", the agent can force a meeting" +
+                 (std::any_of(spec.items.begin(), spec.items.end(),
+                              [](const auto& i) { return i.kind == lang::ConjunctKind::Safety && !i.body.atoms().empty(); })
+                      ? " or a G conjunct's cells"
+                      : "") +
+                 ", whatever the robot does";
     else if (!cycle.empty() && !game.test(terminal, c, a0.cell, a0.phase) && fLegs == 0)
       w.reason = "from " + at + " with " + b + ", the agent can keep the robot from visiting every G F goal for ever";
     else {

@@ -70,10 +70,18 @@ class AgentPlan {
   ProductGame game_;
   std::vector<Leg> legs_;
   ProductSet first_;
-  // Per leg, solved when first asked; the 8 most recent are kept.
+  // Per leg, solved when first asked (one attractor); the most recent
+  // kKeptLegs are kept: 4 bytes a state each (134 MB at 64×64, beast every
+  // other step), and a cycle moves on to the next leg only at a goal.
+  static constexpr size_t kKeptLegs = 3;
   std::map<size_t, std::vector<uint32_t>> ranks_;
   std::vector<size_t> recent_;
 };
+
+// The largest product solved: 6·10^8 states (128×128 with a beast that
+// moves every other step: 5.4·10^8). A set takes 75 MB there, a leg's ranks
+// 2.4 GB (3 kept: AgentPlan); beyond, the mission is UNDECIDED with the count.
+inline constexpr uint64_t kMaxProductStates = 600'000'000;
 
 struct AgentRequest {
   const WinningRequest* base = nullptr;   // the world, the mission, the robot's start cells

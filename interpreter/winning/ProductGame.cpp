@@ -101,7 +101,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     if (col + 1 < spec_.cols) setBit(notLastCol_.data(), c);
     if (col > 0) setBit(notFirstCol_.data(), c);
   }
-  assert(spec_.touch < 1);
+  assert(spec_.touch < 1 - 1e-7 && "centres a cell apart must not count as touching");
   assert(spec_.robotOkByAgent.empty() || spec_.robotOkByAgent.size() == n * wpb_);
   if (spec_.touch > 0) {
     // The agent at offset (oy, ox) from the robot, up to 2 in each

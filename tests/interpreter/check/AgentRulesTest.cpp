@@ -10,12 +10,15 @@ namespace {
 using test::gridViolationsOf;
 using Lines = std::vector<std::string>;
 
-const std::string kAgentWorld =
-    R"J({"t":0,"ev":"world","rows":3,"cols":4,"cell":1.0,"moves":8,"blocked":[[2,2]],)J"
-    R"J("regions":{"yard":[[3,2],[3,3],[3,4]]},"slippery":[],)J"
-    R"J("tick":0.1,"inputs":[],"robots":[{"name":"R","radius":0.3,"speed":1.0}],)J"
-    R"J("agents":[{"name":"B","cell":[3,4],"radius":0.3,"moves":8,"every":1}]})J"
-    "\n";
+// The world line, with B starting in (r, c).
+std::string agentWorld(int r, int c) {
+  return R"J({"t":0,"ev":"world","rows":3,"cols":4,"cell":1.0,"moves":8,"blocked":[[2,2]],)J"
+         R"J("regions":{"yard":[[3,2],[3,3],[3,4]]},"slippery":[],)J"
+         R"J("tick":0.1,"inputs":[],"robots":[{"name":"R","radius":0.3,"speed":1.0}],)J"
+         R"J("agents":[{"name":"B","cell":[)J" + std::to_string(r) + "," + std::to_string(c) +
+         R"J(],"radius":0.3,"moves":8,"every":1}]})J" "\n";
+}
+const std::string kAgentWorld = agentWorld(3, 4);
 
 std::string line(const std::string& json) { return json + "\n"; }
 std::string robotAt(double t, int r, int c) {
@@ -53,7 +56,7 @@ TEST(AgentRules, TheRobotStepsOntoTheAgent) {
 
 TEST(AgentRules, CrossingDiagonalsTouch) {
   // R (1,3) -> (2,4) and B (2,3) -> (1,4): the centres meet half way.
-  EXPECT_EQ(gridViolationsOf(kAgentWorld + robotAt(0, 1, 3) + agentAt(0, 2, 3) + step(0, 1, 3, 2, 4) + agentAt(1, 1, 4)),
+  EXPECT_EQ(gridViolationsOf(agentWorld(2, 3) + robotAt(0, 1, 3) + agentAt(0, 2, 3) + step(0, 1, 3, 2, 4) + agentAt(1, 1, 4)),
             Lines{"line 6: collision: R moving (1,3) -> (2,4) touches the agent B moving (2,3) -> (1,4)"});
 }
 
@@ -61,8 +64,8 @@ TEST(AgentRules, PassingADiagonalNeighbourTouchesWhenWide) {
   // R (1,3) -> (2,4) passes B standing at (1,4) at 0.71 m: free with 0.3 + 0.3 m,
   // a touch with 0.45 + 0.45 m.
   const std::string trace = robotAt(0, 1, 3) + agentAt(0, 1, 4) + step(0, 1, 3, 2, 4) + robotAt(3, 2, 4);
-  EXPECT_EQ(gridViolationsOf(kAgentWorld + trace), Lines{});
-  std::string wide = kAgentWorld;
+  EXPECT_EQ(gridViolationsOf(agentWorld(1, 4) + trace), Lines{});
+  std::string wide = agentWorld(1, 4);
   wide.replace(wide.find("\"radius\":0.3"), 12, "\"radius\":0.45");
   wide.replace(wide.find("\"radius\":0.3"), 12, "\"radius\":0.45");
   EXPECT_EQ(gridViolationsOf(wide + trace),
@@ -89,6 +92,21 @@ TEST(AgentRules, AnUnknownAgent) {
 TEST(AgentRules, TheAgentStepsWhileTheRobotIsBetweenCells) {
   EXPECT_EQ(gridViolationsOf(kStart + move(0, 1, 1, 1, 2) + agentAt(0.5, 3, 3)),
             Lines{"line 5: the agent B steps while R is between cells (out of step)"});
+}
+
+TEST(AgentRules, TheAgentMovesTwiceAtOneInstant) {
+  // A two-cell jump written as two one-cell lines at one t (found in review).
+  EXPECT_EQ(gridViolationsOf(kStart + agentAt(1, 3, 3) + agentAt(1, 3, 2)),
+            Lines{"line 5: the agent B moves twice at t=1.0"});
+}
+
+TEST(AgentRules, TheAgentStartsWhereTheWorldLineSays) {
+  EXPECT_EQ(gridViolationsOf(kAgentWorld + robotAt(0, 1, 1) + agentAt(0, 3, 3)),
+            Lines{"line 3: the agent B is first in (3,3), but the world line starts it in (3,4)"});
+}
+
+TEST(AgentRules, TheRobotPlacedOnTheAgentMeetsIt) {
+  EXPECT_EQ(gridViolationsOf(kStart + kAgentWorld + robotAt(1, 3, 4)), Lines{"line 5: R meets the agent B in (3,4)"});
 }
 
 // Atoms that read the agent (docs/trace-check.md): near(R, B) a king's move
