@@ -14,7 +14,7 @@
 // mission kept).
 //
 // BTSYNTH_AGENT_WORLDS=N runs N worlds (default 300: the suite's short
-// mode; docs/testing.md reports a long run).
+// mode; docs/semantics.md reports the long runs).
 #include <gtest/gtest.h>
 
 #include <algorithm>

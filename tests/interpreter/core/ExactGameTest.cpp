@@ -10,7 +10,7 @@
 // are re-checked against brute-force fixpoints.
 //
 // BTSYNTH_EXACT_WORLDS=N runs N worlds (default 2000: the suite's short
-// mode; docs/testing.md reports a long run).
+// mode; docs/semantics.md reports the long runs).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
