@@ -171,13 +171,17 @@ remove fact ATOM
   cell or waits one step, the agent makes one move of its set (4 or 8
   neighbours, default the world's, or stays), on one step in K (default 1).
   `in REGION` keeps it inside a region's cells. Free (the default), it may
-  take any allowed move; `chases ROBOT` makes it step towards the robot in
-  every coordinate where it is 2 or more cells away. Its footprint is a
-  cylinder of radius R metres (default 0.3): the robot must never touch it,
-  so every mission keeps away from it by construction. Missions are solved
+  take any allowed move, and missions must win whatever it does (runs draw
+  its moves at random; --slides worst picks the most hurtful); `chases
+  ROBOT` makes it step towards the robot in every coordinate where it is 2
+  or more cells away. Its footprint is a cylinder of radius R metres
+  (default 0.3): the robot must never touch it, so every mission keeps away
+  from it by construction. Missions are solved
   as one game over the robot's and the agent's cells; one agent per world.
   G conjuncts may read it: at(B, p), near(R, B) (a king's move apart or one
-  cell) and meets(R, B), e.g. G !near(R, B).
+  cell) and meets(R, B), e.g. G !near(R, B). With an agent, missions of G, F
+  and G F conjuncts whose plans are moves are solved; other forms (responses,
+  reactions, actions such as Pick) are reported UNDECIDED.
 
   Examples:
     agent B at (7,8) moves 8 every 2 steps chases R

@@ -119,7 +119,8 @@ std::string SessionState::sessionScript() const {
   for (size_t i = 0; i < model_.agents.size(); ++i) {
     const Agent& a = model_.agents[i];
     if (exec_->agentState().phase != 0)
-      out += "# " + a.name + " was " + std::to_string(exec_->agentState().phase) + " steps into its wait; it starts over\n";
+      out += "# " + a.name + " was " + std::to_string(exec_->agentState().phase) +
+             (exec_->agentState().phase == 1 ? " step" : " steps") + " into its wait; it starts over\n";
     out += "agent " + a.name + " at " + cellText(exec_->agentNext(i));
     if (a.radius != 0.3) out += " radius " + number(a.radius);
     out += std::string(" moves ") + (a.moves8 ? "8" : "4");

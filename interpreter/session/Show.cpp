@@ -59,6 +59,12 @@ void SessionState::showWinning(const MissionRecord& m) {
   const auto& w = m.winning;
   out_ << "winning set of " << m.name << ": " << w.winning.count() << " cells, "
        << (w.realizable ? "realizable" : "unrealizable: " + w.reason) << '\n';
+  // With an agent W is a slice of the product: for where the agent stood
+  // when the mission was decided (found in a new user's trial).
+  if (w.agentStart && !model_.agents.empty())
+    out_ << "(W for " << model_.agents.front().name << " at " << cellText(*w.agentStart)
+         << ", where it stood when " << m.name << " was decided; 'snapshot \"w.png\" with winning " << m.name
+         << "' draws it for where it is now)\n";
   if (w.why.size() > 1) {
     out_ << "why, step by step from the start:\n";
     for (size_t i = 0; i < w.why.size(); ++i) out_ << "  " << i + 1 << ". " << w.why[i] << '\n';
