@@ -134,15 +134,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
     for (uint32_t c = 0; c < n; ++c) {
       if (!spec_.robotFree[c]) continue;
       std::vector<uint32_t> all;
-      const int32_t rr = int32_t(c) / spec_.cols, rc = int32_t(c) % spec_.cols;
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          if ((dr == 0 && dc == 0) || (!spec_.robotMoves8 && dr != 0 && dc != 0)) continue;
-          const int32_t nr = rr + dr, nc = rc + dc;
-          if (nr < 0 || nc < 0 || nr >= spec_.rows || nc >= spec_.cols) continue;
-          const uint32_t m = uint32_t(nr * spec_.cols + nc);
-          if (spec_.robotFree[m]) all.push_back(m);
-        }
+      forEachFreeNeighbour(c, [&](uint32_t m) { all.push_back(m); });
       std::vector<uint32_t> given = spec_.robotMoves[c];
       std::sort(given.begin(), given.end());
       if (given != all) irregular_.push_back(c);

@@ -127,6 +127,11 @@ class ProductGame {
       for (uint32_t n : spec_.robotMoves[r]) f(n);
       return;
     }
+    forEachFreeNeighbour(r, f);
+  }
+  // The free cells one robot move (4 or 8 neighbours) from r, without the
+  // world's forbidden moves: f(n) for each, in row-major order.
+  template <class F> void forEachFreeNeighbour(uint32_t r, F&& f) const {
     const int32_t rr = int32_t(r) / spec_.cols, rc = int32_t(r) % spec_.cols;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {

@@ -32,14 +32,7 @@
 namespace btsynth::interp::test {
 namespace {
 
-uint32_t worldCount() {
-  if (const char* n = std::getenv("BTSYNTH_AGENT_WORLDS")) return uint32_t(std::strtoul(n, nullptr, 10));
-  return 300;
-}
-
-std::string cellText(int32_t cols, uint32_t c) {
-  return "(" + std::to_string(c / uint32_t(cols) + 1) + "," + std::to_string(c % uint32_t(cols) + 1) + ")";
-}
+uint32_t worldCount() { return caseCount("BTSYNTH_AGENT_WORLDS", 300); }
 
 struct Scene {
   int32_t rows = 0, cols = 0;

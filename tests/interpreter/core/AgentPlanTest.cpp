@@ -176,7 +176,9 @@ TEST(AgentPlan, EveryMoveMakesProgressWhateverTheBeastDoes) {
               const AgentState next{a2, (ph + 1) % 2};
               ASSERT_NE(a2, *to);
               ASSERT_TRUE(plan.wins(*to, next));
-              if (here > 0) ASSERT_LT(plan.rank(goal, *to, next), here);
+              if (here > 0) {
+                ASSERT_LT(plan.rank(goal, *to, next), here);
+              }
             }
             ++checked;
           }

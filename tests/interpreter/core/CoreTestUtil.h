@@ -3,6 +3,8 @@
 // (row, col), and a Session run that captures its transcript.
 #pragma once
 
+#include <cstdint>
+#include <cstdlib>
 #include <initializer_list>
 #include <memory>
 #include <sstream>
@@ -18,6 +20,18 @@
 #include "world/GridWorld.h"
 
 namespace btsynth::interp::test {
+
+// The number of random cases a property test draws: the environment
+// variable `name` (its long mode) or `fallback` (the suite's short mode).
+inline uint32_t caseCount(const char* name, uint32_t fallback) {
+  if (const char* n = std::getenv(name)) return uint32_t(std::strtoul(n, nullptr, 10));
+  return fallback;
+}
+
+// Cell c of a row-major grid with `cols` columns as the language writes it, "(row,col)".
+inline std::string cellText(int32_t cols, uint32_t c) {
+  return "(" + std::to_string(c / uint32_t(cols) + 1) + "," + std::to_string(c % uint32_t(cols) + 1) + ")";
+}
 
 // A grid drawn row by row, row 1 first: '.' free, '#' a whole-cell
 // obstacle, '~' slippery. The game keeps a reference to the world, so both

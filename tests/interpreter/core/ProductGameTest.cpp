@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "CoreTestUtil.h"
 #include "interpreter/winning/ProductGame.h"
 
 namespace btsynth::interp::test {
@@ -219,10 +220,7 @@ TEST(ProductGame, ARegionConfinesTheAgentAndACorridorIsBarred) {
 
 // ---- Against the explicit-state solver ----------------------------------------------
 
-uint32_t gameCount() {
-  if (const char* n = std::getenv("BTSYNTH_PRODUCT_GAMES")) return uint32_t(std::strtoul(n, nullptr, 10));
-  return 300;
-}
+uint32_t gameCount() { return caseCount("BTSYNTH_PRODUCT_GAMES", 300); }
 
 TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
   size_t winning = 0, states = 0, chase = 0, waits = 0;
