@@ -136,18 +136,22 @@ void Executor::placeObject(uint32_t object, CellIndex cell) {
   traceObjectAt(object, cell, true);
 }
 
-bool Executor::holdsAt(const StateFormula& f, CellIndex cell) const {
-  struct At final : WorldView {
-    const WorldView& now;
-    CellIndex cell;
-    At(const WorldView& n, CellIndex c) : now(n), cell(c) {}
-    CellIndex robotCell() const override { return cell; }
+bool Executor::holdsOnArrival(const StateFormula& f) const {
+  struct Arrival final : WorldView {
+    const Executor& now;
+    explicit Arrival(const Executor& n) : now(n) {}
+    CellIndex robotCell() const override { return now.restCell(); }
     std::optional<CellIndex> objectCell(uint32_t o) const override { return now.objectCell(o); }
     bool fact(uint32_t id) const override { return now.fact(id); }
     bool event(uint32_t id) const override { return now.event(id); }
     bool input(uint32_t id) const override { return now.input(id); }
+    std::optional<CellIndex> agentCell(uint32_t agent) const override {
+      if (!now.agentCell(agent)) return std::nullopt;
+      return now.agentNext(agent);
+    }
+    int32_t gridColumns() const override { return now.gridColumns(); }
   };
-  return f.eval(At(static_cast<const WorldView&>(*this), cell));
+  return f.eval(Arrival(*this));
 }
 
 void Executor::unplaceObject(uint32_t object) {
@@ -230,6 +234,7 @@ void Executor::startNextMission() {
   say(active_->name + " starts");
   active_->witnessed.assign(active_->classified.conjuncts.size(), 0);
   active_->triggered.assign(active_->classified.conjuncts.size(), 0);
+  active_->due.assign(active_->classified.conjuncts.size(), 0);
   latches_.assign(active_->synth.reactions.size(), {});
   buildEngine();
 }
@@ -349,12 +354,24 @@ const Attractor* Executor::strategyFor(uint32_t action) const {
 }
 
 void Executor::notePersist() {
+  if (active_) notePersist(active_->pending ? active_->pending->spec : active_->spec);
+}
+
+void Executor::notePersist(const MissionSpec& spec) {
   if (!active_) return;
   MissionRecord& m = *active_;
-  for (const auto& item : m.spec.items)
+  for (const auto& item : spec.items)
     if (item.kind == lang::ConjunctKind::PersistResponse && item.conjunct < m.triggered.size() &&
         !m.triggered[item.conjunct] && item.trigger.eval(*this))
       m.triggered[item.conjunct] = 1;
+}
+
+void Executor::noteDue() {
+  MissionRecord& m = *active_;
+  std::fill(m.due.begin(), m.due.end(), 0);
+  for (const auto& item : m.spec.items)
+    if (item.kind == lang::ConjunctKind::NextResponse && item.conjunct < m.due.size() && item.trigger.eval(*this))
+      m.due[item.conjunct] = 1;
 }
 
 void Executor::noteWitnessed() {
@@ -414,7 +431,15 @@ void Executor::tickOnce() {
     setInput(input, value);
   }
   settle();
-  if (!active_ && !queue_.empty()) startNextMission();
+  // A queued mission starts with the robot at rest: the one before may end
+  // while a move it started is in flight (a next-step response's push at
+  // its last tick), and a tree ticked mid-move took the departed cell for
+  // where the robot is (found by the session property test: a goal
+  // "witnessed" in transit, the next action's precondition gone on arrival,
+  // the tree failed).
+  if (!active_ && !queue_.empty() && !moving_) startNextMission();
+  // The mission deciding at this tick (the robot at rest: a decision point).
+  const MissionRecord* deciding = active_ && engine_ && !moving_ ? active_ : nullptr;
   if (active_ && engine_) {
     // Reactions G (q -> F s). A rising q triggers at once, unless this
     // reaction has answered since the main tree last made progress (a goal
@@ -452,7 +477,11 @@ void Executor::tickOnce() {
     // again when it ends, not at every tick of it (each would count a cycle).
     const bool stale = (active_->pending && moving_) || (hold_step_ && moving_);
     const bool atRest = !moving_;
-    if (!stale) notePersist();   // q now: the strategy of the right phase decides this tick
+    // q now: the strategy of the right phase decides this tick. Also while
+    // the tree is stale: q held at this observation whatever the tree does
+    // (found in review: a q raised during a move with a re-plan waiting was
+    // never noted, and the re-plan let s go).
+    notePersist();
     bt::Status s = stale ? bt::Status::Running : engine_->tick();
     if (trace_nodes_ && !stale)
       if (check::NodesEvent e = node_trace_.changes(*engine_); !e.set.empty()) trace_.nodes(time(), e);
@@ -520,6 +549,10 @@ void Executor::tickOnce() {
           hold_step_ = true;
         }
   }
+  // The lines of this time are written (the changes made at it came before
+  // this tick): at a decision point the next-step responses whose q holds
+  // are owed at the next one.
+  if (deciding && deciding == active_) noteDue();
   // The physics of this tick: the robot moves from now to now + 0.1 s.
   ++now_;
   if (moving_) {

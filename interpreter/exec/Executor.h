@@ -82,8 +82,13 @@ class Executor final : private bt::Host, private WorldView {
   const std::vector<uint8_t>& facts() const { return facts_; }
   // A state formula in the state now (for checks before a change commits).
   bool holdsNow(const StateFormula& f) const { return f.eval(*this); }
-  // The same with the robot in `cell` (the cell it is arriving at, mid-move).
-  bool holdsAt(const StateFormula& f, CellIndex cell) const;
+  // The same in the state the step in progress ends in: the robot in the
+  // cell it is arriving at and each agent at the end of its step (at rest:
+  // the state now).
+  bool holdsOnArrival(const StateFormula& f) const;
+  // G (q -> G s) whose q holds now (in `spec`, the running mission's as a
+  // change would leave it): noted as held (MissionRecord::triggered).
+  void notePersist(const MissionSpec& spec);
   void setFact(uint32_t fact, bool value);
   void setInput(uint32_t input, bool value);
   void scheduleInput(uint64_t tick, uint32_t input, bool value);
@@ -180,8 +185,13 @@ class Executor final : private bt::Host, private WorldView {
   void haltAll();
   void noteWitnessed();
   // G (q -> G s) solved in two phases: note a q that holds now
-  // (MissionRecord::triggered); the phase the strategy comes from.
+  // (MissionRecord::triggered), read with the plan the next decision takes
+  // (a re-plan waiting for the robot's arrival has the world's new cells);
+  // the phase the strategy comes from.
   void notePersist();
+  // The decision point's group closes: note the next-step responses now
+  // owed (MissionRecord::due).
+  void noteDue();
   const WinningResult& phase() const;
   const Attractor* strategyFor(uint32_t action) const;
   void say(const std::string& line);

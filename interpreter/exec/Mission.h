@@ -53,6 +53,12 @@ struct MissionRecord : MissionPlan {
   // the mission started: s is kept from then on (the second phase of its
   // strategy; a re-plan keeps it as G s).
   std::vector<uint8_t> triggered;
+  // Per conjunct: a next-step response G (q -> X s) whose q held at the
+  // robot's last decision point (an at-rest observation, docs/trace-check.md):
+  // s is owed at the next one. Noted as the decision point's group of lines
+  // closes (Executor::tickOnce), so it reads the state every line of that
+  // time made, as the checker does.
+  std::vector<uint8_t> due;
   // For an unrealizable mission: how many changes the session had made when
   // it was refused (its counter-strategy is for that world).
   uint64_t changesAtVerdict = 0;

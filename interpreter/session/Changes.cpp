@@ -182,8 +182,16 @@ void SessionState::reportChange(const ChangeOutcome& o) {
 
 std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(const lang::Statement& s,
                                                                                 Change change) {
+  // 1. The running mission, from where the robot is (or is arriving).
+  MissionRecord* running = runningMission();
+  // A G (q -> G s) whose q the change makes hold now has held (this is an
+  // observation): the re-plan keeps s (found in review: it was planned as
+  // if q had not held, and let the robot into s's cells). Put back if the
+  // change is refused.
+  const std::vector<uint8_t> triggeredBefore = running ? running->triggered : std::vector<uint8_t>{};
   auto refuse = [&](Diagnostic d) -> std::variant<ChangeOutcome, Diagnostic> {
     change.undo();
+    if (running) running->triggered = triggeredBefore;
     return d;
   };
   auto interrupted = [&](const std::string& name) {
@@ -213,8 +221,6 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                      cellText(c) + " outside its region " + *r));
     }
 
-  // 1. The running mission, from where the robot is (or is arriving).
-  MissionRecord* running = runningMission();
   std::unique_ptr<PendingPlan> runPlan;
   // A change that breaks a safety conjunct of the running mission in the
   // state now (a fact it forbids) is the statement's own violation, not
@@ -223,28 +229,33 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // until then).
   const bool touched = running && touches(*running, change);
   if (touched) {
-    // Mid-move the robot is committed to the cell it is arriving at: the
-    // conjunct must hold there too, and a next-step response due now is
-    // answered there.
+    // Mid-move the robot is committed to the cell it is arriving at (and an
+    // agent to the end of its step): the conjunct must hold there too. A
+    // next-step response owed now (its q held at the last decision point,
+    // read then: MissionRecord::due) is answered where the robot is at
+    // rest now, or mid-move where it arrives.
     auto spec = resolveSpec(running->classified);   // with the change: a region may have moved
-    const CellIndex here = exec_->robotCell(), arriving = exec_->restCell();
-    if (auto* now = std::get_if<MissionSpec>(&spec))
+    const CellIndex arriving = exec_->restCell();
+    if (auto* now = std::get_if<MissionSpec>(&spec)) {
+      exec_->notePersist(*now);
       for (const auto& item : now->items) {
-        // G (q -> G s) binds only once q has held (or holds here).
-        const bool persistBinds =
-            item.kind == lang::ConjunctKind::PersistResponse &&
-            ((item.conjunct < running->triggered.size() && running->triggered[item.conjunct]) ||
-             exec_->holdsAt(item.trigger, here) || exec_->holdsAt(item.trigger, arriving));
-        const bool safety = item.kind == lang::ConjunctKind::Safety || persistBinds;
-        bool broken = safety && (!exec_->holdsAt(item.body, here) || !exec_->holdsAt(item.body, arriving));
-        if (item.kind == lang::ConjunctKind::NextResponse && exec_->moving())
-          broken = exec_->holdsAt(item.trigger, here) && !exec_->holdsAt(item.body, arriving);
-        if (broken)
+        auto owed = [&](const std::vector<uint8_t>& flags) { return item.conjunct < flags.size() && flags[item.conjunct]; };
+        bool now = false, onArrival = false;   // broken in the state now, where the step ends
+        if (item.kind == lang::ConjunctKind::Safety ||
+            (item.kind == lang::ConjunctKind::PersistResponse &&
+             (owed(running->triggered) || exec_->holdsOnArrival(item.trigger)))) {
+          now = !exec_->holdsNow(item.body);
+          onArrival = !exec_->holdsOnArrival(item.body);
+        }
+        if (item.kind == lang::ConjunctKind::NextResponse && owed(running->due)) onArrival = !exec_->holdsOnArrival(item.body);
+        if (now || onArrival)
           return refuse(Diagnostic::error(s.range, "this would violate " + item.text + " of the running mission " +
-                                                       running->name + (exec_->moving() ? " when " +
-                                                       model_.robot->name + " arrives in " + cellText(arriving)
-                                                                                    : std::string(" now"))));
+                                                       running->name +
+                                                       (now || !exec_->moving() ? std::string(" now")
+                                                                                : " when " + model_.robot->name +
+                                                                                      " arrives in " + cellText(arriving))));
       }
+    }
   }
   if (touched && running->status == MissionRecord::Status::Running) {
     runPlan = planFromNow(*running, change.cause);

@@ -79,6 +79,9 @@ class ScriptMaker {
     static const char* kAgentForms[] = {
         "F T1", "G !Z1 & F T2", "G !Z1 & G !Z2 & F T1 & F T2", "G !Z1 & G F T1 & G F T2", "G F T3",
         "F T1 & G F T2", "G !Z2 & F T3 & F T1",
+        // G conjuncts that read the agent (the change checks read it where
+        // it is and where its step ends: found in review).
+        "G !(at(B, Z1) & Z1) & F T1", "G (near(R, B) -> !Z2) & G F T1 & G F T2",
     };
     if (agent_ && pick(0, 5) != 0) return kAgentForms[pick(0, int(std::size(kAgentForms)) - 1)];
     static const char* kForms[] = {
@@ -99,6 +102,10 @@ class ScriptMaker {
         // re-plans must keep the latch).
         "G (T2 -> G !Z1) & F T2 & F T1",
         "G (T3 -> G !Z2) & G F T3 & G F T1",
+        // A next-step response on a place: owed where the robot arrives
+        // (or, at rest, at the next tick) whatever a change does to q.
+        "G (T2 -> X !Z1) & F T1",
+        "G (T3 -> X !Z2) & G F T3 & G F T1",
         "F T1 & F went(R)",
         "G !ready(R) & F T2",
     };
@@ -120,6 +127,14 @@ class ScriptMaker {
       case 13: return "step " + std::to_string(pick(1, 7));
       case 14: return std::string("set ") + (coin() ? "alarm" : "i1") + (coin() ? " true" : " false");
       case 18: return "region T" + std::to_string(pick(1, 3)) + " = " + cell();   // redefined
+      case 15: case 22: {
+        // Redefined onto the robot's cell and the one it is arriving at
+        // (@here, @next: filled in from the last run's report), where a
+        // change meets the running mission's commitments (found in review).
+        static const char* kNames[] = {"Z1", "Z2", "T2", "T3"};
+        static const char* kAims[] = {"@here", "@next", "@here @next"};
+        return std::string("region ") + kNames[pick(0, 3)] + " = " + kAims[pick(0, 2)] + (coin() ? " " + cell() : "");
+      }
       case 19: return objects_ ? "object O" + std::to_string(pick(1, objects_)) + " at " + cell() : "step";   // moved
       case 20: return objects_ ? "remove object O" + std::to_string(pick(1, objects_)) : "step";
       case 21: return "remove fact ready(R)";
@@ -132,6 +147,27 @@ class ScriptMaker {
   int rows_ = 3, cols_ = 3;
   int walls_ = 0, objects_ = 0, missions_ = 0;
 };
+
+// @here and @next in a statement: the robot's cell and the cell it is
+// arriving at, as the last "ran N ticks ...; R at (r,c) (moving to (r,c))"
+// report said ((1,1) before any).
+void fillAims(std::string& statement, const std::string& output) {
+  if (statement.find('@') == std::string::npos) return;
+  std::string here = "(1,1)", next;
+  const size_t at = output.rfind("; R at (");
+  if (at != std::string::npos) {
+    const size_t open = at + 7, close = output.find(')', open);
+    here = output.substr(open, close - open + 1);
+    const std::string moving = " (moving to (";
+    if (output.compare(close + 1, moving.size(), moving) == 0) {
+      const size_t o2 = close + moving.size(), c2 = output.find(')', o2);
+      next = output.substr(o2, c2 - o2 + 1);
+    }
+  }
+  if (next.empty()) next = here;
+  for (auto [key, value] : {std::pair<std::string, std::string>{"@here", here}, {"@next", next}})
+    for (size_t i; (i = statement.find(key)) != std::string::npos;) statement.replace(i, key.size(), value);
+}
 
 uint64_t sessionCount() {
   if (const char* n = std::getenv("BTSYNTH_SESSIONS")) return std::strtoull(n, nullptr, 10);
@@ -153,8 +189,10 @@ void checkRandomSessions(bool withAgent, uint64_t count) {
     {
       Session session(options, out, err);
       ASSERT_FALSE(session.startupError()) << *session.startupError();
-      for (const std::string& statement : script)
+      for (std::string statement : script) {
+        fillAims(statement, out.str());
         session.runSource(lang::SourceBuffer("<session>", statement));   // errors are allowed: they change nothing
+      }
     }
     check::TraceParseResult parsed = check::parseTraceFile(trace.string());
     check::TraceCheckResult checked = check::checkTrace(parsed, "session");
