@@ -136,23 +136,26 @@ void Executor::placeObject(uint32_t object, CellIndex cell) {
   traceObjectAt(object, cell, true);
 }
 
-bool Executor::holdsOnArrival(const StateFormula& f) const {
-  struct Arrival final : WorldView {
-    const Executor& now;
-    explicit Arrival(const Executor& n) : now(n) {}
-    CellIndex robotCell() const override { return now.restCell(); }
-    std::optional<CellIndex> objectCell(uint32_t o) const override { return now.objectCell(o); }
-    bool fact(uint32_t id) const override { return now.fact(id); }
-    bool event(uint32_t id) const override { return now.event(id); }
-    bool input(uint32_t id) const override { return now.input(id); }
-    std::optional<CellIndex> agentCell(uint32_t agent) const override {
-      if (!now.agentCell(agent)) return std::nullopt;
-      return now.agentNext(agent);
-    }
-    int32_t gridColumns() const override { return now.gridColumns(); }
-  };
-  return f.eval(Arrival(*this));
-}
+namespace {
+// The state the step in progress ends in (Executor::holdsOnArrival).
+struct Arrival final : WorldView {
+  const Executor& now;
+  explicit Arrival(const Executor& n) : now(n) {}
+  CellIndex robotCell() const override { return now.restCell(); }
+  std::optional<CellIndex> objectCell(uint32_t o) const override { return now.objectCell(o); }
+  bool fact(uint32_t id) const override { return now.fact(id); }
+  bool event(uint32_t id) const override { return now.event(id); }
+  bool input(uint32_t id) const override { return now.input(id); }
+  std::optional<CellIndex> agentCell(uint32_t agent) const override {
+    if (!now.agentCell(agent)) return std::nullopt;
+    return now.agentNext(agent);
+  }
+  int32_t gridColumns() const override { return now.gridColumns(); }
+};
+}  // namespace
+
+bool Executor::holdsOnArrival(const StateFormula& f) const { return f.eval(Arrival(*this)); }
+bool Executor::mayHoldOnArrival(const StateFormula& f) const { return f.mayHoldForSomeInputs(Arrival(*this)); }
 
 void Executor::unplaceObject(uint32_t object) {
   if (object >= objects_.size() || !objects_[object]) return;

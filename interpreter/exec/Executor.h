@@ -86,6 +86,10 @@ class Executor final : private bt::Host, private WorldView {
   // cell it is arriving at and each agent at the end of its step (at rest:
   // the state now).
   bool holdsOnArrival(const StateFormula& f) const;
+  // Whether f may hold now, or where the step ends, for some values of the
+  // inputs (StateFormula::mayHoldForSomeInputs).
+  bool mayHoldNow(const StateFormula& f) const { return f.mayHoldForSomeInputs(*this); }
+  bool mayHoldOnArrival(const StateFormula& f) const;
   // G (q -> G s) whose q holds now (in `spec`, the running mission's as a
   // change would leave it): noted as held (MissionRecord::triggered).
   void notePersist(const MissionSpec& spec);

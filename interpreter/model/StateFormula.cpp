@@ -58,6 +58,13 @@ bool StateFormula::eval(const WorldView& w) const {
   return evalWith([&w](const AtomRef& a) { return evalAtom(a, w); });
 }
 
+bool StateFormula::mayHoldForSomeInputs(const WorldView& w) const {
+  return evalPartial([&w](const AtomRef& a) {
+           if (a.kind == AtomRef::Kind::Input) return Tri::Unknown;
+           return evalAtom(a, w) ? Tri::True : Tri::False;
+         }) != Tri::False;
+}
+
 bool StateFormula::mentions(AtomRef::Kind k) const {
   for (const auto& a : atoms_)
     if (a.kind == k) return true;

@@ -77,6 +77,10 @@ class StateFormula {
   void setRoot(uint32_t r) { root_ = r; }
 
   bool eval(const WorldView& w) const;
+  // Whether it may hold in w for some values of the inputs (w's own are not
+  // read): three-valued, so true unless the other atoms rule it out — what
+  // a check must assume of a q the environment can raise at any time.
+  bool mayHoldForSomeInputs(const WorldView& w) const;
   // Evaluates with `value(atom)` for each atom: for predictions and for
   // whole-grid evaluation, where a WorldView would be too narrow. One pass
   // over the array, kids before parents: each shared node is evaluated

@@ -231,6 +231,10 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   if (touched) {
     // Mid-move the robot is committed to the cell it is arriving at (and an
     // agent to the end of its step): the conjunct must hold there too. A
+    // G (q -> G s) binds where q has held or may hold now or there: an
+    // input in q may rise at any observation (found by the session
+    // property test: Z2 moved onto the cell the robot was leaving, then
+    // `set i1 true` violated G (i1 -> G !Z2) at once). A
     // next-step response owed now (its q held at the last decision point,
     // read then: MissionRecord::due) is answered where the robot is at
     // rest now, or mid-move where it arrives.
@@ -243,7 +247,8 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
         bool now = false, onArrival = false;   // broken in the state now, where the step ends
         if (item.kind == lang::ConjunctKind::Safety ||
             (item.kind == lang::ConjunctKind::PersistResponse &&
-             (owed(running->triggered) || exec_->holdsOnArrival(item.trigger)))) {
+             (owed(running->triggered) || exec_->mayHoldNow(item.trigger) ||
+              exec_->mayHoldOnArrival(item.trigger)))) {
           now = !exec_->holdsNow(item.body);
           onArrival = !exec_->holdsOnArrival(item.body);
         }
