@@ -90,6 +90,7 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
   const size_t n = cells();
   assert(spec_.robotFree.size() == n && spec_.agentFree.size() == n);
   wpb_ = (n + 63) / 64;
+  reach_ = size_t(spec_.cols) / 64 + 2;
   robotFree_.assign(wpb_, 0);
   notLastCol_.assign(wpb_, 0);
   notFirstCol_.assign(wpb_, 0);
@@ -240,21 +241,33 @@ template <class F> void ProductGame::forEachReader(size_t b, F&& f) const {
     f(blockOf(a2, phase));
 }
 
-// A worklist of blocks, every block at first: `step(b)` recomputes block b
-// and says whether it changed; then the blocks that read it come again.
+// A worklist of blocks, every block (all its words) at first: `step(b, w)`
+// recomputes words w of block b and returns the words that changed; the
+// blocks that read it come again, for the words near those. Sound because
+// a CPre word reads only the answers' words within reach_ of it: a word
+// not asked for again is still what its inputs give.
 template <class Step> void ProductGame::untilStable(Step&& step) const {
+  // Each queued block with the words to recompute (the union of what its
+  // readers' changes asked for).
   std::vector<uint8_t> queued(blocks(), 1);
+  std::vector<Words> pending(blocks(), Words{0, wpb_});
   std::deque<size_t> work;
   for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
   while (!work.empty()) {
     const size_t b = work.front();
     work.pop_front();
     queued[b] = 0;
-    if (!step(b)) continue;
+    const Words changed = step(b, pending[b]);
+    if (changed.empty()) continue;
+    const Words near = readersWords(changed);
     forEachReader(b, [&](size_t r) {
       if (!queued[r]) {
         queued[r] = 1;
+        pending[r] = near;
         work.push_back(r);
+      } else {
+        pending[r].lo = std::min(pending[r].lo, near.lo);
+        pending[r].hi = std::max(pending[r].hi, near.hi);
       }
     });
   }
@@ -304,9 +317,10 @@ bool ProductGame::cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_
   return wins;
 }
 
-void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
-  cpreWords(x, b, out, scratch);
-  andInto(out, robotFree_.data(), wpb_);   // the robot stands on a free cell
+void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch, Words w,
+                            const uint64_t* care) const {
+  cpreWords(x, b, out, scratch, w);
+  andInto(out + w.lo, robotFree_.data() + w.lo, w.hi - w.lo);   // the robot stands on a free cell
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
   if (!spec_.agentFree[a]) return;
   // The words' answer allows every move to a free neighbour and rules out
@@ -314,7 +328,9 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   // leaves out stays out, one it keeps may fall to the footprints or to the
   // moves the world forbids.
   auto fix = [&](uint32_t r) {
-    if ((out[r >> 6] >> (r & 63) & 1) && !cpreState(x, r, a, phase)) clearBit(out, r);
+    const size_t i = r >> 6;
+    if (i < w.lo || i >= w.hi || !(out[i] >> (r & 63) & 1) || (care && !(care[i] >> (r & 63) & 1))) return;
+    if (!cpreState(x, r, a, phase)) clearBit(out, r);
   };
   for (uint32_t r : irregular_) fix(r);
   const int32_t ar = int32_t(a) / spec_.cols, ac = int32_t(a) % spec_.cols;
@@ -324,30 +340,36 @@ void ProductGame::cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64
   }
 }
 
-void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const {
+void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch, Words w) const {
   const uint32_t phase = uint32_t(b / cells()), a = uint32_t(b % cells());
   if (!spec_.agentFree[a]) {
-    for (size_t i = 0; i < wpb_; ++i) out[i] = 0;
+    for (size_t i = w.lo; i < w.hi; ++i) out[i] = 0;
     return;
   }
+  // Everything below runs on the words g = [g.lo, g.hi) around w, as if the
+  // block ended there: a word of w reads at most reach_ - 1 words either
+  // side through the pull-back, so w comes out exact.
+  const Words g = readersWords(w);
+  const size_t gn = g.hi - g.lo;
   const uint32_t next = (phase + 1) % spec_.every;
   uint64_t* good = scratch;   // where the robot may move to: every answer keeps it in x, none meets it
-  for (size_t i = 0; i < wpb_; ++i) good[i] = 0;
-  // Words [lo, hi) only: a zone's robot cells lie in its rows' words.
+  for (size_t i = g.lo; i < g.hi; ++i) good[i] = 0;
+  // Words [lo, hi) only (within g): a zone's robot cells lie in its rows' words.
   auto answerSet = [&](const Answers& z, const uint64_t* zoneMask, size_t lo = 0, size_t hi = SIZE_MAX) {
-    hi = std::min(hi, wpb_);
+    lo = std::max(lo, g.lo);
+    hi = std::min(hi, g.hi);
     if (lo >= hi) return;
     const size_t n = hi - lo;
-    uint64_t* g = scratch + wpb_ + lo;
+    uint64_t* t = scratch + wpb_ + lo;
     const uint64_t* m = (zoneMask ? zoneMask : robotFree_.data()) + lo;
     // The first answer's block with the mask in one pass (no copy).
-    andOf(g, m, x.block(blockOf(z.cell[0], next)) + lo, n);
-    for (uint8_t k = 1; k < z.count; ++k) andInto(g, x.block(blockOf(z.cell[k], next)) + lo, n);
+    andOf(t, m, x.block(blockOf(z.cell[0], next)) + lo, n);
+    for (uint8_t k = 1; k < z.count; ++k) andInto(t, x.block(blockOf(z.cell[k], next)) + lo, n);
     for (uint8_t k = 0; k < z.count; ++k) {
       const uint32_t c = z.cell[k];   // the agent would move onto the robot
-      if ((c >> 6) >= lo && (c >> 6) < hi) clearBit(g - lo, c);
+      if ((c >> 6) >= lo && (c >> 6) < hi) clearBit(t - lo, c);
     }
-    orInto(good + lo, g, n);
+    orInto(good + lo, t, n);
   };
   if (phase != 0) {
     answerSet(answers_[a].zone[kWaitZone], nullptr);
@@ -372,7 +394,7 @@ void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64
       // Rows [rlo, rhi] are one run of bits; the columns a mask per (ac, zc).
       const size_t from = size_t(rlo[zr]) * size_t(spec_.cols), to = size_t(rhi[zr] + 1) * size_t(spec_.cols);
       const uint64_t* cm = colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_;
-      for (size_t i = 0; i < wpb_; ++i) {
+      for (size_t i = g.lo; i < g.hi; ++i) {
         const size_t lo = i * 64, hi = lo + 64;
         uint64_t run = 0;
         if (hi > from && lo < to) {
@@ -385,28 +407,30 @@ void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64
       answerSet(answers_[a].zone[z], mask, from / 64, (to + 63) / 64);
     }
   }
-  clearBit(good, a);   // the robot would move onto the agent
+  if ((a >> 6) >= g.lo && (a >> 6) < g.hi) clearBit(good, a);   // the robot would move onto the agent
   // Pulled back through the robot's moves. With 8 the moves are a row's
   // three cells then a column's three (the 3×3 box is their product): four
   // shifts, not eight. With 4: staying and one shift per direction.
   const int64_t cols = spec_.cols;
+  uint64_t* o = out + g.lo;
+  const uint64_t* gd = good + g.lo;
   if (spec_.robotMoves8) {
-    uint64_t* row = scratch + wpb_;
-    rowDilate(row, good, notLastCol_.data(), notFirstCol_.data(), wpb_);
-    colDilate(out, row, allCells_.data(), cols, wpb_);
+    uint64_t* row = scratch + wpb_ + g.lo;
+    rowDilate(row, gd, notLastCol_.data() + g.lo, notFirstCol_.data() + g.lo, gn);
+    colDilate(o, row, allCells_.data() + g.lo, cols, gn);
     return;
   }
-  for (size_t i = 0; i < wpb_; ++i) out[i] = good[i];
-  pullInto(out, good, notLastCol_.data(), wpb_, 1);
-  pullInto(out, good, notFirstCol_.data(), wpb_, -1);
-  pullInto(out, good, allCells_.data(), wpb_, cols);
-  pullInto(out, good, allCells_.data(), wpb_, -cols);
+  for (size_t i = 0; i < gn; ++i) o[i] = gd[i];
+  pullInto(o, gd, notLastCol_.data() + g.lo, gn, 1);
+  pullInto(o, gd, notFirstCol_.data() + g.lo, gn, -1);
+  pullInto(o, gd, allCells_.data() + g.lo, gn, cols);
+  pullInto(o, gd, allCells_.data() + g.lo, gn, -cols);
 }
 
 ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
   ProductSet out(blocks(), wpb_);
   std::vector<uint64_t> scratch(3 * wpb_);
-  for (size_t b = 0; b < blocks(); ++b) cpreBlock(x, b, out.block(b), scratch.data());
+  for (size_t b = 0; b < blocks(); ++b) cpreBlock(x, b, out.block(b), scratch.data(), Words{0, wpb_});
   if (stats) stats->blockUpdates += blocks();
   return out;
 }
@@ -437,25 +461,29 @@ ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet
   }
   // Chaotic iteration from the target: monotone, so it reaches the least
   // fixpoint. A block already holding all of `within` cannot grow.
-  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
+  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_), care(wpb_);
   size_t updates = 0;
-  untilStable([&](size_t b) {
+  untilStable([&](size_t b, Words words) {
     uint64_t* w = y.block(b);
     const uint64_t* s = within.block(b);
     bool full = true;
-    for (size_t i = 0; i < wpb_ && full; ++i) full = (s[i] & ~w[i]) == 0;
-    if (full) return false;
-    cpreBlock(y, b, next.data(), scratch.data());
+    for (size_t i = words.lo; i < words.hi && full; ++i) full = (s[i] & ~w[i]) == 0;
+    if (full) return Words{};
+    // A state already in y stays: its CPre is not asked for.
+    for (size_t i = words.lo; i < words.hi; ++i) care[i] = s[i] & ~w[i];
+    cpreBlock(y, b, next.data(), scratch.data(), words, care.data());
     ++updates;
-    bool grew = false;
-    for (size_t i = 0; i < wpb_; ++i) {
+    Words grew{wpb_, 0};
+    for (size_t i = words.lo; i < words.hi; ++i) {
       const uint64_t v = w[i] | (next[i] & s[i]);
-      if (rank && v != w[i]) {
+      if (v == w[i]) continue;
+      if (rank) {
         // Read from y before this update: every answer ranks lower.
         if (updates >= kNoRank) throw std::length_error("an attractor needs more than 2^32 block updates");
         for (uint64_t f = v & ~w[i]; f; f &= f - 1) (*rank)[b * n + i * 64 + size_t(std::countr_zero(f))] = uint32_t(updates);
       }
-      grew = grew || v != w[i];
+      grew.lo = std::min(grew.lo, i);
+      grew.hi = i + 1;
       w[i] = v;
     }
     return grew;
@@ -533,14 +561,17 @@ ProductSet ProductGame::safety(const ProductSet& good, ProductStats* stats) cons
   ProductSet x = good;
   std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
   size_t updates = 0;
-  untilStable([&](size_t b) {
-    cpreBlock(x, b, next.data(), scratch.data());
+  untilStable([&](size_t b, Words words) {
+    // A state already out stays out: its CPre is not asked for.
+    cpreBlock(x, b, next.data(), scratch.data(), words, x.block(b));
     ++updates;
     uint64_t* w = x.block(b);
-    bool shrank = false;
-    for (size_t i = 0; i < wpb_; ++i) {
+    Words shrank{wpb_, 0};
+    for (size_t i = words.lo; i < words.hi; ++i) {
       const uint64_t v = w[i] & next[i];
-      shrank = shrank || v != w[i];
+      if (v == w[i]) continue;
+      shrank.lo = std::min(shrank.lo, i);
+      shrank.hi = i + 1;
       w[i] = v;
     }
     return shrank;

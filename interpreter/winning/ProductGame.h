@@ -12,7 +12,9 @@
 // row-major words, so CPre runs 64 robot cells at a time, and a block's
 // CPre reads only the blocks of the agent's answers (the robot's cell
 // inner, the agent's outer). The fixpoints iterate over blocks with a
-// worklist: a block is recomputed only when a block it reads changed.
+// worklist: a block is recomputed only when a block it reads changed, and
+// only in the words near those that changed (a wave of the attractor
+// crosses a few of the robot's rows at a time).
 #pragma once
 
 #include <cstddef>
@@ -161,22 +163,38 @@ class ProductGame {
   };
   int zoneOf(uint32_t a, uint32_t r) const;
   size_t blocks() const { return cells() * spec_.every; }
-  // CPre of block b into out (wpb_ words): word-parallel, then the robot
-  // cells near the agent (touch > 0) and the irregular ones state by state.
-  void cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
+  // A range of a block's words, [lo, hi).
+  struct Words {
+    size_t lo = 0, hi = 0;
+    bool empty() const { return lo >= hi; }
+  };
+  // CPre of block b into out's words w (out has wpb_ words; the others are
+  // left undefined): word-parallel, then the robot cells near the agent
+  // (touch > 0) and the irregular ones state by state — only those in
+  // `care` (wpb_ words, or all): a fixpoint asks only for the states whose
+  // answer can change it (the attractor: those not yet in it).
+  void cpreBlock(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch, Words w,
+                 const uint64_t* care = nullptr) const;
   // CPre of one state, move by move.
   bool cpreState(const ProductSet& x, uint32_t r, uint32_t a, uint32_t phase) const;
-  // The word-parallel part.
-  void cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch) const;
+  // The word-parallel part, exact in words w.
+  void cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64_t* scratch, Words w) const;
+  // The words of a block's CPre that may change when words w of a block it
+  // reads changed: a robot move reaches cols + 1 cells, so reach_ words
+  // either side (the word-parallel pull-back reads that far too).
+  Words readersWords(Words w) const { return {w.lo > reach_ ? w.lo - reach_ : 0, std::min(wpb_, w.hi + reach_)}; }
   // The blocks whose CPre reads block b.
   template <class F> void forEachReader(size_t b, F&& f) const;
   ProductSet attractorImpl(const ProductSet& target, const ProductSet& within, ProductStats* stats,
                            std::vector<uint32_t>* rank) const;
-  // Runs `step` over a worklist of blocks until no block changes.
+  // Runs `step(b, words)` over a worklist of blocks until no block
+  // changes: step recomputes those words of block b and returns the range
+  // of its words that changed (empty: none).
   template <class Step> void untilStable(Step&& step) const;
 
   ProductSpec spec_;
   size_t wpb_ = 0;
+  size_t reach_ = 0;                         // readersWords' margin: cols / 64 + 2
   std::vector<uint64_t> robotFree_;          // wpb_ words
   std::vector<uint64_t> notLastCol_, notFirstCol_;   // masks for moves across a row's end
   std::vector<uint64_t> allCells_;           // every cell's bit (the mask of a move along a column)

@@ -310,5 +310,134 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
   EXPECT_LT(winning, states);
 }
 
+// ---- The worklist over word ranges against whole sweeps ----------------------------
+//
+// The fixpoints recompute a block only in the words near those that changed
+// (ProductGame::untilStable). The plain solver above is too slow for blocks
+// of many words, so on wider grids the worklist is compared with Kleene
+// iteration of the whole-block CPre (itself checked against the plain
+// solver above), and each rank with the progress it promises.
+
+ProductSet kleeneAttractor(const ProductGame& game, const ProductSet& target, const ProductSet& within) {
+  ProductSet y = game.none();
+  for (size_t b = 0; b < y.blocks(); ++b)
+    for (size_t i = 0; i < y.wordsPerBlock(); ++i) y.block(b)[i] = target.block(b)[i] & within.block(b)[i];
+  for (;;) {
+    const ProductSet c = game.cpre(y);
+    ProductSet next = y;
+    for (size_t b = 0; b < y.blocks(); ++b)
+      for (size_t i = 0; i < y.wordsPerBlock(); ++i) next.block(b)[i] |= c.block(b)[i] & within.block(b)[i];
+    if (next == y) return y;
+    y = std::move(next);
+  }
+}
+
+ProductSet kleeneSafety(const ProductGame& game, ProductSet x) {
+  for (;;) {
+    const ProductSet c = game.cpre(x);
+    ProductSet next = x;
+    for (size_t b = 0; b < x.blocks(); ++b)
+      for (size_t i = 0; i < x.wordsPerBlock(); ++i) next.block(b)[i] &= c.block(b)[i];
+    if (next == x) return x;
+    x = std::move(next);
+  }
+}
+
+ProductSet kleeneBuchi(const ProductGame& game, const std::vector<std::vector<uint8_t>>& goals) {
+  ProductSet z = game.safe();
+  for (;;) {
+    const ProductSet cz = game.cpre(z);
+    ProductSet next = z;
+    for (const auto& g : goals) {
+      ProductSet t = game.none();
+      for (size_t b = 0; b < t.blocks(); ++b)
+        for (size_t r = 0; r < game.cells(); ++r)
+          if (g[r] && (cz.block(b)[r >> 6] >> (r & 63) & 1) && (z.block(b)[r >> 6] >> (r & 63) & 1))
+            t.block(b)[r >> 6] |= uint64_t{1} << (r & 63);
+      const ProductSet y = kleeneAttractor(game, t, z);
+      for (size_t b = 0; b < z.blocks(); ++b)
+        for (size_t i = 0; i < z.wordsPerBlock(); ++i) next.block(b)[i] &= y.block(b)[i];
+    }
+    if (next == z) return z;
+    z = std::move(next);
+  }
+}
+
+TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
+  size_t games = 0, ranked = 0, widest = 0;
+  for (uint32_t seed = 1; seed <= gameCount() / 20 + 3; ++seed) {
+    std::mt19937 rng(seed * 7717u);
+    // Blocks of 6 to 24 words: long rows (the pull-back crosses a word per
+    // row, and more with cols > 64) and short ones (many rows a word).
+    const int32_t cols = seed % 3 == 0 ? int32_t(65 + rng() % 80) : seed % 3 == 1 ? int32_t(3 + rng() % 12) : int32_t(20 + rng() % 45);
+    const int32_t rows = std::max<int32_t>(2, int32_t((384 + rng() % 512) / uint32_t(cols)));
+    ProductSpec s = open(rows, cols);
+    const size_t n = size_t(rows * cols);
+    s.robotMoves8 = rng() % 2;
+    s.agentMoves8 = rng() % 2;
+    s.every = 1 + rng() % 2;
+    s.behaviour = rng() % 2 ? ProductSpec::Behaviour::Chase : ProductSpec::Behaviour::Free;
+    for (size_t c = 0; c < n; ++c) {
+      s.robotFree[c] = rng() % 7 != 0;
+      s.agentFree[c] = rng() % 9 != 0;
+    }
+    const double radii[3] = {0, 0.3, 0.6};
+    s.touch = radii[rng() % 3];
+    if (rng() % 3 == 0) {
+      s.robotMoves.assign(n, {});
+      for (uint32_t c = 0; c < n; ++c)
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            if ((dr == 0 && dc == 0) || (!s.robotMoves8 && dr != 0 && dc != 0)) continue;
+            const int32_t nr = int32_t(c) / s.cols + dr, nc = int32_t(c) % s.cols + dc;
+            if (nr < 0 || nc < 0 || nr >= s.rows || nc >= s.cols) continue;
+            const uint32_t m = uint32_t(nr * s.cols + nc);
+            if (s.robotFree[m] && rng() % 5 != 0) s.robotMoves[c].push_back(m);
+          }
+    }
+    std::vector<std::vector<uint8_t>> goals(1 + rng() % 2, std::vector<uint8_t>(n, 0));
+    for (auto& g : goals)
+      for (int k = 0; k < 3; ++k) g[rng() % n] = 1;
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(rows) + " by " + std::to_string(cols));
+    const ProductGame game(s);
+    widest = std::max(widest, (n + 63) / 64);
+    const ProductSet safe = game.safe();
+    ASSERT_EQ(game.safety(safe), kleeneSafety(game, safe));
+    ProductSet target = game.none();
+    for (size_t b = 0; b < target.blocks(); ++b)
+      for (size_t r = 0; r < n; ++r)
+        if (goals[0][r]) target.block(b)[r >> 6] |= uint64_t{1} << (r & 63);
+    const ProductSet want = kleeneAttractor(game, target, safe);
+    std::vector<uint32_t> rank;
+    ASSERT_EQ(game.rankedAttractor(target, safe, rank), want);
+    ASSERT_EQ(game.reach(goals[0]), want);
+    ASSERT_EQ(game.buchi(goals), kleeneBuchi(game, goals));
+    // Every ranked state has a move whose every answer ranks lower (checked
+    // with the public move and answer lists and touches(), not the CPre).
+    for (uint32_t ph = 0; ph < s.every; ++ph)
+      for (uint32_t a = 0; a < n; ++a)
+        for (uint32_t r = 0; r < n; ++r) {
+          const uint32_t k = rank[game.blockOf(a, ph) * n + r];
+          ASSERT_EQ(k != ProductGame::kNoRank, game.test(want, r, a, ph));
+          if (k == 0 || k == ProductGame::kNoRank) continue;
+          bool progress = false;
+          game.forEachRobotMove(r, [&](uint32_t r2) {
+            if (progress || r2 == a) return;
+            bool all = true;
+            game.forEachAnswer(a, ph, r2, [&](uint32_t a2) {
+              const uint32_t k2 = rank[game.blockOf(a2, (ph + 1) % s.every) * n + r2];
+              all = all && a2 != r2 && k2 < k && !(s.touch > 0 && touches(r, r2, a, a2, s.cols, s.touch));
+            });
+            progress = all;
+          });
+          ASSERT_TRUE(progress) << "state (" << r << ", " << a << ", " << ph << ") of rank " << k;
+          ++ranked;
+        }
+    ++games;
+  }
+  std::printf("word ranges: %zu games (blocks up to %zu words), %zu ranks checked\n", games, widest, ranked);
+  EXPECT_GE(widest, 10u);
+}
+
 }  // namespace
 }  // namespace btsynth::interp::test
