@@ -281,6 +281,7 @@ void Executor::stopActive(MissionRecord::Status status, const Failure& why, bool
   say(m.name + (cancelled ? std::string(" is cancelled") : " FAILED: " + reason) + "; " + robotName() +
       " stops at " + cellText(robot_cell_));
   active_ = nullptr;
+  give_way_ = false;
   engine_.reset();
 }
 
@@ -398,6 +399,7 @@ void Executor::emitDone(MissionRecord& m, const char* why) {
     active_ = nullptr;
     engine_.reset();
   }
+  give_way_ = false;
 }
 
 void Executor::finishPass(bt::Status s) {
@@ -411,7 +413,7 @@ void Executor::finishPass(bt::Status s) {
   }
   if (!m.hasGoals()) {
     // Only reactions: it runs until another mission needs the robot.
-    if (!queue_.empty()) emitDone(m, "gives way");
+    if (!queue_.empty() && !reactionUnanswered()) emitDone(m, "gives way");
     return;
   }
   if (!m.recurring()) {
@@ -421,8 +423,37 @@ void Executor::finishPass(bt::Status s) {
   ++m.cycles;
   ++cycles_this_run_;
   say(m.name + " completes cycle " + std::to_string(m.cycles));
-  if (!queue_.empty()) emitDone(m, "gives way");
+  // Not while a trigger waits for its answer (found in review: a patrol
+  // gave way with `G (Q -> F g3)` just triggered at the cycle's end): then
+  // at the first tick at rest where every trigger is answered (a cycle that
+  // ends in Q would trigger again at each end).
+  if (queue_.empty()) return;
+  if (!reactionUnanswered()) emitDone(m, "gives way");
+  else give_way_ = true;   // at the first tick at rest with every trigger answered (tickOnce)
 }
+
+bool Executor::reactionUnanswered() const {
+  for (const ReactionLatch& l : latches_)
+    if (l.unanswered) return true;
+  return false;
+}
+
+// The reaction's q and s as the world is now: while a re-plan waits for
+// the robot's arrival, the re-plan's (a redefined region's new cells).
+const MissionSpec::Item& Executor::reactionItem(size_t r) const {
+  const MissionSpec::Item& item = active_->spec.items[active_->synth.reactions[r].item];
+  if (active_->pending)
+    for (const auto& p : active_->pending->spec.items)
+      if (p.conjunct == item.conjunct) return p;
+  return item;
+}
+
+const StateFormula& Executor::reactionTrigger(size_t r) const {
+  if (active_->pending) return reactionItem(r).trigger;
+  return active_->synth.plan.conditions[active_->synth.reactions[r].trigger];
+}
+
+const StateFormula& Executor::reactionAnswer(size_t r) const { return reactionItem(r).body; }
 
 // ---- The tick ---------------------------------------------------------------
 
@@ -440,6 +471,7 @@ void Executor::tickOnce() {
   // where the robot is (found by the session property test: a goal
   // "witnessed" in transit, the next action's precondition gone on arrival,
   // the tree failed).
+  if (active_ && give_way_ && !moving_ && !reactionUnanswered()) emitDone(*active_, "gives way");
   if (!active_ && !queue_.empty() && !moving_) startNextMission();
   // The mission deciding at this tick (the robot at rest: a decision point).
   const MissionRecord* deciding = active_ && engine_ && !moving_ ? active_ : nullptr;
@@ -461,7 +493,7 @@ void Executor::tickOnce() {
     const uint32_t mainBefore = main_node_ ? engine_->cursor(*main_node_) : 0;
     std::vector<uint8_t> q(nr, 0), rose(nr, 0);
     for (size_t r = 0; r < nr; ++r) {
-      q[r] = active_->synth.plan.conditions[active_->synth.reactions[r].trigger].eval(*this);
+      q[r] = reactionTrigger(r).eval(*this);
       ReactionLatch& l = latches_[r];
       rose[r] = q[r] && !l.previous;
       if (q[r] && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
@@ -479,6 +511,16 @@ void Executor::tickOnce() {
     // A hold step in progress (below) is the cycle's wait: the tree decides
     // again when it ends, not at every tick of it (each would count a cycle).
     const bool stale = (active_->pending && moving_) || (hold_step_ && moving_);
+    // A trigger (q rising) is noted at every tick, stale or not (found in
+    // review: a region change moved q onto the cell the robot was leaving,
+    // the trigger came during the stale move and the last goal's success
+    // at arrival ended the mission with it unanswered).
+    // (The answer is read after the tree's tick, below: its effects are
+    // part of this observation; a stale tick has none.)
+    for (size_t r = 0; r < nr; ++r) {
+      if (rose[r]) latches_[r].unanswered = true;
+      if (stale && reactionAnswer(r).eval(*this)) latches_[r].unanswered = false;
+    }
     const bool atRest = !moving_;
     // q now: the strategy of the right phase decides this tick. Also while
     // the tree is stale: q held at this observation whatever the tree does
@@ -513,10 +555,15 @@ void Executor::tickOnce() {
       // holding since: a q that merely stays true is answered already, and
       // waiting for it made missions with two reactions to a held alarm
       // shuttle between their answers for ever (found in review).
+      // A q raised by this tick's own effects (an action's fact) is a
+      // trigger of this time's observation: noted now, for the mission may
+      // end at this very tick (found in review: `G (door -> F g2) & F door`
+      // ended as Open() succeeded, door never answered); the next tick
+      // triggers the reaction as usual.
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
-        if (rose[r]) l.unanswered = true;
-        if (active_->spec.items[active_->synth.reactions[r].item].body.eval(*this)) l.unanswered = false;
+        if (!q[r] && reactionTrigger(r).eval(*this)) l.unanswered = true;
+        if (reactionAnswer(r).eval(*this)) l.unanswered = false;
       }
       if (s == bt::Status::Success && !active_->recurring())
         for (size_t r = 0; r < nr; ++r)

@@ -90,9 +90,6 @@ class Executor final : private bt::Host, private WorldView {
   // inputs (StateFormula::mayHoldForSomeInputs).
   bool mayHoldNow(const StateFormula& f) const { return f.mayHoldForSomeInputs(*this); }
   bool mayHoldOnArrival(const StateFormula& f) const;
-  // G (q -> G s) whose q holds now (in `spec`, the running mission's as a
-  // change would leave it): noted as held (MissionRecord::triggered).
-  void notePersist(const MissionSpec& spec);
   void setFact(uint32_t fact, bool value);
   void setInput(uint32_t input, bool value);
   void scheduleInput(uint64_t tick, uint32_t input, bool value);
@@ -184,6 +181,12 @@ class Executor final : private bt::Host, private WorldView {
   // The reaction whose answer runs `action` now: the first pending one (the
   // root ticks them in order) with the action among its steps, if any.
   std::optional<size_t> reactionRunning(uint32_t action) const;
+  // Reaction r's q and s (with a re-plan waiting, the re-plan's cells),
+  // and whether a trigger waits for its answer (ReactionLatch::unanswered).
+  const MissionSpec::Item& reactionItem(size_t r) const;
+  const StateFormula& reactionTrigger(size_t r) const;
+  const StateFormula& reactionAnswer(size_t r) const;
+  bool reactionUnanswered() const;
   // Builds the engine for the running mission's current tree.
   void buildEngine();
   void haltAll();
@@ -193,6 +196,7 @@ class Executor final : private bt::Host, private WorldView {
   // (a re-plan waiting for the robot's arrival has the world's new cells);
   // the phase the strategy comes from.
   void notePersist();
+  void notePersist(const MissionSpec& spec);   // with these items' q
   // The decision point's group closes: note the next-step responses now
   // owed (MissionRecord::due).
   void noteDue();
@@ -250,6 +254,7 @@ class Executor final : private bt::Host, private WorldView {
   std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
+  bool give_way_ = false;            // a G F mission owes the queue its place once its triggers are answered
   bool collided_ = false;
   std::string collided_with_;   // what the robot touched
   // The environment's agents (Model::agents), moving in step with the robot.

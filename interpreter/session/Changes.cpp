@@ -184,10 +184,9 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                                                 Change change) {
   // 1. The running mission, from where the robot is (or is arriving).
   MissionRecord* running = runningMission();
-  // A G (q -> G s) whose q the change makes hold now has held (this is an
-  // observation): the re-plan keeps s (found in review: it was planned as
-  // if q had not held, and let the robot into s's cells). Put back if the
-  // change is refused.
+  // A G (q -> G s) whose q the change makes hold now is planned as held:
+  // the re-plan keeps s (found in review: it was planned as if q had not
+  // held, and let the robot into s's cells).
   const std::vector<uint8_t> triggeredBefore = running ? running->triggered : std::vector<uint8_t>{};
   auto refuse = [&](Diagnostic d) -> std::variant<ChangeOutcome, Diagnostic> {
     change.undo();
@@ -228,6 +227,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   // has stopped for a cancel or a failure too (the mission's run lasts
   // until then).
   const bool touched = running && touches(*running, change);
+  std::vector<uint8_t> heldNow = running ? running->triggered : std::vector<uint8_t>{};
   if (touched) {
     // Mid-move the robot is committed to the cell it is arriving at (and an
     // agent to the end of its step): the conjunct must hold there too. A
@@ -241,16 +241,22 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     auto spec = resolveSpec(running->classified);   // with the change: a region may have moved
     const CellIndex arriving = exec_->restCell();
     if (auto* now = std::get_if<MissionSpec>(&spec)) {
-      exec_->notePersist(*now);
       for (const auto& item : now->items) {
         auto owed = [&](const std::vector<uint8_t>& flags) { return item.conjunct < flags.size() && flags[item.conjunct]; };
+        // q of a G (q -> G s) holding now: held, for the re-plan below (the
+        // executor notes it at the next tick, when this time's changes are
+        // all made: a later one may take it back).
+        if (item.kind == lang::ConjunctKind::PersistResponse && exec_->holdsNow(item.trigger) &&
+            item.conjunct < heldNow.size())
+          heldNow[item.conjunct] = 1;
         bool now = false, onArrival = false;   // broken in the state now, where the step ends
+        const bool persist = item.kind == lang::ConjunctKind::PersistResponse;
         if (item.kind == lang::ConjunctKind::Safety ||
-            (item.kind == lang::ConjunctKind::PersistResponse &&
-             (owed(running->triggered) || exec_->mayHoldNow(item.trigger) ||
-              exec_->mayHoldOnArrival(item.trigger)))) {
+            (persist && (owed(running->triggered) || exec_->mayHoldNow(item.trigger)))) {
           now = !exec_->holdsNow(item.body);
           onArrival = !exec_->holdsOnArrival(item.body);
+        } else if (persist && exec_->mayHoldOnArrival(item.trigger)) {
+          onArrival = !exec_->holdsOnArrival(item.body);   // from the arrival on (found in review: s was asked now)
         }
         if (item.kind == lang::ConjunctKind::NextResponse && owed(running->due)) onArrival = !exec_->holdsOnArrival(item.body);
         if (now || onArrival)
@@ -263,7 +269,9 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     }
   }
   if (touched && running->status == MissionRecord::Status::Running) {
+    running->triggered = heldNow;   // planned with the q that hold now as held
     runPlan = planFromNow(*running, change.cause);
+    running->triggered = triggeredBefore;
     if (!runPlan) return interrupted(running->name);
   }
   PlanState next;
