@@ -716,8 +716,14 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     startMove(dir);
     return bt::Status::Running;
   }
-  if (now_ - run.since < a.durationTicks) return bt::Status::Running;
+  // One action's effects a tick: the state after a tick's lines is what the
+  // checker observes, so a second action's effects in the same tick would
+  // hide the first's (found in review: Open() then Close() at one instant,
+  // `F door` never observed). The second completes at the next tick.
+  const bool changesState = !a.factEffects.empty() || !a.objectEffects.empty();
+  if (now_ - run.since < a.durationTicks || (changesState && effects_tick_ == now_)) return bt::Status::Running;
   run.started = false;
+  if (changesState) effects_tick_ = now_;
   applyEffects(a);
   traceAction(a, "success");
   say(a.label + " succeeds");

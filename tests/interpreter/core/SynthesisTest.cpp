@@ -338,9 +338,10 @@ TEST(Synthesis, EachAlternativeIsItsOwnCondition) {
       "        │               └── Action F1()",
       "        └── Action DisableOneTime(OneTime2)",
   }));
-  EXPECT_TRUE(r.hasLine("[    0.0 s] E() succeeds"));
-  EXPECT_TRUE(r.hasLine("[    0.0 s] F1() succeeds"));
-  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.0, done)"));
+  // One action's effects a tick (each state observed): B, E, F1 one after another.
+  EXPECT_TRUE(r.hasLine("[    0.2 s] E() succeeds"));
+  EXPECT_TRUE(r.hasLine("[    0.3 s] F1() succeeds"));
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.3, done)"));
 }
 
 // The first alternative cannot be planned (b needs an input) but registers
@@ -357,7 +358,7 @@ TEST(Synthesis, SecondAlternativeIsNamedAndChecked) {
   ASSERT_GE(tree.size(), 9u);
   EXPECT_EQ(tree[6], "        │   ├── Condition a & b | c & d");
   EXPECT_EQ(tree[8], "        │       ├── Condition c & d");
-  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.0, done)"));
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.1, done)"));   // C, then D at the next tick
 }
 
 // A mission of G conjuncts only has nothing to plan: an empty tree.
