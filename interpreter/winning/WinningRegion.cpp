@@ -967,6 +967,10 @@ class Solver {
   // Reactions: from anywhere the robot may be (by phase), the answer must
   // be winnable, and from where it ends every leg must be resumable.
   bool reactionsFixpoint(ByPhase reachable, CellSet* ends);
+  // `cells` and every cell the shield may push the robot to from them, and
+  // from those (Executor::enforceResponses: a next-step response due where
+  // the robot rests that staying does not answer moves it at once).
+  CellSet withPushes(CellSet cells) const;
 
   // ---- The counter-strategy (docs/semantics.md, "Counter-strategies") ----
   static constexpr size_t kCounterCells = size_t(1) << 22;   // 4M cells: 16 MB of ranks a move
@@ -1934,7 +1938,10 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
 
   if (m_.reactions.empty()) return true;
   ByPhase reachable;
-  reachable[mask_] = visited.toCellSet();
+  // A trigger may come wherever the shield pushes the robot too (found in
+  // review: `G (Q -> X !S) & G (Q -> F S)` from S was called realizable,
+  // and the start's push left W at once).
+  reachable[mask_] = withPushes(visited.toCellSet());
   CellSet answered;
   if (!reactionsFixpoint(std::move(reachable), &answered)) return false;
   // A mission of reactions only gives way whenever another is queued: the
@@ -1950,6 +1957,34 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
 // of G (q -> G s), a q that may hold on the answer's way hands it to the
 // later phase there, as in walkPhases. `ends`: every cell an answer may
 // leave the robot in (and where it was).
+CellSet Solver::withPushes(CellSet cells) const {
+  if (responses_.empty()) return cells;
+  // Where each response may be due: q under the facts at the start or at
+  // the plan's end, for some inputs (a superset: more cells to win from).
+  std::vector<CellBits> due;
+  for (const Response& r : responses_) {
+    due.push_back(cellsWhere(g_, r.item->trigger, req_.startState, false));
+    due.back() |= cellsWhere(g_, r.item->trigger, m_.endState, false);
+  }
+  CellBits in(g_.cellCount());
+  std::vector<CellIndex> work(cells.begin(), cells.end());
+  for (CellIndex c : work) in.set(c);
+  while (!work.empty()) {
+    const CellIndex c = work.back();
+    work.pop_back();
+    for (size_t k = 0; k < responses_.size(); ++k) {
+      if (!due[k].test(c) || responses_[k].answer.test(c)) continue;
+      g_.forEachSuccessor(c, [&](CellIndex d) {
+        if (responses_[k].answer.test(d) && !in.test(d)) {
+          in.set(d);
+          work.push_back(d);
+        }
+      });
+    }
+  }
+  return in.toCellSet();
+}
+
 bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
   const size_t n = g_.cellCount();
   for (;;) {
@@ -2047,6 +2082,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
         g = g.unite(seen.toCellSet());
       }
     }
+    for (auto& [P, cells] : grown) cells = withPushes(std::move(cells));
     bool changed = false;
     for (const auto& [P, cells] : grown) {
       auto it = reachable.find(P);
