@@ -238,6 +238,11 @@ void Executor::startNextMission() {
   active_->witnessed.assign(active_->classified.conjuncts.size(), 0);
   active_->triggered.assign(active_->classified.conjuncts.size(), 0);
   active_->due.assign(active_->classified.conjuncts.size(), 0);
+  // The window's first observation is the state after this tick's lines,
+  // but the tree reads the state before them: an action's effects wait for
+  // the next tick, so what the tree saw at the start is observed (found in
+  // review: `F !a & F c` ended VIOLATED, Seta() hid !a from the start).
+  effects_tick_ = now_;
   latches_.assign(active_->synth.reactions.size(), {});
   buildEngine();
 }
@@ -432,6 +437,15 @@ void Executor::finishPass(bt::Status s) {
   else give_way_ = true;   // at the first tick at rest with every trigger answered (tickOnce)
 }
 
+// A trigger comes at this observation (q holds, and did not at the last
+// tick): the patrol must not give way before it is noted (found in review:
+// it gave way on arriving in Q).
+bool Executor::reactionRisingNow() const {
+  for (size_t r = 0; r < latches_.size() && r < active_->synth.reactions.size(); ++r)
+    if (!latches_[r].previous && reactionTrigger(r).eval(*this)) return true;
+  return false;
+}
+
 bool Executor::reactionUnanswered() const {
   for (const ReactionLatch& l : latches_)
     if (l.unanswered) return true;
@@ -471,7 +485,7 @@ void Executor::tickOnce() {
   // where the robot is (found by the session property test: a goal
   // "witnessed" in transit, the next action's precondition gone on arrival,
   // the tree failed).
-  if (active_ && give_way_ && !moving_ && !reactionUnanswered()) emitDone(*active_, "gives way");
+  if (active_ && give_way_ && !moving_ && !reactionUnanswered() && !reactionRisingNow()) emitDone(*active_, "gives way");
   if (!active_ && !queue_.empty() && !moving_) startNextMission();
   // The mission deciding at this tick (the robot at rest: a decision point).
   const MissionRecord* deciding = active_ && engine_ && !moving_ ? active_ : nullptr;

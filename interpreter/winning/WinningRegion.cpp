@@ -1937,6 +1937,31 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   res_.endCells = current;
 
   if (m_.reactions.empty()) return true;
+  // A reaction's actions other than moves are planned from the mission's
+  // start and not checked against the G conjuncts (found in review:
+  // `G (A -> F lamp) & G !lamp` was called realizable, On() broke G !lamp):
+  // one whose effects touch what a G, response or G (q -> G s) conjunct
+  // reads is refused here (sound; the verdict then says UNDECIDED when the
+  // mission without the reaction wins).
+  for (const auto& r : m_.reactions)
+    for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+      const GroundAction& a = m_.plan.actions[m_.plan.steps[i].action];
+      if (a.isMotion()) continue;
+      for (const auto& item : spec_.items) {
+        if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::NextResponse &&
+            item.kind != ConjunctKind::PersistResponse)
+          continue;
+        bool reads = !a.objectEffects.empty() && (item.body.mentions(AtomRef::Kind::ObjectIn) ||
+                                                 item.trigger.mentions(AtomRef::Kind::ObjectIn));
+        for (const auto& f : {&item.body, &item.trigger})
+          for (const auto& atom : f->atoms())
+            for (const auto& [fact, value] : a.factEffects)
+              reads = reads || (atom.kind == AtomRef::Kind::Fact && atom.id == fact);
+        if (reads)
+          return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + item.text +
+                      " reads, and a reaction's actions are not checked against it yet");
+      }
+    }
   ByPhase reachable;
   // A trigger may come wherever the shield pushes the robot too (found in
   // review: `G (Q -> X !S) & G (Q -> F S)` from S was called realizable,

@@ -338,10 +338,11 @@ TEST(Synthesis, EachAlternativeIsItsOwnCondition) {
       "        │               └── Action F1()",
       "        └── Action DisableOneTime(OneTime2)",
   }));
-  // One action's effects a tick (each state observed): B, E, F1 one after another.
-  EXPECT_TRUE(r.hasLine("[    0.2 s] E() succeeds"));
-  EXPECT_TRUE(r.hasLine("[    0.3 s] F1() succeeds"));
-  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.3, done)"));
+  // One action's effects a tick, none at the start's tick (each state
+  // observed): A, B, E, F1 one after another from t=0.1.
+  EXPECT_TRUE(r.hasLine("[    0.3 s] E() succeeds"));
+  EXPECT_TRUE(r.hasLine("[    0.4 s] F1() succeeds"));
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.4, done)"));
 }
 
 // The first alternative cannot be planned (b needs an input) but registers
@@ -358,7 +359,7 @@ TEST(Synthesis, SecondAlternativeIsNamedAndChecked) {
   ASSERT_GE(tree.size(), 9u);
   EXPECT_EQ(tree[6], "        │   ├── Condition a & b | c & d");
   EXPECT_EQ(tree[8], "        │       ├── Condition c & d");
-  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.1, done)"));   // C, then D at the next tick
+  EXPECT_TRUE(r.hasLine("m: satisfied (t=0.0..0.2, done)"));   // C at 0.1 (not at the start's tick), D at 0.2
 }
 
 // A mission of G conjuncts only has nothing to plan: an empty tree.
