@@ -220,6 +220,22 @@ TEST(ProductGame, ARegionConfinesTheAgentAndACorridorIsBarred) {
 
 // ---- Against the explicit-state solver ----------------------------------------------
 
+// Moves the world forbids (a diagonal cutting a corner): each free
+// neighbour of each cell kept unless one draw in `oneIn` drops it.
+void forbidSomeMoves(ProductSpec& s, std::mt19937& rng, uint32_t oneIn) {
+  const size_t n = size_t(s.rows * s.cols);
+  s.robotMoves.assign(n, {});
+  for (uint32_t c = 0; c < n; ++c)
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((dr == 0 && dc == 0) || (!s.robotMoves8 && dr != 0 && dc != 0)) continue;
+        const int32_t nr = int32_t(c) / s.cols + dr, nc = int32_t(c) % s.cols + dc;
+        if (nr < 0 || nc < 0 || nr >= s.rows || nc >= s.cols) continue;
+        const uint32_t m = uint32_t(nr * s.cols + nc);
+        if (s.robotFree[m] && rng() % oneIn != 0) s.robotMoves[c].push_back(m);
+      }
+}
+
 uint32_t gameCount() { return caseCount("BTSYNTH_PRODUCT_GAMES", 300); }
 
 TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
@@ -243,18 +259,7 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
     // corner): each free neighbour kept with probability 3/4.
     const double touches[4] = {0, 0.3, 0.5, 0.75};
     s.touch = touches[rng() % 4];
-    if (rng() % 3 == 0) {
-      s.robotMoves.assign(n, {});
-      for (uint32_t c = 0; c < n; ++c)
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
-            if ((dr == 0 && dc == 0) || (!s.robotMoves8 && dr != 0 && dc != 0)) continue;
-            const int32_t nr = int32_t(c) / s.cols + dr, nc = int32_t(c) % s.cols + dc;
-            if (nr < 0 || nc < 0 || nr >= s.rows || nc >= s.cols) continue;
-            const uint32_t m = uint32_t(nr * s.cols + nc);
-            if (s.robotFree[m] && rng() % 4 != 0) s.robotMoves[c].push_back(m);
-          }
-    }
+    if (rng() % 3 == 0) forbidSomeMoves(s, rng, 4);
     std::vector<std::vector<uint8_t>> goals(1 + rng() % 3, std::vector<uint8_t>(n, 0));
     for (auto& g : goals) g[rng() % n] = 1;
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -383,18 +388,7 @@ TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
     }
     const double radii[3] = {0, 0.3, 0.6};
     s.touch = radii[rng() % 3];
-    if (rng() % 3 == 0) {
-      s.robotMoves.assign(n, {});
-      for (uint32_t c = 0; c < n; ++c)
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
-            if ((dr == 0 && dc == 0) || (!s.robotMoves8 && dr != 0 && dc != 0)) continue;
-            const int32_t nr = int32_t(c) / s.cols + dr, nc = int32_t(c) % s.cols + dc;
-            if (nr < 0 || nc < 0 || nr >= s.rows || nc >= s.cols) continue;
-            const uint32_t m = uint32_t(nr * s.cols + nc);
-            if (s.robotFree[m] && rng() % 5 != 0) s.robotMoves[c].push_back(m);
-          }
-    }
+    if (rng() % 3 == 0) forbidSomeMoves(s, rng, 5);
     std::vector<std::vector<uint8_t>> goals(1 + rng() % 2, std::vector<uint8_t>(n, 0));
     for (auto& g : goals)
       for (int k = 0; k < 3; ++k) g[rng() % n] = 1;
