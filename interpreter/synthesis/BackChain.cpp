@@ -373,10 +373,17 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
       r.node = std::move(n);
       return r;
     }
-    bool all = true;
-    for (const auto& g : goals) all = all && holdsIn(g, st);
+    bool all = true, place = false;
+    for (const auto& g : goals) {
+      all = all && holdsIn(g, st);
+      place = place || (!g.negated && g.atom.kind == AtomRef::Kind::RobotIn);
+    }
     PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
-    if (all) { r.node = std::move(cond); return r; }
+    // A held place is guarded by its move when the robot may be pushed off
+    // (keepPlaces), as a single literal's is (found in review: GF (B & B)
+    // with a reaction was a bare Condition, and the tree failed once the
+    // answer had moved the robot away).
+    if (all && !(keep_places_ && place)) { r.node = std::move(cond); return r; }
     std::vector<PlanNode> kids;
     Status s = expandSequence(goals, st, 0, kids, goal.text);
     if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
@@ -388,6 +395,18 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
   }
   auto options = goal.disjuncts();
   if (options.size() > 1) {
+    // The tree skips the whole fallback when the goal already holds, so a
+    // prediction must not plan for an alternative then (found in review:
+    // F (b | !b) & ... & GF b planned Setb() for the b alternative, the tree
+    // skipped it, and the G F leg's Condition b failed). An alternative that
+    // holds goes first; planning it adds no step.
+    std::stable_partition(options.begin(), options.end(), [&](const StateFormula& d) {
+      auto lits = d.asConjunctionOfLiterals();
+      if (!lits) return false;
+      for (const auto& l : *lits)
+        if (!holdsIn(Literal{*l.atom, l.negated}, st)) return false;
+      return true;
+    });
     std::string reasons;
     for (auto& d : options) {
       Snapshot snap = snapshot(st);

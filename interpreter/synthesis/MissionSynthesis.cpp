@@ -222,22 +222,61 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // Reactions are planned from the mission's start: their trigger can come
   // at any time, and docs/semantics.md says what the winning set checks.
   // The robot may be anywhere by then, so its place is left unknown: a
-  // goal on a place where it happens to start still gets its move.
+  // goal on a place where it happens to start still gets its move. The
+  // trigger may come after any of the plan's steps too, so the answer is
+  // planned again from each predicted state, and the plans merged (found in
+  // review: G (!P -> F !door) & F door & GF P planned nothing for !door,
+  // which held at the start; after Open() the answer's Condition !door
+  // failed). What the answers change themselves is refused by the winning
+  // set where anything else reads it (Solver::walkAll).
+  std::vector<PlanState> triggerStates;
+  std::vector<std::string> triggerAfter;   // the step each state follows, for reasons
+  auto addTriggerState = [&](PlanState s, std::string after) {
+    s.robot = CellSet();
+    s.robotTerm.reset();
+    if (std::find(triggerStates.begin(), triggerStates.end(), s) != triggerStates.end()) return;
+    triggerStates.push_back(std::move(s));
+    triggerAfter.push_back(std::move(after));
+  };
+  addTriggerState(start, "");
+  for (const auto& step : m.plan.steps) addTriggerState(step.after, m.plan.actions[step.action].label);
   std::vector<PlanNode> guards;
   for (size_t r = 0; r < rs.size(); ++r) {
     const auto& item = spec.items[rs[r]];
-    PlanState rst = start;
-    rst.robot = CellSet();
-    rst.robotTerm.reset();
     size_t begin = m.plan.steps.size();
-    BackChainer chainer(model, resolver, m.plan);
-    chainer.setControl(control);
-    auto res = chainer.expand(item.body, rst);
-    if (chainer.interrupted()) return interrupted();
-    if (!res.node) {
-      m.error = item.text + ": " + res.error;
-      return m;
+    std::optional<PlanNode> node;
+    for (size_t k = 0; k < triggerStates.size(); ++k) {
+      PlanState rst = triggerStates[k];
+      const size_t before = m.plan.steps.size();
+      BackChainer chainer(model, resolver, m.plan);
+      chainer.setControl(control);
+      auto res = chainer.expand(item.body, rst);
+      if (chainer.interrupted()) return interrupted();
+      if (!res.node) {
+        m.error = item.text + ": " + (k > 0 ? "when its trigger comes after " + triggerAfter[k] + ": " : "") +
+                  res.error;
+        return m;
+      }
+      if (!node) {
+        node = std::move(res.node);
+        continue;
+      }
+      auto merged = merge(*node, *res.node);
+      if (merged && merged->size() == node->size()) {
+        m.plan.steps.resize(before);   // this state's plan is already covered
+        continue;
+      }
+      bool moves = false;
+      for (size_t i = begin; i < m.plan.steps.size(); ++i)
+        moves = moves || m.plan.actions[m.plan.steps[i].action].isMotion();
+      if (!merged || moves) {
+        m.error = item.text + ": its answer differs when the trigger comes after " + triggerAfter[k] +
+                  ", and such an answer is not planned yet";
+        return m;
+      }
+      node = std::move(merged);
     }
+    auto res = BackChainer::Result{std::move(node), {}};
     SynthesizedMission::Reaction info{rs[r], m.plan.condition(item.trigger), {begin, m.plan.steps.size()}};
     m.reactions.push_back(info);
     PlanNode guard{bt::NodeKind::ReactiveFallback, "", 0, {}};

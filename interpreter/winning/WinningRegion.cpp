@@ -1937,29 +1937,43 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   res_.endCells = current;
 
   if (m_.reactions.empty()) return true;
-  // A reaction's actions other than moves are planned from the mission's
-  // start and not checked against the G conjuncts (found in review:
-  // `G (A -> F lamp) & G !lamp` was called realizable, On() broke G !lamp):
-  // one whose effects touch what a G, response or G (q -> G s) conjunct
-  // reads is refused here (sound; the verdict then says UNDECIDED when the
-  // mission without the reaction wins).
+  // A reaction's actions other than moves can run at any time, and the
+  // rest of the plan is not planned around them (found in review:
+  // `G (A -> F lamp) & G !lamp` was called realizable, On() broke G !lamp;
+  // a Close() answer undoing the door an F leg had opened would make that
+  // leg open it again for ever, or fail where its prediction kept the
+  // door as a bare condition). One whose effects touch what any other
+  // conjunct reads, or a precondition of any other action of the plan, is
+  // refused here (sound; the verdict then says UNDECIDED when the mission
+  // without the reaction wins).
+  auto touches = [](const GroundAction& a, const AtomRef& atom) {
+    if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
+    if (atom.kind != AtomRef::Kind::Fact) return false;
+    for (const auto& [fact, value] : a.factEffects)
+      if (atom.id == fact) return true;
+    return false;
+  };
   for (const auto& r : m_.reactions)
     for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
       const GroundAction& a = m_.plan.actions[m_.plan.steps[i].action];
       if (a.isMotion()) continue;
-      for (const auto& item : spec_.items) {
-        if (item.kind != ConjunctKind::Safety && item.kind != ConjunctKind::NextResponse &&
-            item.kind != ConjunctKind::PersistResponse)
-          continue;
-        bool reads = !a.objectEffects.empty() && (item.body.mentions(AtomRef::Kind::ObjectIn) ||
-                                                 item.trigger.mentions(AtomRef::Kind::ObjectIn));
+      for (size_t k = 0; k < spec_.items.size(); ++k) {
+        const auto& item = spec_.items[k];
+        if (k == r.item) continue;
+        bool reads = false;
         for (const auto& f : {&item.body, &item.trigger})
-          for (const auto& atom : f->atoms())
-            for (const auto& [fact, value] : a.factEffects)
-              reads = reads || (atom.kind == AtomRef::Kind::Fact && atom.id == fact);
+          for (const auto& atom : f->atoms()) reads = reads || touches(a, atom);
         if (reads)
           return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + item.text +
                       " reads, and a reaction's actions are not checked against it yet");
+      }
+      for (size_t j = 0; j < m_.plan.steps.size(); ++j) {
+        if (j >= r.steps.begin && j < r.steps.end) continue;
+        const GroundAction& other = m_.plan.actions[m_.plan.steps[j].action];
+        for (const auto& l : other.pre)
+          if (touches(a, l.atom))
+            return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + other.label +
+                        " needs, and a reaction's actions are not checked against it yet");
       }
     }
   ByPhase reachable;
