@@ -446,6 +446,17 @@ bool Executor::reactionRisingNow() const {
   return false;
 }
 
+// As reactionUnanswered, with a trigger whose answer holds at this
+// observation counted as answered: the answer's last move may have ended
+// at this tick, before the tree (found in review: a patrol whose every
+// cycle end raises the trigger, `GF B & G (B -> F A)`, never gave way, as
+// its tree started the next leg at the very tick the answer ended).
+bool Executor::reactionOwedNow() const {
+  for (size_t r = 0; r < latches_.size() && r < active_->synth.reactions.size(); ++r)
+    if (latches_[r].unanswered && !reactionAnswer(r).eval(*this)) return true;
+  return false;
+}
+
 bool Executor::reactionUnanswered() const {
   for (const ReactionLatch& l : latches_)
     if (l.unanswered) return true;
@@ -485,7 +496,12 @@ void Executor::tickOnce() {
   // where the robot is (found by the session property test: a goal
   // "witnessed" in transit, the next action's precondition gone on arrival,
   // the tree failed).
-  if (active_ && give_way_ && !moving_ && !reactionUnanswered() && !reactionRisingNow()) emitDone(*active_, "gives way");
+  // A mission of reactions only gives way the same way whenever another
+  // is queued: its tree may never return success, as a q that stays true
+  // triggers its answer again at every rest (found in review: `G (Q -> F
+  // B) & G (!A -> F Q)` shuttled between Q and B for ever, F A queued).
+  if (active_ && !active_->hasGoals() && !queue_.empty() && engine_) give_way_ = true;
+  if (active_ && give_way_ && !moving_ && !reactionOwedNow() && !reactionRisingNow()) emitDone(*active_, "gives way");
   if (!active_ && !queue_.empty() && !moving_) startNextMission();
   // The mission deciding at this tick (the robot at rest: a decision point).
   const MissionRecord* deciding = active_ && engine_ && !moving_ ? active_ : nullptr;

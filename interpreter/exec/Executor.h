@@ -187,6 +187,7 @@ class Executor final : private bt::Host, private WorldView {
   const StateFormula& reactionTrigger(size_t r) const;
   const StateFormula& reactionAnswer(size_t r) const;
   bool reactionUnanswered() const;
+  bool reactionOwedNow() const;
   bool reactionRisingNow() const;
   // Builds the engine for the running mission's current tree.
   void buildEngine();

@@ -1985,7 +1985,12 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   if (!reactionsFixpoint(std::move(reachable), &answered)) return false;
   // A mission of reactions only gives way whenever another is queued: the
   // robot may then be anywhere an answer can leave it.
+  // One with goals may end where an answer ends too: a mission of F goals
+  // whose last goal succeeded with a trigger unanswered answers it first,
+  // and a patrol gives way at the first rest with every trigger answered
+  // (Executor::tickOnce), which may be where an answer ended.
   if (m_.goals.empty()) res_.endCells = answered;
+  else res_.endCells = res_.endCells.unite(answered);
   return true;
 }
 
