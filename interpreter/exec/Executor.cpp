@@ -179,6 +179,7 @@ void Executor::setInput(uint32_t id, bool value) {
   if (inputs_.size() <= id) inputs_.resize(id + 1, 0);
   if (bool(inputs_[id]) == value) return;
   inputs_[id] = value;
+  noteStateChange();
   trace_.input(time(), {symbols_.inputs.name(id), value});
 }
 
@@ -639,8 +640,14 @@ void Executor::tickOnce() {
     advanceMotion();
     // Arrived at a cell centre: a decision point, where a stop or a new
     // plan asked for by a change takes effect (before any statement that
-    // may follow at this time).
-    if (!moving_) settle();
+    // may follow at this time). The tree reads the arrival at this time's
+    // tick: an action's effects then wait a tick, or this instant's
+    // observation would never show the state it read (found in review:
+    // `F (T & !a) & F a`, Seta() at the arrival in T, F (T & !a) VIOLATED).
+    if (!moving_) {
+      noteStateChange();
+      settle();
+    }
   }
 }
 
@@ -746,10 +753,12 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
     startMove(dir);
     return bt::Status::Running;
   }
-  // One action's effects a tick: the state after a tick's lines is what the
+  // One change of state a tick: the state after a tick's lines is what the
   // checker observes, so a second action's effects in the same tick would
   // hide the first's (found in review: Open() then Close() at one instant,
-  // `F door` never observed). The second completes at the next tick.
+  // `F door` never observed). The second completes at the next tick; so
+  // does one at a tick where the robot arrived or an input or statement
+  // changed the state (noteStateChange).
   const bool changesState = !a.factEffects.empty() || !a.objectEffects.empty();
   if (now_ - run.since < a.durationTicks || (changesState && effects_tick_ == now_)) return bt::Status::Running;
   run.started = false;

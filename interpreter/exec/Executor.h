@@ -91,6 +91,11 @@ class Executor final : private bt::Host, private WorldView {
   bool mayHoldNow(const StateFormula& f) const { return f.mayHoldForSomeInputs(*this); }
   bool mayHoldOnArrival(const StateFormula& f) const;
   void setFact(uint32_t fact, bool value);
+  // The state changed at this instant other than by an action's effects
+  // (an arrival, an input, a statement's change): an action completing in
+  // this tick defers its effects to the next, so that this instant's
+  // observation shows what the tree read (tickOnce).
+  void noteStateChange() { effects_tick_ = now_; }
   void setInput(uint32_t input, bool value);
   void scheduleInput(uint64_t tick, uint32_t input, bool value);
 
@@ -257,7 +262,7 @@ class Executor final : private bt::Host, private WorldView {
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
   bool give_way_ = false;
-  uint64_t effects_tick_ = UINT64_MAX;   // the tick whose action effects were applied last            // a G F mission owes the queue its place once its triggers are answered
+  uint64_t effects_tick_ = UINT64_MAX;   // the last tick whose state changed: an action's effects, an arrival, an input, a statement            // a G F mission owes the queue its place once its triggers are answered
   bool collided_ = false;
   std::string collided_with_;   // what the robot touched
   // The environment's agents (Model::agents), moving in step with the robot.

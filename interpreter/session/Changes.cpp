@@ -331,6 +331,9 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     trace_.replan(exec_->time(), {.mission = m->name, .cause = change.cause, .realizable = true,
                                   .cells = int64_t(m->winning.winning.count()), .queued = true});
   }
+  // What the tree reads at this instant is the changed state: no action's
+  // effects may hide it from this instant's observation.
+  exec_->noteStateChange();
   ChangeOutcome outcome;
   outcome.cause = change.cause;
   if (runPlan) {
