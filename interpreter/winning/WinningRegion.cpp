@@ -2031,10 +2031,33 @@ CellSet Solver::withPushes(CellSet cells) const {
 
 bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
   const size_t n = g_.cellCount();
+  // A trigger that reads only the robot's cell comes only where it holds:
+  // a reaction none of whose trigger cells the robot can reach (yet) is
+  // never answered, so its answer is not walked (found in review: `G (!Q
+  // -> X B) & G (Q -> F A)`, Q out of the pushes' reach, was UNDECIDED for
+  // an answer walked from cells no trigger comes to). The loop below adds
+  // it once the reachable cells grow into its trigger's.
+  std::vector<std::optional<CellBits>> triggerCells;
+  for (const auto& r : m_.reactions) {
+    const StateFormula& q = spec_.items[r.item].trigger;
+    bool cellOnly = true;
+    for (const auto& atom : q.atoms())
+      cellOnly = cellOnly && (atom.kind == AtomRef::Kind::RobotIn || atom.kind == AtomRef::Kind::True ||
+                              atom.kind == AtomRef::Kind::False);
+    triggerCells.push_back(cellOnly ? std::optional<CellBits>(cellsWhere(g_, q, req_.startState, false))
+                                    : std::nullopt);
+  }
   for (;;) {
     ByPhase grown = reachable;
-    for (const auto& r : m_.reactions) {
+    for (size_t ri = 0; ri < m_.reactions.size(); ++ri) {
+      const auto& r = m_.reactions[ri];
       const auto& item = spec_.items[r.item];
+      if (triggerCells[ri]) {
+        bool comes = false;
+        for (const auto& [P, cells] : reachable)
+          for (CellIndex c : cells) comes = comes || triggerCells[ri]->test(c);
+        if (!comes) continue;
+      }
       ByPhase from = reachable;
       for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
         const PlanStep& step = m_.plan.steps[i];
