@@ -298,6 +298,16 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   const int level = next_level_++;
   std::vector<size_t> order(pres.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // A place that holds now goes after what must be planned: a reactive
+  // sequence re-checks each condition before the running child, and a
+  // later child's move may pass out of the place on its way (found in
+  // review: F (!A & T) halted MoveTo(T) as it crossed A; F (Q & A) with A
+  // inside Q halted MoveTo(A) as it left Q). Checked last, it is read on
+  // arrival, where the prediction reads it too (and plans its move if the
+  // others' moves left it).
+  std::stable_partition(order.begin(), order.end(), [&](size_t i) {
+    return !(pres[i].atom.kind == AtomRef::Kind::RobotIn && holdsIn(pres[i], st));
+  });
   if (hints_) {
     if (auto it = hints_->find(owner); it != hints_->end()) {
       auto rank = [&](size_t i) {
@@ -407,11 +417,48 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         if (!holdsIn(Literal{*l.atom, l.negated}, st)) return false;
       return true;
     });
+    auto holdsAll = [&](const StateFormula& d, const PlanState& at) {
+      auto lits = d.asConjunctionOfLiterals();
+      if (!lits) return false;
+      for (const auto& l : *lits)
+        if (!holdsIn(Literal{*l.atom, l.negated}, at)) return false;
+      return true;
+    };
     std::string reasons;
     for (auto& d : options) {
       Snapshot snap = snapshot(st);
       Result sub = expand(d, st);
+      // The tree's fallback succeeds as soon as any alternative holds: a
+      // plan for this one that passes a state where the goal holds before
+      // its last step would be cut short there, and its prediction would
+      // be wrong (found in review: GF (a | b) & GF (a & b) planned Setb(),
+      // Seta(); Seta() was halted as b made a | b hold). Such a plan is
+      // not taken.
+      bool cut = false;
+      for (size_t i = snap.steps; sub.node && i + 1 < plan_.steps.size(); ++i)
+        for (const auto& alt : options) cut = cut || holdsAll(alt, plan_.steps[i].after);
+      if (sub.node && cut) {
+        restore(snap, st);
+        reasons += (reasons.empty() ? "" : "; ") + d.text + ": its plan makes another alternative hold before it ends";
+        continue;
+      }
       if (sub.node) {
+        // A move of this plan may pass a place another alternative names,
+        // and the fallback ends there: where the robot then is, the
+        // prediction no longer knows (found in review: F (A | P) & F A
+        // stopped in P, and F A was a bare Condition A).
+        bool moves = false;
+        for (size_t i = snap.steps; i < plan_.steps.size(); ++i)
+          moves = moves || plan_.actions[plan_.steps[i].action].isMotion();
+        if (moves)
+          for (const auto& alt : options) {
+            if (&alt == &d) continue;
+            for (const auto& atom : alt.atoms())
+              if (atom.kind == AtomRef::Kind::RobotIn) {
+                st.robot = st.robot.unite(atom.cells);
+                st.robotTerm.reset();
+              }
+          }
         PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
         r.node = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
         r.node->kids.push_back(std::move(cond));

@@ -7,8 +7,12 @@ static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
   switch (a.kind) {
     case AtomRef::Kind::True: return !negated;
     case AtomRef::Kind::False: return negated;
+    // Where the robot is unknown (a reaction's answer: the trigger may come
+    // anywhere), neither a place nor its negation holds (found in review:
+    // `G (alarm -> F !B)` planned nothing, its !B taken as held).
     case AtomRef::Kind::RobotIn:
-      return negated ? s.robot.disjointFrom(a.cells) : (!s.robot.empty() && s.robot.subsetOf(a.cells));
+      if (s.robot.empty()) return false;
+      return negated ? s.robot.disjointFrom(a.cells) : s.robot.subsetOf(a.cells);
     case AtomRef::Kind::ObjectIn: {
       const auto& o = s.objects[a.id];
       if (negated) return !o.present || o.cells.disjointFrom(a.cells);

@@ -633,6 +633,61 @@ class Solver {
     return fail(std::move(reason));
   }
 
+  // Parts of a mission the game does not model yet: true (with the reason,
+  // undecided) when the mission has one, checked before anything is solved.
+  bool beyondTheGame() {
+    auto touches = [](const GroundAction& a, const AtomRef& atom) {
+      if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
+      if (atom.kind != AtomRef::Kind::Fact) return false;
+      for (const auto& [fact, value] : a.factEffects)
+        if (atom.id == fact) return true;
+      return false;
+    };
+    // Next-step responses are solved over the robot's cells with the facts
+    // and objects as the start has them, and so is the s of G (q -> G s)
+    // (its q may be raised by an action: the phases): an action of the plan
+    // that changes what they read is not checked against them (found in
+    // review: `F !a & G (a -> X a)` and `G (A -> G door) & F door` were
+    // called realizable and VIOLATED). Refused as undecided: a sound verdict
+    // about them needs the facts in the game.
+    for (const auto& step : m_.plan.steps) {
+      const GroundAction& a = m_.plan.actions[step.action];
+      if (a.factEffects.empty() && a.objectEffects.empty()) continue;
+      for (const auto& item : spec_.items) {
+        if (item.kind != ConjunctKind::NextResponse && item.kind != ConjunctKind::PersistResponse) continue;
+        bool reads = false;
+        for (const auto& f : {&item.body, &item.trigger}) {
+          if (f == &item.trigger && item.kind == ConjunctKind::PersistResponse) continue;
+          for (const auto& atom : f->atoms()) reads = reads || touches(a, atom);
+        }
+        if (reads) {
+          res_.undecided = true;
+          return !fail(item.text + ": " + a.label + " changes what it reads, and a response over facts or objects " +
+                      "that the plan's actions change is not decided yet");
+        }
+      }
+    }
+    // Every move the tree can run is walked: a G F cycle planned in several
+    // rounds keeps the moves of every round in its tree, but only the last
+    // round is walked (found in review: `GF a & GF !a` with Seta() needing
+    // S, MoveTo(S) had no attractor and failed at the second cycle).
+    {
+      std::set<uint32_t> walked(m_.plan.standby.begin(), m_.plan.standby.end());
+      for (size_t pos : chain_) walked.insert(m_.plan.steps[pos].action);
+      for (const auto& r : m_.reactions)
+        for (size_t i = r.steps.begin; i < r.steps.end; ++i) walked.insert(m_.plan.steps[i].action);
+      for (bt::NodeId n = 0; n < m_.tree.size(); ++n) {
+        const bt::Node& node = m_.tree.node(n);
+        if (node.kind != bt::NodeKind::Action || node.payload >= m_.plan.actions.size()) continue;
+        if (!m_.plan.actions[node.payload].isMotion() || walked.count(node.payload)) continue;
+        res_.undecided = true;
+        return !fail(m_.plan.actions[node.payload].label + " is needed by a later cycle of the G F goals only, " +
+                    "and such a cycle is not walked yet");
+      }
+    }
+    return false;
+  }
+
   // The result, with the start's safe set moved out of the cache.
   WinningResult finish() {
     if (later_ && !rank_.empty())
@@ -1936,6 +1991,13 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   }
   res_.endCells = current;
 
+  auto touches = [](const GroundAction& a, const AtomRef& atom) {
+    if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
+    if (atom.kind != AtomRef::Kind::Fact) return false;
+    for (const auto& [fact, value] : a.factEffects)
+      if (atom.id == fact) return true;
+    return false;
+  };
   if (m_.reactions.empty()) return true;
   // A reaction's actions other than moves can run at any time, and the
   // rest of the plan is not planned around them (found in review:
@@ -1946,13 +2008,6 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
   // conjunct reads, or a precondition of any other action of the plan, is
   // refused here (sound; the verdict then says UNDECIDED when the mission
   // without the reaction wins).
-  auto touches = [](const GroundAction& a, const AtomRef& atom) {
-    if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
-    if (atom.kind != AtomRef::Kind::Fact) return false;
-    for (const auto& [fact, value] : a.factEffects)
-      if (atom.id == fact) return true;
-    return false;
-  };
   for (const auto& r : m_.reactions)
     for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
       const GroundAction& a = m_.plan.actions[m_.plan.steps[i].action];
@@ -2171,6 +2226,7 @@ WinningResult Solver::run() {
     for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) chain_.push_back(i);
   cycleAt_ = chain_.size();
   for (size_t i = m_.cycleSteps.begin; i < m_.cycleSteps.end; ++i) chain_.push_back(i);
+  if (beyondTheGame()) return finish();
   // The safe sets live in safe_cache_ and are shared by reference: on a
   // 10^8-cell grid each is 12.5 MB. The start's moves into res_.safe at the end.
   const CellBits& safe0 = safeFor(req_.startState);
