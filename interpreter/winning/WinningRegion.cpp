@@ -667,6 +667,32 @@ class Solver {
         }
       }
     }
+    // An object placed where the robot may be one of several cells lies in
+    // one of them, which the prediction does not know: an atom on a place
+    // that holds some of them and not others is neither true nor false
+    // there, and the game reads atoms as one or the other (found in review:
+    // Place(O, A) with A two cells, `G !at(O, B)` with B one of them was
+    // called realizable and VIOLATED).
+    {
+      auto unknownAt = [&](const PlanState& st) -> const AtomRef* {
+        for (const auto& item : spec_.items)
+          for (const auto& f : {&item.body, &item.trigger})
+            for (const auto& atom : f->atoms()) {
+              if (atom.kind != AtomRef::Kind::ObjectIn || atom.id >= st.objects.size()) continue;
+              const auto& o = st.objects[atom.id];
+              if (o.present && o.cells.size() > 1 && !o.cells.subsetOf(atom.cells) && !o.cells.disjointFrom(atom.cells))
+                return &atom;
+            }
+        return nullptr;
+      };
+      const AtomRef* unknown = unknownAt(req_.startState);
+      for (size_t i = 0; !unknown && i < m_.plan.steps.size(); ++i) unknown = unknownAt(m_.plan.steps[i].after);
+      if (unknown) {
+        res_.undecided = true;
+        return !fail("'" + unknown->text + "' depends on which cell of its place the object was put down in, " +
+                     "which the plan does not know");
+      }
+    }
     // Every move the tree can run is walked: a G F cycle planned in several
     // rounds keeps the moves of every round in its tree, but only the last
     // round is walked (found in review: `GF a & GF !a` with Seta() needing
