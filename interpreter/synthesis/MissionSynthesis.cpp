@@ -240,6 +240,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   };
   addTriggerState(start, "");
   for (const auto& step : m.plan.steps) addTriggerState(step.after, m.plan.actions[step.action].label);
+  constexpr size_t kMaxTriggerStates = 256;   // a refusal past it, never a cut
   std::vector<PlanNode> guards;
   for (size_t r = 0; r < rs.size(); ++r) {
     const auto& item = spec.items[rs[r]];
@@ -255,6 +256,15 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
       if (!res.node) {
         m.error = item.text + ": " + (k > 0 ? "when its trigger comes after " + triggerAfter[k] + ": " : "") +
                   res.error;
+        return m;
+      }
+      // The answer's own end is a state a trigger may come in too (found in
+      // review: an answer that picks O up, triggered again with O held,
+      // skipped the move its B relied on).
+      addTriggerState(rst, "the answer of " + item.text);
+      if (triggerStates.size() > kMaxTriggerStates) {
+        m.error = item.text + ": its answer would be planned from more than " + std::to_string(kMaxTriggerStates) +
+                  " predicted states";
         return m;
       }
       if (!node) {
