@@ -308,6 +308,12 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   std::stable_partition(order.begin(), order.end(), [&](size_t i) {
     return !(pres[i].atom.kind == AtomRef::Kind::RobotIn && holdsIn(pres[i], st));
   });
+  // An event holds only at the instant it happens: it goes last, and no
+  // step may follow the one that makes it (checked below; found in review:
+  // F (image(A) & Q) planned Snap(A), MoveTo(Q), and the tree re-ran Snap(A)
+  // for ever).
+  std::stable_partition(order.begin(), order.end(),
+                        [&](size_t i) { return pres[i].atom.kind != AtomRef::Kind::Event; });
   if (hints_) {
     if (auto it = hints_->find(owner); it != hints_->end()) {
       auto rank = [&](size_t i) {
@@ -329,6 +335,7 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
     }
     Snapshot snap = snapshot(st);
     kids.clear();
+    std::vector<std::pair<std::string, size_t>> eventAt;   // an event literal, the plan's length once it happened
     bool reordered = false;
     for (size_t pos = 0; pos < order.size(); ++pos) {
       PlanNode node;
@@ -364,8 +371,16 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
       // Events hold for an instant only; nothing can keep them.
       if (pres[order[pos]].atom.kind != AtomRef::Kind::Event)
         protected_.push_back({pres[order[pos]], level, static_cast<int>(pos)});
+      else if (eventAt.empty() || eventAt.back().second != plan_.steps.size())
+        eventAt.emplace_back(pres[order[pos]].text(), plan_.steps.size());
     }
     if (reordered) continue;
+    for (const auto& [text, at] : eventAt)
+      if (at != plan_.steps.size()) {
+        protected_.resize(snap.protectedCount);
+        return {Outcome::Failed, text + " is an event: it holds only at the instant it happens, and " +
+                                     plan_.actions[plan_.steps[at].action].label + " must come after it"};
+      }
     protected_.resize(snap.protectedCount);
     return {};
   }
@@ -437,6 +452,15 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
       bool cut = false;
       for (size_t i = snap.steps; sub.node && i + 1 < plan_.steps.size(); ++i)
         for (const auto& alt : options) cut = cut || holdsAll(alt, plan_.steps[i].after);
+      // A move with steps after it may pass a place another alternative
+      // names, where the fallback stops too (found in review: F (b | B) &
+      // F (B & a) planned MoveTo(P), SetB(), the way to P crossed B, SetB()
+      // never ran, and Seta()'s b failed).
+      for (size_t i = snap.steps; sub.node && i + 1 < plan_.steps.size(); ++i) {
+        if (!plan_.actions[plan_.steps[i].action].isMotion()) continue;
+        for (const auto& alt : options)
+          if (&alt != &d && alt.mentions(AtomRef::Kind::RobotIn)) cut = true;
+      }
       if (sub.node && cut) {
         restore(snap, st);
         reasons += (reasons.empty() ? "" : "; ") + d.text + ": its plan makes another alternative hold before it ends";

@@ -61,6 +61,18 @@ void collectOrders(const PlanNode& n, BackChainer::OrderHints& out, const std::s
   for (const auto& k : n.kids) collectOrders(k, out, here);
 }
 
+// A condition on the robot's place with nothing to make it hold again
+// (not the condition of a fallback): the label, or empty.
+std::string barePlaceCondition(const PlanNode& n, const Plan& plan) {
+  if (n.kind == bt::NodeKind::Condition)
+    return plan.conditions[n.payload].mentions(AtomRef::Kind::RobotIn) ? n.label : "";
+  for (size_t i = 0; i < n.kids.size(); ++i) {
+    if (i == 0 && n.kind == bt::NodeKind::ReactiveFallback) continue;
+    if (std::string l = barePlaceCondition(n.kids[i], plan); !l.empty()) return l;
+  }
+  return "";
+}
+
 struct Pass {
   std::vector<PlanNode> nodes;
   std::vector<StepRange> ranges;
@@ -299,6 +311,21 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     guard.kids.push_back(std::move(answer));
     guards.push_back(std::move(guard));
   }
+
+  // A reaction comes first in the root, and its answer may move the robot
+  // before a goal's condition is read: a place condition that held when
+  // planned, with no move to make it hold again, would then fail (found in
+  // review: F !B & G (!B -> F B) moved into B at once, and Condition !B
+  // failed).
+  if (!rs.empty())
+    for (size_t k = 0; k < order.size(); ++k) {
+      const PlanNode& node = k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k];
+      if (std::string l = barePlaceCondition(node, m.plan); !l.empty()) {
+        m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but a reaction may move the robot " +
+                  "first and no action makes it hold again";
+        return m;
+      }
+    }
 
   // Compose (Algorithm 3's Selector(OneTime, ...) and Algorithm 2's Sequence).
   std::vector<PlanNode> subs;
