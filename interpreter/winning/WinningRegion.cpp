@@ -2016,6 +2016,15 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
     current = std::move(seen);
   }
   res_.endCells = current;
+  // A mission of F goals ends where its last goal first holds, which for a
+  // disjunction may be a cell of another alternative that the way passes
+  // (found in review: F (S | P) stopped in P on its way to S, and the next
+  // mission had been solved from S only).
+  if (!m_.goals.empty() && !m_.goals.back().recurring && spec_.items[m_.goals.back().item].body.disjuncts().size() > 1) {
+    CellBits stop = cellsWhere(g_, spec_.items[m_.goals.back().item].body, req_.startState, false);
+    stop &= visited;
+    res_.endCells = res_.endCells.unite(stop.toCellSet());
+  }
 
   auto touches = [](const GroundAction& a, const AtomRef& atom) {
     if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
