@@ -758,8 +758,10 @@ bt::Status Executor::action(uint32_t id, bool fresh) {
   // hide the first's (found in review: Open() then Close() at one instant,
   // `F door` never observed). The second completes at the next tick; so
   // does one at a tick where the robot arrived or an input or statement
-  // changed the state (noteStateChange).
-  const bool changesState = !a.factEffects.empty() || !a.objectEffects.empty();
+  // changed the state (noteStateChange). An event counts: it holds at its
+  // instant's observation only (found in review: Clra() at the instant of
+  // Snap()'s image(Q) hid image(Q) & a).
+  const bool changesState = !a.factEffects.empty() || !a.objectEffects.empty() || !a.emits.empty();
   if (now_ - run.since < a.durationTicks || (changesState && effects_tick_ == now_)) return bt::Status::Running;
   run.started = false;
   if (changesState) effects_tick_ = now_;

@@ -693,6 +693,27 @@ class Solver {
                      "which the plan does not know");
       }
     }
+    // What the executor does not run as the plan predicts (found in review):
+    // a move's other effects and events are not applied; a move's
+    // precondition on the robot's place is re-read at every tick of the
+    // move, which leaves the place; an object put down in a place the
+    // robot is not surely in lands where the robot is.
+    for (const auto& step : m_.plan.steps) {
+      const GroundAction& a = m_.plan.actions[step.action];
+      std::string why;
+      if (a.isMotion() && (!a.factEffects.empty() || !a.objectEffects.empty() || !a.emits.empty()))
+        why = "a move with other effects or events";
+      for (const auto& l : a.pre)
+        if (a.isMotion() && why.empty() && l.atom.kind == AtomRef::Kind::RobotIn)
+          why = "a move whose precondition reads the robot's place";
+      for (const auto& e : a.objectEffects)
+        if (why.empty() && e.place && !(!step.before.robot.empty() && step.before.robot.subsetOf(e.where)))
+          why = "an object put down in a place the robot is not surely in (it lands where the robot is)";
+      if (!why.empty()) {
+        res_.undecided = true;
+        return !fail(a.label + " is " + why + ", which the executor does not run as planned yet");
+      }
+    }
     // Every move the tree can run is walked: a G F cycle planned in several
     // rounds keeps the moves of every round in its tree, but only the last
     // round is walked (found in review: `GF a & GF !a` with Seta() needing
