@@ -207,6 +207,12 @@ std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
 BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
   const GroundAction& a = plan_.actions[action];
   PlanStep step{action, st, {}};
+  // A move whose start is not one cell of its target may pass out of a
+  // protected place on its way, although it ends inside it: the reactive
+  // sequence re-reads that place at every tick of the move (found in
+  // review: F (S & P), P one cell of S, went to S's nearest cell and then
+  // left S for P, for ever). Such a move undoes the place.
+  const bool travels = a.isMotion() && !(st.robot.size() == 1 && st.robot.subsetOf(*a.motionTarget));
   applyEffects(a, st);
   step.after = st;
   plan_.steps.push_back(std::move(step));
@@ -214,7 +220,7 @@ BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
   // reordering happens.
   for (size_t i = protected_.size(); i-- > 0;) {
     const Protected& p = protected_[i];
-    if (!holdsIn(p.lit, st))
+    if (!holdsIn(p.lit, st) || (travels && p.lit.atom.kind == AtomRef::Kind::RobotIn))
       return {Outcome::Conflict, a.label + " undoes " + p.lit.text(), p.level, p.index};
   }
   return {};
