@@ -261,8 +261,8 @@ class Executor final : private bt::Host, private WorldView {
   std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals
   int current_motion_ = -1;          // the motion action that chose the last move
   uint64_t cycles_this_run_ = 0;
-  bool give_way_ = false;
-  uint64_t effects_tick_ = UINT64_MAX;   // the last tick whose state changed: an action's effects, an arrival, an input, a statement            // a G F mission owes the queue its place once its triggers are answered
+  bool give_way_ = false;   // a G F mission owes the queue its place once its triggers are answered
+  uint64_t effects_tick_ = UINT64_MAX;   // the last tick whose state changed: an action's effects, an arrival, an input, a statement
   bool collided_ = false;
   std::string collided_with_;   // what the robot touched
   // The environment's agents (Model::agents), moving in step with the robot.

@@ -431,20 +431,14 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     // F (b | !b) & ... & GF b planned Setb() for the b alternative, the tree
     // skipped it, and the G F leg's Condition b failed). An alternative that
     // holds goes first; planning it adds no step.
-    std::stable_partition(options.begin(), options.end(), [&](const StateFormula& d) {
-      auto lits = d.asConjunctionOfLiterals();
-      if (!lits) return false;
-      for (const auto& l : *lits)
-        if (!holdsIn(Literal{*l.atom, l.negated}, st)) return false;
-      return true;
-    });
-    auto holdsAll = [&](const StateFormula& d, const PlanState& at) {
+    auto holdsAll = [](const StateFormula& d, const PlanState& at) {
       auto lits = d.asConjunctionOfLiterals();
       if (!lits) return false;
       for (const auto& l : *lits)
         if (!holdsIn(Literal{*l.atom, l.negated}, at)) return false;
       return true;
     };
+    std::stable_partition(options.begin(), options.end(), [&](const StateFormula& d) { return holdsAll(d, st); });
     std::string reasons;
     for (auto& d : options) {
       Snapshot snap = snapshot(st);
@@ -455,17 +449,19 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
       // be wrong (found in review: GF (a | b) & GF (a & b) planned Setb(),
       // Seta(); Seta() was halted as b made a | b hold). Such a plan is
       // not taken.
-      bool cut = false;
-      for (size_t i = snap.steps; sub.node && i + 1 < plan_.steps.size(); ++i)
-        for (const auto& alt : options) cut = cut || holdsAll(alt, plan_.steps[i].after);
       // A move with steps after it may pass a place another alternative
       // names, where the fallback stops too (found in review: F (b | B) &
       // F (B & a) planned MoveTo(P), SetB(), the way to P crossed B, SetB()
       // never ran, and Seta()'s b failed).
-      for (size_t i = snap.steps; sub.node && i + 1 < plan_.steps.size(); ++i) {
-        if (!plan_.actions[plan_.steps[i].action].isMotion()) continue;
-        for (const auto& alt : options)
-          if (&alt != &d && alt.mentions(AtomRef::Kind::RobotIn)) cut = true;
+      bool otherPlace = false;
+      for (const auto& alt : options) otherPlace = otherPlace || (&alt != &d && alt.mentions(AtomRef::Kind::RobotIn));
+      bool cut = false, moves = false;
+      for (size_t i = snap.steps; sub.node && i < plan_.steps.size(); ++i) {
+        const bool motion = plan_.actions[plan_.steps[i].action].isMotion();
+        moves = moves || motion;
+        if (i + 1 == plan_.steps.size()) break;
+        cut = cut || (motion && otherPlace);
+        for (const auto& alt : options) cut = cut || holdsAll(alt, plan_.steps[i].after);
       }
       if (sub.node && cut) {
         restore(snap, st);
@@ -477,9 +473,6 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         // and the fallback ends there: where the robot then is, the
         // prediction no longer knows (found in review: F (A | P) & F A
         // stopped in P, and F A was a bare Condition A).
-        bool moves = false;
-        for (size_t i = snap.steps; i < plan_.steps.size(); ++i)
-          moves = moves || plan_.actions[plan_.steps[i].action].isMotion();
         if (moves)
           for (const auto& alt : options) {
             if (&alt == &d) continue;

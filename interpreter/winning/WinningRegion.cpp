@@ -51,6 +51,16 @@ std::string ownerName(const MissionSpec::Item& item) {
 // guessed (InputSearchTooLarge, caught by getWinningRegion).
 constexpr uint64_t kInputSearchBudget = uint64_t(1) << 20;
 
+// Whether action `a`'s effects may change `atom`: a fact it sets or
+// clears, or (any object effect) an object's place.
+bool changesAtom(const GroundAction& a, const AtomRef& atom) {
+  if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
+  if (atom.kind != AtomRef::Kind::Fact) return false;
+  for (const auto& [fact, value] : a.factEffects)
+    if (atom.id == fact) return true;
+  return false;
+}
+
 struct InputSearchTooLarge {
   std::string formula;
   std::string reason;   // when set, the whole message (another search too costly to finish)
@@ -636,13 +646,6 @@ class Solver {
   // Parts of a mission the game does not model yet: true (with the reason,
   // undecided) when the mission has one, checked before anything is solved.
   bool beyondTheGame() {
-    auto touches = [](const GroundAction& a, const AtomRef& atom) {
-      if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
-      if (atom.kind != AtomRef::Kind::Fact) return false;
-      for (const auto& [fact, value] : a.factEffects)
-        if (atom.id == fact) return true;
-      return false;
-    };
     // Next-step responses are solved over the robot's cells with the facts
     // and objects as the start has them, and so is the s of G (q -> G s)
     // (its q may be raised by an action: the phases): an action of the plan
@@ -658,7 +661,7 @@ class Solver {
         bool reads = false;
         for (const auto& f : {&item.body, &item.trigger}) {
           if (f == &item.trigger && item.kind == ConjunctKind::PersistResponse) continue;
-          for (const auto& atom : f->atoms()) reads = reads || touches(a, atom);
+          for (const auto& atom : f->atoms()) reads = reads || changesAtom(a, atom);
         }
         if (reads) {
           res_.undecided = true;
@@ -2047,13 +2050,6 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
     res_.endCells = res_.endCells.unite(stop.toCellSet());
   }
 
-  auto touches = [](const GroundAction& a, const AtomRef& atom) {
-    if (atom.kind == AtomRef::Kind::ObjectIn) return !a.objectEffects.empty();
-    if (atom.kind != AtomRef::Kind::Fact) return false;
-    for (const auto& [fact, value] : a.factEffects)
-      if (atom.id == fact) return true;
-    return false;
-  };
   if (m_.reactions.empty()) return true;
   // A reaction's actions other than moves can run at any time, and the
   // rest of the plan is not planned around them (found in review:
@@ -2073,7 +2069,7 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
         if (k == r.item) continue;
         bool reads = false;
         for (const auto& f : {&item.body, &item.trigger})
-          for (const auto& atom : f->atoms()) reads = reads || touches(a, atom);
+          for (const auto& atom : f->atoms()) reads = reads || changesAtom(a, atom);
         if (reads)
           return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + item.text +
                       " reads, and a reaction's actions are not checked against it yet");
@@ -2082,7 +2078,7 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
         if (j >= r.steps.begin && j < r.steps.end) continue;
         const GroundAction& other = m_.plan.actions[m_.plan.steps[j].action];
         for (const auto& l : other.pre)
-          if (touches(a, l.atom))
+          if (changesAtom(a, l.atom))
             return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + other.label +
                         " needs, and a reaction's actions are not checked against it yet");
       }
