@@ -16,6 +16,11 @@ size_t PlanNode::size() const {
 // share the first one's condition. Every alternative of a disjunction was
 // once labelled "alternative", so the BT of F ((a & b) | (c & d)) & F ((e &
 // f) | (g & h)) checked a & b where it named e & f's alternative.
+void Plan::dropStepsFrom(size_t n) {
+  if (steps.size() > n) steps.resize(n);
+  std::erase_if(guards, [&](const Guard& g) { return g.last >= n; });
+}
+
 uint32_t Plan::condition(StateFormula f) {
   auto [it, added] = conditionKeys.try_emplace(f.key(), static_cast<uint32_t>(conditions.size()));
   if (added) conditions.push_back(std::move(f));
@@ -36,7 +41,7 @@ PlanNode BackChainer::conditionNode(const Literal& l) {
 
 void BackChainer::restore(const Snapshot& s, PlanState& st) {
   st = s.state;
-  plan_.steps.resize(s.steps);
+  plan_.dropStepsFrom(s.steps);
   protected_.resize(s.protectedCount);
 }
 
@@ -204,6 +209,14 @@ std::optional<uint32_t> BackChainer::groundAction(size_t schemaIndex,
   return static_cast<uint32_t>(plan_.actions.size() - 1);
 }
 
+// Whether `l` may hold in `st`: a place where the robot may be in some of
+// its cells (holdsIn asks for all of them); unknown (no cells) counts as
+// not holding, as holdsIn has it.
+static bool mayHold(const Literal& l, const PlanState& st) {
+  if (l.atom.kind != AtomRef::Kind::RobotIn || st.robot.empty()) return holdsIn(l, st);
+  return l.negated ? !st.robot.subsetOf(l.atom.cells) : !st.robot.disjointFrom(l.atom.cells);
+}
+
 BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
   const GroundAction& a = plan_.actions[action];
   PlanStep step{action, st, {}};
@@ -259,7 +272,18 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
   if (candidates.empty())
     return {Outcome::Failed, "no action makes " + text + (goal.negated ? "" : " true")};
   std::string reasons;
-  for (auto& [schema, binding] : candidates) {
+  // A place goal whose plan moves before its last step may be reached on
+  // the way, where the tree's fallback stops the rest (found in review:
+  // at(R, (1,2)) planned as MoveTo(T), ClrB(), Drive((1,2)) stopped on
+  // (1,2), and ClrB()'s !b, needed later, never came). Such a plan is tried
+  // after the others, and kept as a guard the winning region checks
+  // against the cells the moves pass (Plan::guards).
+  const bool place = goal.atom.kind == AtomRef::Kind::RobotIn;
+  std::vector<bool> deferred(candidates.size(), false);
+  for (int round = 0; round < 2; ++round)
+  for (size_t ci = 0; ci < candidates.size(); ++ci) {
+    if (round == 1 && !deferred[ci]) continue;
+    auto& [schema, binding] = candidates[ci];
     std::string why;
     auto action = groundAction(schema, binding, st, why);
     if (!action) {
@@ -282,6 +306,29 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
     }
     s = applyAction(*action, st);
     if (s.outcome != Outcome::Ok) return s;
+    // The tree's fallback re-reads the goal at every tick: a plan that
+    // makes it hold after a step before its last would be stopped there,
+    // and the prediction would be wrong (found in review: B planned as
+    // MoveTo(B), SetDoor(), Drive(B) held on arrival; the later Paint(B)
+    // was skipped). Such a plan is not taken.
+    bool early = false, movesFirst = false;
+    for (size_t i = snap.steps; i + 1 < plan_.steps.size(); ++i) {
+      early = early || mayHold(goal, plan_.steps[i].after);
+      movesFirst = movesFirst || plan_.actions[plan_.steps[i].action].isMotion();
+    }
+    if (early) {
+      restore(snap, st);
+      reasons += (reasons.empty() ? "" : "; ") + pre.label + ": its plan makes " + text + " hold before it ends";
+      continue;
+    }
+    if (place && movesFirst) {
+      if (round == 0) {
+        restore(snap, st);
+        deferred[ci] = true;
+        continue;
+      }
+      plan_.guards.push_back({plan_.condition(goal), snap.steps, plan_.steps.size() - 1});
+    }
     PlanNode act{bt::NodeKind::Action, pre.label, *action, {}};
     PlanNode body;
     if (kids.empty()) {
@@ -416,8 +463,24 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     // answer had moved the robot away).
     if (all && !(keep_places_ && place)) { r.node = std::move(cond); return r; }
     std::vector<PlanNode> kids;
+    const size_t first = plan_.steps.size();
     Status s = expandSequence(goals, st, 0, kids, goal.text);
     if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
+    // As for one literal (expandLiteral): the conjunction's fallback stops
+    // the plan where all of it holds before the last step.
+    bool moves = false;
+    for (size_t i = first; i + 1 < plan_.steps.size(); ++i) {
+      bool every = true;
+      for (const auto& g : goals) every = every && mayHold(g, plan_.steps[i].after);
+      if (every) {
+        r.error = "the plan for " + goal.text + " makes it hold after " +
+                  plan_.actions[plan_.steps[i].action].label + ", before its last step, where the tree would stop";
+        return r;
+      }
+      moves = moves || plan_.actions[plan_.steps[i].action].isMotion();
+    }
+    if (place && moves && plan_.steps.size() > first)
+      plan_.guards.push_back({plan_.condition(goal), first, plan_.steps.size() - 1});
     PlanNode seq{bt::NodeKind::ReactiveSequence, "", 0, std::move(kids)};
     r.node = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
     r.node->kids.push_back(std::move(cond));

@@ -50,8 +50,19 @@ struct Plan {
   // Moves kept in the tree although the prediction says the robot is
   // already there: a reaction may take it away (BackChainer::keepPlaces).
   std::vector<uint32_t> standby;
+  // A place goal planned with moves before its last step (steps [first,
+  // last] of `steps`, `last` the action that achieves it): none of those
+  // moves may pass a cell where `condition` holds, or the tree's fallback
+  // would stop the plan there. The winning region checks the cells.
+  struct Guard {
+    uint32_t condition = 0;
+    size_t first = 0, last = 0;
+  };
+  std::vector<Guard> guards;
   uint32_t condition(StateFormula f);
   uint32_t condition(const Literal& l);
+  // Forgets steps [n, end) and the guards over them.
+  void dropStepsFrom(size_t n);
 };
 
 // How a long synthesis is watched and stopped (Ctrl-C at the prompt,

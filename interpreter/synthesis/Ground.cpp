@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/synthesis/Ground.h"
 
+#include <algorithm>
+
 namespace btsynth::interp {
 
 static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
@@ -19,9 +21,11 @@ static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
       return o.present && !o.cells.empty() && o.cells.subsetOf(a.cells);
     }
     case AtomRef::Kind::Fact: return s.facts.count(a.id) != negated;
-    // An event holds only at the instant it happens, never in a prediction
-    // between actions; an input is the environment's and assumed false.
+    // An event holds only at the instant it happens: right after the
+    // action that makes it, until the next one starts. An input is the
+    // environment's and assumed false.
     case AtomRef::Kind::Event:
+      return (std::find(s.events.begin(), s.events.end(), a.id) != s.events.end()) != negated;
     case AtomRef::Kind::Input: return negated;
     // Where the agent is, the plan cannot know: neither it nor its negation
     // is predicted to hold.
@@ -56,6 +60,7 @@ void applyEffects(const GroundAction& a, PlanState& s) {
     if (value) s.facts.insert(fact);
     else s.facts.erase(fact);
   }
+  s.events = a.emits;
 }
 
 std::vector<ObjectChange> applyObjectEffects(const GroundAction& a, CellIndex robot,

@@ -53,6 +53,11 @@ struct PlanState {
   };
   std::vector<ObjectPlace> objects;  // by object id
   std::set<uint32_t> facts;          // fact ids that hold
+  // The events of the action just done: the tree reads them at the tick
+  // it ends, and so does every later leg ticked then; the next action
+  // clears them (found in review: F (P | seen(A)) was planned as MoveTo(P)
+  // after Mark(A), and the tree, seeing seen(A), skipped it).
+  std::vector<uint32_t> events;
   friend bool operator==(const PlanState&, const PlanState&) = default;
 };
 

@@ -156,7 +156,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     order.insert(order.end(), gfs.begin(), gfs.end());
     const size_t maxAttempts = order.size() * order.size() + 1;
     for (size_t attempt = 0;; ++attempt) {
-      m.plan.steps.clear();
+      m.plan.dropStepsFrom(0);
       st = start;
       pass = planPass(order, spec, model, resolver, m.plan, st, keepPlaces, control, &hints);
       if (pass.error.empty()) break;
@@ -170,6 +170,10 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
       }
       std::swap(order[k], order[k - 1]);
     }
+    // The tree ends the pass at a tick, and whatever comes next (the next
+    // cycle, the next mission) ticks later: the last action's events are
+    // over by then.
+    st.events.clear();
     m.endState = st;
 
     // Second pass over the G F goals from where a cycle ends: the same tree
@@ -191,6 +195,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
                     std::to_string(kMaxCycleRounds) + " passes";
           return m;
         }
+        cyc.events.clear();   // as at the end of the first pass
         const bool seenStart = std::find(cycleStarts.begin(), cycleStarts.end(), cyc) != cycleStarts.end();
         cycleStarts.push_back(cyc);
         size_t begin = m.plan.steps.size();
@@ -285,7 +290,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
       }
       auto merged = merge(*node, *res.node);
       if (merged && merged->size() == node->size()) {
-        m.plan.steps.resize(before);   // this state's plan is already covered
+        m.plan.dropStepsFrom(before);   // this state's plan is already covered
         continue;
       }
       bool moves = false;

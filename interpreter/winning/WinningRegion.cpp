@@ -782,12 +782,16 @@ class Solver {
       if (a.isMotion()) {
         const Attractor& attr = res_.attractors[res_.attractorOf.at(step.action)];
         if (!attr.cells.containsAll(current)) return failStep(pos, current);
-        if (responses_.empty()) {
-          current = legEnds(g_, attr, current, visited);
+        // The shield may take any allowed move to a lower layer.
+        const bool anyLower = !responses_.empty();
+        if (!guarded(chain_[pos])) {
+          current = legEnds(g_, attr, current, visited, anyLower);
           continue;
         }
-        // The shield may take any allowed move to a lower layer.
-        current = legEnds(g_, attr, current, visited, /*anyLower=*/true);
+        CellBits leg(g_.cellCount());
+        current = legEnds(g_, attr, current, &leg, anyLower);
+        if (!guardsKept(chain_[pos], leg)) return false;
+        if (visited) *visited |= leg;
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
         for (CellIndex c : current)
@@ -800,6 +804,36 @@ class Solver {
                           "away; docs/semantics.md)");
         if (visited) for (CellIndex c : current) visited->set(c);
       }
+    }
+    return true;
+  }
+
+  // Plan::guards: a move planned inside a place goal's plan, before the
+  // step that achieves it, must not pass a cell where the goal holds: the
+  // tree's fallback would stop the plan there, and the rest of the
+  // prediction would be wrong (found in review: MoveTo(T) crossed (1,2) on
+  // its way to ClrB(), and Seta() ran early). Refused as undecided: the
+  // plan, not the game, is at fault.
+  bool guarded(size_t stepIndex) const {
+    for (const auto& gd : m_.plan.guards)
+      if (stepIndex >= gd.first && stepIndex < gd.last) return true;
+    return false;
+  }
+  bool guardsKept(size_t stepIndex, const CellBits& leg) {
+    const PlanStep& step = m_.plan.steps[stepIndex];
+    for (const auto& gd : m_.plan.guards) {
+      if (stepIndex < gd.first || stepIndex >= gd.last) continue;
+      const StateFormula& f = m_.plan.conditions[gd.condition];
+      CellBits hit = cellsWhere(g_, f, step.before, false);
+      hit &= leg;
+      if (!hit.any()) continue;
+      CellIndex at = 0;
+      bool found = false;
+      hit.forEach([&](CellIndex c) { if (!found) { at = c; found = true; } });
+      res_.undecided = true;
+      return fail(m_.plan.actions[step.action].label + " may pass " + cellName(grid_, at) + ", where " + f.text +
+                  " holds, and the tree would stop the plan of " + m_.plan.actions[m_.plan.steps[gd.last].action].label +
+                  " there; such a plan is not followed yet");
     }
     return true;
   }
@@ -1375,6 +1409,7 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
           CellBits leg(n);
           const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
+          if (guarded(chain_[pos]) && !guardsKept(chain_[pos], leg)) return false;
           visited |= leg;
           // Still in P only where none of its q need hold (elsewhere a later
           // phase took the cell on, and saw it there).
