@@ -2222,6 +2222,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
           CellBits leg(n);
           const CellSet stay = phaseMove(P, step.action, step.before, attr, cells, leg,
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
+          if (guarded(i) && !guardsKept(i, leg)) return false;
           for (CellIndex c : stay) out[P].push_back(c);
         }
         from.clear();
