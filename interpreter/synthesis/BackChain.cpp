@@ -290,6 +290,22 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
       reasons += (reasons.empty() ? "" : "; ") + why;
       continue;
     }
+    // The reactive sequence re-reads an action's preconditions at every
+    // tick it runs, and an event is over a tick after it happens: an
+    // action that needs one would be halted before it ends, for ever
+    // (found in review: Use() pre seen(A) alternated with Mark(A)).
+    {
+      const GroundAction& a = plan_.actions[*action];
+      auto event = std::find_if(a.pre.begin(), a.pre.end(), [](const Literal& l) {
+        return !l.negated && l.atom.kind == AtomRef::Kind::Event;
+      });
+      if (event != a.pre.end()) {
+        reasons += (reasons.empty() ? "" : "; ") + a.label + ": its precondition " + event->text() +
+                   " is an event, over a tick after it happens, and the tree re-reads it while " + a.label +
+                   " runs";
+        continue;
+      }
+    }
     Snapshot snap = snapshot(st);
     goal_stack_.push_back(text);
     std::vector<PlanNode> kids;
