@@ -260,7 +260,8 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
   }
   const std::string text = goal.text();
   if (goal.atom.kind == AtomRef::Kind::Input)
-    return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it"};
+    return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it, and it may keep it " +
+                                 (goal.negated ? "true" : "false") + " for ever"};
   if (goal.atom.kind == AtomRef::Kind::False) return {Outcome::Failed, "'false' can never hold"};
   if (depth > kMaxDepth)
     return {Outcome::Failed, "planning " + text + " needs a chain of more than " +

@@ -22,11 +22,14 @@ static bool atomHolds(const AtomRef& a, const PlanState& s, bool negated) {
     }
     case AtomRef::Kind::Fact: return s.facts.count(a.id) != negated;
     // An event holds only at the instant it happens: right after the
-    // action that makes it, until the next one starts. An input is the
-    // environment's and assumed false.
+    // action that makes it, until the next one starts.
     case AtomRef::Kind::Event:
       return (std::find(s.events.begin(), s.events.end(), a.id) != s.events.end()) != negated;
-    case AtomRef::Kind::Input: return negated;
+    // An input is the environment's, which may set it either way at any
+    // time: neither it nor its negation is predicted to hold (found in
+    // review: F (A & !door) was planned with !door held, and the tree
+    // failed once the environment opened the door).
+    case AtomRef::Kind::Input: return false;
     // Where the agent is, the plan cannot know: neither it nor its negation
     // is predicted to hold.
     case AtomRef::Kind::AgentIn:

@@ -162,7 +162,7 @@ TEST(Synthesis, NoActionMakesAPreconditionTrue) {
 TEST(Synthesis, GoalOnAnInputIsRefused) {
   auto r = runSession("world 2 by 2\nrobot R at (1,1)\ninput alarm\naction MoveTo(p) pre - eff at(R, p)\nmission m: F alarm\n");
   EXPECT_EQ(r.status, RunStatus::Error);
-  EXPECT_EQ(firstErrorLine(r), "t.bts:5:12: error: cannot synthesize m: F alarm: 'alarm' is an input: only the environment sets it");
+  EXPECT_EQ(firstErrorLine(r), "t.bts:5:12: error: cannot synthesize m: F alarm: 'alarm' is an input: only the environment sets it, and it may keep it false for ever");
   auto g = runSession("world 2 by 2\nrobot R at (1,1)\ninput alarm\naction MoveTo(p) pre - eff at(R, p)\nmission m: G !alarm\n");
   EXPECT_EQ(g.status, RunStatus::Error);
   EXPECT_EQ(firstErrorLine(g),
