@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/exec/Executor.h"
 
+#include <utility>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -526,9 +527,13 @@ void Executor::tickOnce() {
     for (size_t r = 0; r < nr; ++r) {
       q[r] = reactionTrigger(r).eval(*this);
       ReactionLatch& l = latches_[r];
-      rose[r] = q[r] && !l.previous;
-      if (q[r] && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
-      else if (q[r]) l.owed = true;
+      // An event raised by the last tick's action is over now, but it was
+      // a trigger (found in review: GF ring & G (ring -> F P) never
+      // answered the ring that Ring() made at each cycle's end).
+      const bool qr = q[r] || std::exchange(l.lateRise, false);
+      rose[r] = qr && !l.previous;
+      if (qr && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
+      else if (qr) l.owed = true;
       l.previous = q[r];
     }
     // A change has been made and its plan waits for the robot's arrival at
@@ -593,7 +598,7 @@ void Executor::tickOnce() {
       // triggers the reaction as usual.
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
-        if (!q[r] && reactionTrigger(r).eval(*this)) l.unanswered = true;
+        if (!q[r] && reactionTrigger(r).eval(*this)) l.unanswered = l.lateRise = true;
         if (reactionAnswer(r).eval(*this)) l.unanswered = false;
       }
       if (s == bt::Status::Success && !active_->recurring())

@@ -256,6 +256,10 @@ class Executor final : private bt::Host, private WorldView {
     // A trigger (q rising, as the checker counts them) that s has not
     // answered yet: a mission of F goals does not end while one is.
     bool unanswered = false;
+    // q rose by the effects of the last tick itself (after the tree read
+    // it): the next tick takes it as rising even if q is over by then (an
+    // event lasts one observation).
+    bool lateRise = false;
   };
   std::vector<ReactionLatch> latches_;
   std::optional<bt::NodeId> main_node_;   // the SequenceWithMemory of the F and G F goals

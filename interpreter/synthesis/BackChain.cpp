@@ -19,6 +19,7 @@ size_t PlanNode::size() const {
 void Plan::dropStepsFrom(size_t n) {
   if (steps.size() > n) steps.resize(n);
   std::erase_if(guards, [&](const Guard& g) { return g.last >= n; });
+  std::erase_if(stops, [&](const Stop& s) { return s.step >= n; });
 }
 
 uint32_t Plan::condition(StateFormula f) {
@@ -263,6 +264,11 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
     return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it, and it may keep it " +
                                  (goal.negated ? "true" : "false") + " for ever"};
   if (goal.atom.kind == AtomRef::Kind::False) return {Outcome::Failed, "'false' can never hold"};
+  // A negated event read at the instant the event happens: the tree reads
+  // it false now, and nothing the robot does makes it hold sooner.
+  if (goal.atom.kind == AtomRef::Kind::Event && goal.negated)
+    return {Outcome::Failed, text + " is read at the instant " + goal.atom.text +
+                                 " happens, where it does not hold (it holds a tick later)"};
   if (depth > kMaxDepth)
     return {Outcome::Failed, "planning " + text + " needs a chain of more than " +
                                  std::to_string(kMaxDepth) + " actions"};
@@ -536,6 +542,15 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
       bool otherPlace = false;
       for (const auto& alt : options) otherPlace = otherPlace || (&alt != &d && alt.mentions(AtomRef::Kind::RobotIn));
       bool cut = false, moves = false;
+      // A tick after an event the goal may hold by itself (an alternative
+      // reading its negation): a plan with a step would be stopped there
+      // (found in review: F (!image(A) | B) right after Snap(A) planned
+      // MoveTo(B), which was halted a tick later, half-way).
+      if (sub.node && !snap.state.events.empty() && plan_.steps.size() > snap.steps) {
+        PlanState later = snap.state;
+        later.events.clear();
+        for (const auto& alt : options) cut = cut || holdsAll(alt, later);
+      }
       for (size_t i = snap.steps; sub.node && i < plan_.steps.size(); ++i) {
         const bool motion = plan_.actions[plan_.steps[i].action].isMotion();
         moves = moves || motion;
@@ -553,6 +568,8 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         // and the fallback ends there: where the robot then is, the
         // prediction no longer knows (found in review: F (A | P) & F A
         // stopped in P, and F A was a bare Condition A).
+        if (moves && otherPlace && plan_.actions[plan_.steps.back().action].isMotion())
+          plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
         if (moves)
           for (const auto& alt : options) {
             if (&alt == &d) continue;

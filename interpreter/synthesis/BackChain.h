@@ -59,6 +59,14 @@ struct Plan {
     size_t first = 0, last = 0;
   };
   std::vector<Guard> guards;
+  // A disjunction's last move (step `step`), which may stop wherever the
+  // whole goal (`condition`) holds on its way: the winning region walks on
+  // from those cells too.
+  struct Stop {
+    uint32_t condition = 0;
+    size_t step = 0;
+  };
+  std::vector<Stop> stops;
   uint32_t condition(StateFormula f);
   uint32_t condition(const Literal& l);
   // Forgets steps [n, end) and the guards over them.

@@ -124,13 +124,13 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // the plan needs is then guarded by its move (found by ExactGame's long
   // mode: a patrol whose targets all held at the start had no move, the
   // shield pushed the robot off, and its tree failed).
-  bool keepPlaces = false;
+  bool keepPlaces = false, pushes = false;
   for (size_t i = 0; i < spec.items.size(); ++i) {
     switch (spec.items[i].kind) {
       case ConjunctKind::Reach: fs.push_back(i); break;
       case ConjunctKind::Recur: gfs.push_back(i); break;
       case ConjunctKind::Reaction: rs.push_back(i); keepPlaces = true; break;
-      case ConjunctKind::NextResponse: keepPlaces = true; break;
+      case ConjunctKind::NextResponse: keepPlaces = pushes = true; break;
       default: break;
     }
   }
@@ -322,12 +322,21 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // planned, with no move to make it hold again, would then fail (found in
   // review: F !B & G (!B -> F B) moved into B at once, and Condition !B
   // failed).
-  if (!rs.empty())
+  // The shield of a next-step response moves the robot at decision points
+  // after the tree's tick: a leg read at the first tick is read before any
+  // push, every later one (and every cycle) after some (found in review:
+  // G (b -> X A) & GF !A was called realizable; the shield kept the robot
+  // in A, and the cycle's Condition !A failed).
+  if (!rs.empty() || pushes)
     for (size_t k = 0; k < order.size(); ++k) {
+      const bool readFirst = rs.empty() && k < fs.size() && pass.ranges[k].begin == 0 && pass.ranges[k].end == 0;
+      if (readFirst) continue;
       const PlanNode& node = k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k];
       if (std::string l = barePlaceCondition(node, m.plan); !l.empty()) {
-        m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but a reaction may move the robot " +
-                  "first and no action makes it hold again";
+        m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but " +
+                  (rs.empty() ? "a next-step response's shield may move the robot before it is read"
+                              : "a reaction may move the robot first") +
+                  " and no action makes it hold again";
         return m;
       }
     }

@@ -784,13 +784,14 @@ class Solver {
         if (!attr.cells.containsAll(current)) return failStep(pos, current);
         // The shield may take any allowed move to a lower layer.
         const bool anyLower = !responses_.empty();
-        if (!guarded(chain_[pos])) {
+        if (!guarded(chain_[pos]) && !stopsOn(chain_[pos])) {
           current = legEnds(g_, attr, current, visited, anyLower);
           continue;
         }
         CellBits leg(g_.cellCount());
         current = legEnds(g_, attr, current, &leg, anyLower);
         if (!guardsKept(chain_[pos], leg)) return false;
+        current = current.unite(stopCells(chain_[pos], leg));
         if (visited) *visited |= leg;
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
@@ -818,6 +819,24 @@ class Solver {
     for (const auto& gd : m_.plan.guards)
       if (stepIndex >= gd.first && stepIndex < gd.last) return true;
     return false;
+  }
+  // Plan::stops: where a disjunction's last move may stop, its goal
+  // holding on the way (found in review: F (Q | S) & F true ended in S,
+  // and the next mission had been solved from Q only).
+  bool stopsOn(size_t stepIndex) const {
+    for (const auto& st : m_.plan.stops)
+      if (st.step == stepIndex) return true;
+    return false;
+  }
+  CellSet stopCells(size_t stepIndex, const CellBits& leg) {
+    CellSet out;
+    for (const auto& st : m_.plan.stops) {
+      if (st.step != stepIndex) continue;
+      CellBits at = cellsWhere(g_, m_.plan.conditions[st.condition], m_.plan.steps[stepIndex].before, false);
+      at &= leg;
+      out = out.unite(at.toCellSet());
+    }
+    return out;
   }
   bool guardsKept(size_t stepIndex, const CellBits& leg) {
     const PlanStep& step = m_.plan.steps[stepIndex];
@@ -1410,6 +1429,14 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
           const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
           if (guarded(chain_[pos]) && !guardsKept(chain_[pos], leg)) return false;
+          if (stopsOn(chain_[pos])) {
+            // Where the goal holds on the way, the robot may stop, and in
+            // a phase the stop's cells may belong to another; not walked
+            // yet.
+            res_.undecided = true;
+            return fail(a.label + ": the disjunction it serves may end on its way, and missions solved in phases "
+                        "do not follow such a stop yet");
+          }
           visited |= leg;
           // Still in P only where none of its q need hold (elsewhere a later
           // phase took the cell on, and saw it there).
@@ -2102,9 +2129,14 @@ bool Solver::walkAll(CellSet& current, CellBits& visited) {
       for (size_t k = 0; k < spec_.items.size(); ++k) {
         const auto& item = spec_.items[k];
         if (k == r.item) continue;
+        // An event the answer makes counts too: it is seen by the legs at
+        // its instant (found in review: G (A -> F image(A)) & F !image(A),
+        // Snap(A)'s image(A) failed the held Condition !image(A)).
         bool reads = false;
         for (const auto& f : {&item.body, &item.trigger})
-          for (const auto& atom : f->atoms()) reads = reads || changesAtom(a, atom);
+          for (const auto& atom : f->atoms())
+            reads = reads || changesAtom(a, atom) ||
+                    (atom.kind == AtomRef::Kind::Event && std::find(a.emits.begin(), a.emits.end(), atom.id) != a.emits.end());
         if (reads)
           return fail(spec_.items[r.item].text + ": its answer " + a.label + " changes what " + item.text +
                       " reads, and a reaction's actions are not checked against it yet");
@@ -2224,6 +2256,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
           if (guarded(i) && !guardsKept(i, leg)) return false;
           for (CellIndex c : stay) out[P].push_back(c);
+          for (CellIndex c : stopCells(i, leg)) out[P].push_back(c);
         }
         from.clear();
         for (auto& [P, v] : out) from[P] = CellSet(std::move(v));
