@@ -290,19 +290,22 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
     Planned planned;
   };
   std::vector<Solved> solved;
+  AnswerEffects ahead;
+  if (running && running->status == MissionRecord::Status::Running) addAnswerEffects(*running, ahead);
   for (MissionRecord* m : exec_->queue()) {
     // Planned from this very state, and the change is nothing it reads (a
     // new name, an action it does not need): its plan and proof stand.
     if (!touches(*m, change) && next == m->startState && next.robot == m->startCells) {
       next = m->synth.endState;
       next.robot = m->winning.endCells;
+      addAnswerEffects(*m, ahead);
       continue;
     }
     auto spec = resolveSpec(m->classified);
     if (auto* d = std::get_if<Diagnostic>(&spec))
       return refuse(Diagnostic::error(s.range, "the queued mission " + m->name + " would no longer resolve: " +
                                                    d->message));
-    Planned p = planMission(m->name, std::get<MissionSpec>(spec), next, next.robot);
+    Planned p = planAfterAnswers(m->name, std::get<MissionSpec>(spec), next, next.robot, ahead);
     if (p.cancelled) return interrupted(m->name);
     if (!p.synth.ok())
       return refuse(Diagnostic::error(s.range, "this would leave the queued mission " + m->name +
@@ -313,6 +316,7 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                    " unrealizable: " + p.winning.reason + "; cancel it first"));
     next = p.synth.endState;
     next.robot = p.winning.endCells;
+    addAnswerEffects(m->name, p.synth, std::get<MissionSpec>(spec), ahead);
     solved.push_back({m, std::move(p)});
   }
 

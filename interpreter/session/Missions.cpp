@@ -72,6 +72,82 @@ PlanState SessionState::predictionAfter(const MissionRecord& m) const {
   return s;
 }
 
+void SessionState::addAnswerEffects(const MissionRecord& m, AnswerEffects& into) const {
+  const bool replanned = m.pending && m.pending->realizable;
+  addAnswerEffects(m.name, replanned ? m.pending->synth : m.synth, replanned ? m.pending->spec : m.spec, into);
+}
+
+void SessionState::addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
+                                    AnswerEffects& into) const {
+  for (const auto& r : synth.reactions) {
+    const std::string who = name + "'s " + spec.items[r.item].text;
+    for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
+      const GroundAction& a = synth.plan.actions[synth.plan.steps[i].action];
+      for (const auto& [fact, value] : a.factEffects) into.facts.try_emplace(fact, who);
+      if (!a.objectEffects.empty() && into.objects.empty()) into.objects = who;
+    }
+  }
+}
+
+SessionState::Planned SessionState::planAfterAnswers(const std::string& name, const MissionSpec& spec,
+                                                     const PlanState& start, const CellSet& startCells,
+                                                     const AnswerEffects& ahead) {
+  Planned p = planMission(name, spec, start, startCells);
+  if (p.cancelled || !p.synth.ok() || !p.winning.realizable) return p;
+  if (ahead.facts.empty() && ahead.objects.empty()) return p;
+  // What the mission reads: its conjuncts and its actions' preconditions.
+  std::set<uint32_t> reads;
+  bool readsObjects = false;
+  auto note = [&](const AtomRef& atom) {
+    if (atom.kind == AtomRef::Kind::Fact) reads.insert(atom.id);
+    readsObjects = readsObjects || atom.kind == AtomRef::Kind::ObjectIn;
+  };
+  for (const auto& item : spec.items)
+    for (const auto* f : {&item.body, &item.trigger})
+      for (const auto& atom : f->atoms()) note(atom);
+  for (const auto& a : p.synth.plan.actions) {
+    for (const auto& l : a.pre) note(l.atom);
+    readsObjects = readsObjects || !a.objectEffects.empty();
+  }
+  auto undecided = [&](std::string why) {
+    p.winning.realizable = false;
+    p.winning.undecided = true;
+    p.winning.counter.reset();
+    p.winning.reason = std::move(why);
+    return p;
+  };
+  if (readsObjects && !ahead.objects.empty())
+    return undecided(ahead.objects + " may move an object, which this mission reads, and where it leaves it is "
+                     "not predicted");
+  std::vector<uint32_t> facts;
+  for (const auto& [fact, who] : ahead.facts)
+    if (reads.count(fact)) facts.push_back(fact);
+  if (facts.empty()) return p;
+  if (facts.size() > kMaxAnswerFacts)
+    return undecided(std::to_string(facts.size()) + " facts it reads may be changed by the reactions of the missions "
+                     "before it (" + ahead.facts.at(facts.front()) + ", ...), more than the " +
+                     std::to_string(kMaxAnswerFacts) + " whose values are tried");
+  for (uint32_t mask = 1; mask < (1u << facts.size()); ++mask) {
+    PlanState v = start;
+    std::string flipped, who;
+    for (size_t k = 0; k < facts.size(); ++k) {
+      if (!(mask & (1u << k))) continue;
+      const uint32_t f = facts[k];
+      const bool now = v.facts.count(f) == 0;
+      if (now) v.facts.insert(f);
+      else v.facts.erase(f);
+      flipped += (flipped.empty() ? "" : ", ") + symbols_.facts.name(f) + (now ? " true" : " false");
+      if (who.empty()) who = ahead.facts.at(f);
+    }
+    Planned q = planMission(name, spec, v, startCells);
+    if (q.cancelled) return q;
+    if (q.synth.ok() && q.winning.realizable) continue;
+    return undecided(who + " may leave " + flipped + " if its trigger comes, and then: " +
+                     (q.synth.ok() ? q.winning.reason : "no tree can be made: " + q.synth.error));
+  }
+  return p;
+}
+
 PlanState SessionState::predictedStart() const {
   // A queued mission starts where the one before it gives way.
   for (auto it = missions_.rbegin(); it != missions_.rend(); ++it)
@@ -405,7 +481,10 @@ StmtResult SessionState::doMission(const lang::Statement& s, const lang::Mission
 
   const PlanState start = predictedStart();
   const CellSet startCells = start.robot;
-  Planned planned = planMission(record->name, record->spec, start, startCells);
+  AnswerEffects ahead;
+  for (const auto& other : missions_)
+    if (live(*other)) addAnswerEffects(*other, ahead);
+  Planned planned = planAfterAnswers(record->name, record->spec, start, startCells, ahead);
   if (planned.cancelled)
     return Diagnostic::error(s.keywordRange, std::string("interrupted while ") +
                                                  (planned.synth.cancelled ? "synthesizing the behavior tree of "

@@ -215,6 +215,24 @@ class SessionState {
                                            const PlanState& start, const CellSet& startCells) const;
   // Where `m` gives way: its (re-)plan's predicted end.
   PlanState predictionAfter(const MissionRecord& m) const;
+  // What the reactions of the missions ahead may change: their answers
+  // run only if their triggers come, so the prediction cannot say (facts
+  // by id, each with who may change it; objects: who may move one).
+  struct AnswerEffects {
+    std::map<uint32_t, std::string> facts;
+    std::string objects;
+  };
+  void addAnswerEffects(const MissionRecord& m, AnswerEffects& into) const;
+  void addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
+                        AnswerEffects& into) const;
+  // planMission, then, for a mission that reads what `ahead` may change,
+  // from each other value of those facts too: realizable only if it wins
+  // from all of them, else UNDECIDED with the first one's reason (found in
+  // review: G (T -> F a) then G !a was called realizable, and the answer's
+  // a refused it when it started).
+  Planned planAfterAnswers(const std::string& name, const MissionSpec& spec, const PlanState& start,
+                           const CellSet& startCells, const AnswerEffects& ahead);
+  static constexpr size_t kMaxAnswerFacts = 4;   // 2^4 plans at most; past that UNDECIDED
   void runAndReport(const RunLimit& limit);
 
   SessionOptions options_;
