@@ -530,9 +530,10 @@ void Executor::tickOnce() {
       // An event raised by the last tick's action is over now, but it was
       // a trigger (found in review: GF ring & G (ring -> F P) never
       // answered the ring that Ring() made at each cycle's end).
-      const bool qr = q[r] || std::exchange(l.lateRise, false);
-      rose[r] = qr && !l.previous;
-      if (qr && ((!l.previous && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
+      const bool late = std::exchange(l.lateRise, false);
+      const bool qr = q[r] || late;
+      rose[r] = late || (q[r] && !l.previous);
+      if (qr && ((rose[r] && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
       else if (qr) l.owed = true;
       l.previous = q[r];
     }
@@ -598,7 +599,13 @@ void Executor::tickOnce() {
       // triggers the reaction as usual.
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
-        if (!q[r] && reactionTrigger(r).eval(*this)) l.unanswered = l.lateRise = true;
+        // `previous` is q as this observation has it, after the tick's
+        // effects: a q they make false rises again at the next tick
+        // (found in review: G (!ring -> F P) beside Ring(), whose event
+        // made !ring fall for one observation, was never answered).
+        const bool now = reactionTrigger(r).eval(*this);
+        if (!q[r] && now) l.unanswered = l.lateRise = true;
+        l.previous = now;
         if (reactionAnswer(r).eval(*this)) l.unanswered = false;
       }
       if (s == bt::Status::Success && !active_->recurring())

@@ -3,6 +3,8 @@
 // of it, and where it is in its life (queued, running, done).
 #pragma once
 
+#include <map>
+
 #include <memory>
 #include <string>
 
@@ -25,6 +27,10 @@ struct MissionPlan {
   WinningResult winning;
   CellSet startCells;            // where it was checked to start from
   PlanState startState;
+  // Facts its end may have otherwise than synth.endState says: it was
+  // solved from several values of facts that reactions before it may
+  // change, and those plans end differently (by fact: who may change it).
+  std::map<uint32_t, std::string> uncertainEndFacts;
 };
 
 // A plan made for a running mission after a change (interpreter/session/

@@ -71,6 +71,30 @@ bool StateFormula::mentions(AtomRef::Kind k) const {
   return false;
 }
 
+bool StateFormula::mentionsNegated(AtomRef::Kind k) const {
+  if (nodes_.empty()) return false;
+  // Polarities from the root down: bit 0 positive, bit 1 negative (kids
+  // come before their parents, so a reverse pass reaches every parent first).
+  std::vector<uint8_t> pol(nodes_.size(), 0);
+  pol[root_] = 1;
+  for (size_t i = root_ + 1; i-- > 0;) {
+    const Node& n = nodes_[i];
+    if (!pol[i]) continue;
+    switch (n.op) {
+      case Op::Atom:
+        if ((pol[i] & 2) && atoms_[n.a].kind == k) return true;
+        break;
+      case Op::Not: pol[n.a] |= uint8_t(((pol[i] & 1) << 1) | ((pol[i] & 2) >> 1)); break;
+      case Op::And:
+      case Op::Or:
+        pol[n.a] |= pol[i];
+        pol[n.b] |= pol[i];
+        break;
+    }
+  }
+  return false;
+}
+
 const AtomRef* StateFormula::singleAtom() const {
   if (nodes_.empty() || nodes_[root_].op != Op::Atom) return nullptr;
   return &atoms_[nodes_[root_].a];

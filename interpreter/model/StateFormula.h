@@ -133,6 +133,8 @@ class StateFormula {
   }
   const std::vector<AtomRef>& atoms() const { return atoms_; }
   bool mentions(AtomRef::Kind k) const;
+  // Whether an atom of kind k occurs under an odd number of negations.
+  bool mentionsNegated(AtomRef::Kind k) const;
   bool empty() const { return nodes_.empty(); }
   // Nodes in the array, shared ones once: linear in the formula's source.
   size_t nodeCount() const { return nodes_.size(); }

@@ -291,7 +291,11 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
   };
   std::vector<Solved> solved;
   AnswerEffects ahead;
-  if (running && running->status == MissionRecord::Status::Running) addAnswerEffects(*running, ahead);
+  // The running mission's answers as it will run them: its re-plan's when
+  // the change made one (found in review: `remove fact c` made the answer
+  // SetA2(), which clears b, and the queued G b was not checked again).
+  if (runPlan && runPlan->realizable) addAnswerEffects(*runPlan, running->name, ahead);
+  else if (running && running->status == MissionRecord::Status::Running) addAnswerEffects(*running, ahead);
   for (MissionRecord* m : exec_->queue()) {
     // Planned from this very state, and the change is nothing it reads (a
     // new name, an action it does not need): its plan and proof stand.
@@ -313,10 +317,11 @@ std::variant<SessionState::ChangeOutcome, Diagnostic> SessionState::applyChange(
                                                    "; cancel it first"));
     if (!p.winning.realizable)
       return refuse(Diagnostic::error(s.range, "this would make the queued mission " + m->name +
-                                                   " unrealizable: " + p.winning.reason + "; cancel it first"));
+                                                   (p.winning.undecided ? " undecided: " : " unrealizable: ") +
+                                                   p.winning.reason + "; cancel it first"));
     next = p.synth.endState;
     next.robot = p.winning.endCells;
-    addAnswerEffects(m->name, p.synth, std::get<MissionSpec>(spec), ahead);
+    addAnswerEffects(p, m->name, ahead);
     solved.push_back({m, std::move(p)});
   }
 

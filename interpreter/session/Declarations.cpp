@@ -502,6 +502,18 @@ StmtResult SessionState::doAction(const lang::Statement& s, const lang::ActionSt
       if (isEmitPred(schema.eff[i].atom.predicate, other))
         return Diagnostic::error(a.eff[i].range, "'" + schema.eff[i].atom.predicate + "' is an event of " + other.name +
                                                      " and cannot also be an effect");
+  // An effect and its negation on the same atom: which one the world ends
+  // with is the order of the clauses, and the planner takes either as
+  // achieved (found in review: Flip() eff a, !a made F (a & !a) realizable).
+  for (size_t i = 0; i < schema.eff.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      const SchemaLiteral& x = schema.eff[j];
+      const SchemaLiteral& y = schema.eff[i];
+      if (x.negated != y.negated && x.atom.predicate == y.atom.predicate && x.atom.args == y.atom.args)
+        return Diagnostic::error(a.eff[i].range, "this effect undoes an earlier one of " + a.name.text +
+                                                     ": an action may not both set and clear '" +
+                                                     y.atom.predicate + "'");
+    }
   if (!(a.takes >= 0) || !std::isfinite(a.takes) || a.takes > 1e6)
     return Diagnostic::error(a.takesRange.begin.valid() ? a.takesRange : s.range,
                              "'takes' must be between 0 and 1000000 seconds");

@@ -74,7 +74,8 @@ PlanState SessionState::predictionAfter(const MissionRecord& m) const {
 
 void SessionState::addAnswerEffects(const MissionRecord& m, AnswerEffects& into) const {
   const bool replanned = m.pending && m.pending->realizable;
-  addAnswerEffects(m.name, replanned ? m.pending->synth : m.synth, replanned ? m.pending->spec : m.spec, into);
+  if (replanned) addAnswerEffects(*m.pending, m.name, into);
+  else addAnswerEffects(m, m.name, into);
 }
 
 void SessionState::addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
@@ -87,6 +88,11 @@ void SessionState::addAnswerEffects(const std::string& name, const SynthesizedMi
       if (!a.objectEffects.empty() && into.objects.empty()) into.objects = who;
     }
   }
+}
+
+void SessionState::addAnswerEffects(const MissionPlan& p, const std::string& name, AnswerEffects& into) const {
+  addAnswerEffects(name, p.synth, p.spec, into);
+  for (const auto& [fact, who] : p.uncertainEndFacts) into.facts.try_emplace(fact, who);
 }
 
 SessionState::Planned SessionState::planAfterAnswers(const std::string& name, const MissionSpec& spec,
@@ -141,7 +147,19 @@ SessionState::Planned SessionState::planAfterAnswers(const std::string& name, co
     }
     Planned q = planMission(name, spec, v, startCells);
     if (q.cancelled) return q;
-    if (q.synth.ok() && q.winning.realizable) continue;
+    if (q.synth.ok() && q.winning.realizable) {
+      // Its end may differ from the base plan's: the missions after it
+      // are solved for either (found in review: the answer's a made the
+      // next mission plan SetC2(), which set the b a third one forbids).
+      const PlanState& e0 = p.synth.endState;
+      const PlanState& e1 = q.synth.endState;
+      std::set<uint32_t> all(e0.facts.begin(), e0.facts.end());
+      all.insert(e1.facts.begin(), e1.facts.end());
+      for (uint32_t f : all)
+        if (e0.facts.count(f) != e1.facts.count(f)) p.uncertainEndFacts.try_emplace(f, who);
+      for (uint32_t f : facts) p.uncertainEndFacts.try_emplace(f, ahead.facts.at(f));
+      continue;
+    }
     return undecided(who + " may leave " + flipped + " if its trigger comes, and then: " +
                      (q.synth.ok() ? q.winning.reason : "no tree can be made: " + q.synth.error));
   }

@@ -225,6 +225,7 @@ class SessionState {
   void addAnswerEffects(const MissionRecord& m, AnswerEffects& into) const;
   void addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
                         AnswerEffects& into) const;
+  void addAnswerEffects(const MissionPlan& p, const std::string& name, AnswerEffects& into) const;
   // planMission, then, for a mission that reads what `ahead` may change,
   // from each other value of those facts too: realizable only if it wins
   // from all of them, else UNDECIDED with the first one's reason (found in

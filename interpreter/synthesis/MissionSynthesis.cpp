@@ -261,6 +261,16 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   std::vector<PlanNode> guards;
   for (size_t r = 0; r < rs.size(); ++r) {
     const auto& item = spec.items[rs[r]];
+    // A trigger that an event's end can raise (an event under a negation)
+    // rises a tick after the event, between two observations of the trace:
+    // the executor and the checker would count it at different times
+    // (found in review: G (!ring -> F P) beside Ring() was answered where
+    // the checker saw no rise, and left a rise it saw unanswered).
+    if (item.trigger.mentionsNegated(AtomRef::Kind::Event)) {
+      m.error = item.text + ": its trigger may rise when an event is over, between two observations, and such a "
+                            "trigger is not followed yet";
+      return m;
+    }
     size_t begin = m.plan.steps.size();
     std::optional<PlanNode> node;
     for (size_t k = 0; k < triggerStates.size(); ++k) {

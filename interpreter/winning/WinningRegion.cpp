@@ -592,6 +592,13 @@ class Solver {
       // lead back to one already explained (a cycle; found hanging in
       // MissionProperty once reactions restricted the answer's ends).
       if (std::find(seen.begin(), seen.end(), pos) != seen.end()) return lines;
+      // Ends followed into a cycle of safe non-moving steps (a G F cycle
+      // with no move; found in review, where this looked up a move's
+      // attractor for Snap(Q)): what fails there is not a step of the walk.
+      if (text.empty() && !m_.plan.actions[m_.plan.steps[chain_[pos]].action].isMotion()) {
+        if (lines.empty()) lines.push_back(stepName(pos) + ": the mission cannot go on from " + cellListText(grid_, from));
+        return lines;
+      }
       if (text.empty()) {
         const PlanStep& step = m_.plan.steps[chain_[pos]];
         const GroundAction& a = m_.plan.actions[step.action];
