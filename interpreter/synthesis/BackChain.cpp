@@ -218,6 +218,20 @@ static bool mayHold(const Literal& l, const PlanState& st) {
   return l.negated ? !st.robot.subsetOf(l.atom.cells) : !st.robot.disjointFrom(l.atom.cells);
 }
 
+// The cells of the robot's possible ones where `holds` holds with the
+// robot there alone (the robot unknown or in one cell: none here).
+template <class F>
+static CellSet cellsHolding(const PlanState& st, F&& holds) {
+  if (st.robot.size() < 2) return {};
+  std::vector<CellIndex> out;
+  PlanState one = st;
+  for (CellIndex c : st.robot) {
+    one.robot = CellSet::single(c);
+    if (holds(one)) out.push_back(c);
+  }
+  return CellSet(std::move(out));
+}
+
 BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
   const GroundAction& a = plan_.actions[action];
   PlanStep step{action, st, {}};
@@ -260,6 +274,13 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
     return {};
   }
   const std::string text = goal.text();
+  // The goal may hold where the robot may already be (it may be in several
+  // cells): the tree skips the plan there, so only a plan of one move is
+  // taken (skipped, it leaves the robot where the goal holds), and the
+  // robot may end there too (found in review: F (!a & !A | a) from (1,2)
+  // or (3,2) planned SetA2(), whose b a later goal relied on; at (1,2) the
+  // tree skipped it).
+  const CellSet heldAt = cellsHolding(st, [&](const PlanState& one) { return holdsIn(goal, one); });
   if (goal.atom.kind == AtomRef::Kind::Input)
     return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it, and it may keep it " +
                                  (goal.negated ? "true" : "false") + " for ever"};
@@ -343,6 +364,17 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
       restore(snap, st);
       reasons += (reasons.empty() ? "" : "; ") + pre.label + ": its plan makes " + text + " hold before it ends";
       continue;
+    }
+    if (!heldAt.empty()) {
+      if (plan_.steps.size() != snap.steps + 1 || !plan_.actions[plan_.steps.back().action].isMotion()) {
+        restore(snap, st);
+        reasons += (reasons.empty() ? "" : "; ") + pre.label + ": " + text +
+                   " may hold already where the robot may be, and the tree would skip the plan there";
+        continue;
+      }
+      plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
+      st.robot = st.robot.unite(heldAt);
+      st.robotTerm.reset();
     }
     if (place && movesFirst) {
       if (round == 0) {
@@ -485,10 +517,25 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     // with a reaction was a bare Condition, and the tree failed once the
     // answer had moved the robot away).
     if (all && !(keep_places_ && place)) { r.node = std::move(cond); return r; }
+    const CellSet heldAt = all ? CellSet() : cellsHolding(st, [&](const PlanState& one) {
+      for (const auto& g : goals)
+        if (!holdsIn(g, one)) return false;
+      return true;
+    });
     std::vector<PlanNode> kids;
     const size_t first = plan_.steps.size();
     Status s = expandSequence(goals, st, 0, kids, goal.text);
     if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
+    // As for one literal: where it may already hold, one move only.
+    if (!heldAt.empty()) {
+      if (plan_.steps.size() != first + 1 || !plan_.actions[plan_.steps.back().action].isMotion()) {
+        r.error = goal.text + " may hold already where the robot may be, and the tree would skip its plan there";
+        return r;
+      }
+      plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
+      st.robot = st.robot.unite(heldAt);
+      st.robotTerm.reset();
+    }
     // As for one literal (expandLiteral): the conjunction's fallback stops
     // the plan where all of it holds before the last step.
     bool moves = false;
@@ -525,6 +572,20 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
       return true;
     };
     std::stable_partition(options.begin(), options.end(), [&](const StateFormula& d) { return holdsAll(d, st); });
+    // Where the robot may be in several cells, the goal holds at those where
+    // some alternative does: everywhere, nothing is planned (found in
+    // review: F (!P | P) was planned as MoveTo(P), which the tree skipped);
+    // somewhere, only a plan of one move is taken, as for a literal.
+    auto anyHolds = [&](const PlanState& one) {
+      for (const auto& d : options)
+        if (holdsAll(d, one)) return true;
+      return false;
+    };
+    const CellSet heldAt = holdsAll(options.front(), st) ? CellSet() : cellsHolding(st, anyHolds);
+    if (!heldAt.empty() && heldAt == st.robot) {
+      r.node = PlanNode{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
+      return r;
+    }
     std::string reasons;
     for (auto& d : options) {
       Snapshot snap = snapshot(st);
@@ -563,13 +624,24 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         reasons += (reasons.empty() ? "" : "; ") + d.text + ": its plan makes another alternative hold before it ends";
         continue;
       }
+      if (sub.node && !heldAt.empty() &&
+          (plan_.steps.size() != snap.steps + 1 || !plan_.actions[plan_.steps.back().action].isMotion())) {
+        restore(snap, st);
+        reasons += (reasons.empty() ? "" : "; ") + d.text + ": " + goal.text +
+                   " may hold already where the robot may be, and the tree would skip the plan there";
+        continue;
+      }
       if (sub.node) {
         // A move of this plan may pass a place another alternative names,
         // and the fallback ends there: where the robot then is, the
         // prediction no longer knows (found in review: F (A | P) & F A
         // stopped in P, and F A was a bare Condition A).
-        if (moves && otherPlace && plan_.actions[plan_.steps.back().action].isMotion())
+        if (moves && (otherPlace || !heldAt.empty()) && plan_.actions[plan_.steps.back().action].isMotion())
           plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
+        if (!heldAt.empty()) {
+          st.robot = st.robot.unite(heldAt);
+          st.robotTerm.reset();
+        }
         if (moves)
           for (const auto& alt : options) {
             if (&alt == &d) continue;

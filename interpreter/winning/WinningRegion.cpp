@@ -798,7 +798,7 @@ class Solver {
         CellBits leg(g_.cellCount());
         current = legEnds(g_, attr, current, &leg, anyLower);
         if (!guardsKept(chain_[pos], leg)) return false;
-        current = current.unite(stopCells(chain_[pos], leg));
+        current = current.unite(stopCells(chain_[pos], leg, attr));
         if (visited) *visited |= leg;
       } else {
         const CellBits& safe = safeFor(step.after, a.emits);
@@ -835,13 +835,16 @@ class Solver {
       if (st.step == stepIndex) return true;
     return false;
   }
-  CellSet stopCells(size_t stepIndex, const CellBits& leg) {
+  // (A cell of the move's target is one of its ends already.)
+  CellSet stopCells(size_t stepIndex, const CellBits& leg, const Attractor& attr) {
     CellSet out;
     for (const auto& st : m_.plan.stops) {
       if (st.step != stepIndex) continue;
       CellBits at = cellsWhere(g_, m_.plan.conditions[st.condition], m_.plan.steps[stepIndex].before, false);
       at &= leg;
-      out = out.unite(at.toCellSet());
+      std::vector<CellIndex> early;
+      at.forEach([&](CellIndex c) { if (attr.layerOf(c) != 0) early.push_back(c); });
+      out = out.unite(CellSet(std::move(early)));
     }
     return out;
   }
@@ -1436,14 +1439,21 @@ bool Solver::walkPhasesFrom(size_t begin, ByPhase& cur, CellBits& visited, std::
           const CellSet ends = phaseMove(P, step.action, step.before, attr, cells, leg,
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
           if (guarded(chain_[pos]) && !guardsKept(chain_[pos], leg)) return false;
-          if (stopsOn(chain_[pos])) {
-            // Where the goal holds on the way, the robot may stop, and in
-            // a phase the stop's cells may belong to another; not walked
-            // yet.
-            res_.undecided = true;
-            return fail(a.label + ": the disjunction it serves may end on its way, and missions solved in phases "
-                        "do not follow such a stop yet");
-          }
+          // Where its goal holds on the way the robot may stop (Plan::stops);
+          // in P only where none of P's q may hold (elsewhere phaseMove's
+          // `later` handed the cell to a later phase, as for the move's ends).
+          if (stopsOn(chain_[pos]))
+            for (CellIndex c : stopCells(chain_[pos], leg, attr)) {
+              if (!P || comboCells(P, 0, step.before).test(c)) {
+                out[P].push_back(c);
+                continue;
+              }
+              // A later phase would take the move on from c, which the
+              // tree ends there: not followed yet.
+              res_.undecided = true;
+              return fail(a.label + " may end early at " + cellName(grid_, c) + ", where its goal holds and " +
+                          phasedText(P) + " may be triggered, and a later phase does not follow such a stop yet");
+            }
           visited |= leg;
           // Still in P only where none of its q need hold (elsewhere a later
           // phase took the cell on, and saw it there).
@@ -2263,7 +2273,7 @@ bool Solver::reactionsFixpoint(ByPhase reachable, CellSet* ends) {
                                          [&](uint32_t Q, CellIndex c) { in[Q].push_back(c); });
           if (guarded(i) && !guardsKept(i, leg)) return false;
           for (CellIndex c : stay) out[P].push_back(c);
-          for (CellIndex c : stopCells(i, leg)) out[P].push_back(c);
+          for (CellIndex c : stopCells(i, leg, attr)) out[P].push_back(c);
         }
         from.clear();
         for (auto& [P, v] : out) from[P] = CellSet(std::move(v));
