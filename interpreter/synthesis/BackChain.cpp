@@ -280,7 +280,9 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
   // robot may end there too (found in review: F (!a & !A | a) from (1,2)
   // or (3,2) planned SetA2(), whose b a later goal relied on; at (1,2) the
   // tree skipped it).
-  const CellSet heldAt = cellsHolding(st, [&](const PlanState& one) { return holdsIn(goal, one); });
+  const CellSet heldAt = goal.atom.kind != AtomRef::Kind::RobotIn
+                             ? CellSet()
+                             : cellsHolding(st, [&](const PlanState& one) { return holdsIn(goal, one); });
   if (goal.atom.kind == AtomRef::Kind::Input)
     return {Outcome::Failed, "'" + goal.atom.text + "' is an input: only the environment sets it, and it may keep it " +
                                  (goal.negated ? "true" : "false") + " for ever"};
@@ -517,7 +519,7 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     // with a reaction was a bare Condition, and the tree failed once the
     // answer had moved the robot away).
     if (all && !(keep_places_ && place)) { r.node = std::move(cond); return r; }
-    const CellSet heldAt = all ? CellSet() : cellsHolding(st, [&](const PlanState& one) {
+    const CellSet heldAt = all || !goal.mentions(AtomRef::Kind::RobotIn) ? CellSet() : cellsHolding(st, [&](const PlanState& one) {
       for (const auto& g : goals)
         if (!holdsIn(g, one)) return false;
       return true;
@@ -581,7 +583,9 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         if (holdsAll(d, one)) return true;
       return false;
     };
-    const CellSet heldAt = holdsAll(options.front(), st) ? CellSet() : cellsHolding(st, anyHolds);
+    const CellSet heldAt = holdsAll(options.front(), st) || !goal.mentions(AtomRef::Kind::RobotIn)
+                               ? CellSet()
+                               : cellsHolding(st, anyHolds);
     if (!heldAt.empty() && heldAt == st.robot) {
       r.node = PlanNode{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
       return r;
