@@ -646,15 +646,22 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
           st.robot = st.robot.unite(heldAt);
           st.robotTerm.reset();
         }
+        // An alternative that reads a place under a negation holds as soon
+        // as the move leaves it, wherever that is: the robot's place is
+        // then unknown (found in review: F (!Q | S) from Q stopped at the
+        // first cell out of Q, and F (S | Q) had been planned as held).
+        bool leaves = false;
         if (moves)
           for (const auto& alt : options) {
             if (&alt == &d) continue;
+            leaves = leaves || alt.mentionsNegated(AtomRef::Kind::RobotIn);
             for (const auto& atom : alt.atoms())
               if (atom.kind == AtomRef::Kind::RobotIn) {
                 st.robot = st.robot.unite(atom.cells);
                 st.robotTerm.reset();
               }
           }
+        if (leaves) st.robot = CellSet();
         PlanNode cond{bt::NodeKind::Condition, goal.text, plan_.condition(goal), {}};
         r.node = PlanNode{bt::NodeKind::ReactiveFallback, "", 0, {}};
         r.node->kids.push_back(std::move(cond));
