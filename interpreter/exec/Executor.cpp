@@ -533,8 +533,13 @@ void Executor::tickOnce() {
       const bool late = std::exchange(l.lateRise, false);
       const bool qr = q[r] || late;
       rose[r] = late || (q[r] && !l.previous);
-      if (qr && ((rose[r] && !l.hold) || !main_node_)) engine_->trigger(uint32_t(r));
-      else if (qr) l.owed = true;
+      // Without goals (reactions only) there is no leg to wait for, and a
+      // q that merely stays true owes nothing more (a rise is answered
+      // once: docs/semantics.md): answering it again at every tick made
+      // two reactions halt each other for ever (found in review:
+      // G (!A -> F S) & G (S -> F (P | A)) never reached P).
+      if (qr && rose[r] && !l.hold) engine_->trigger(uint32_t(r));
+      else if (qr && (rose[r] || main_node_)) l.owed = true;
       l.previous = q[r];
     }
     // A change has been made and its plan waits for the robot's arrival at
