@@ -573,12 +573,23 @@ void Executor::tickOnce() {
     if (trace_nodes_ && !stale)
       if (check::NodesEvent e = node_trace_.changes(*engine_); !e.set.empty()) trace_.nodes(time(), e);
     if (active_ && engine_ && !stale) {
-      const bool progressed = !main_node_ || engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success;
+      const bool mainProgressed =
+          main_node_ && (engine_->cursor(*main_node_) != mainBefore || s == bt::Status::Success);
       for (size_t r = 0; r < nr; ++r) {
         ReactionLatch& l = latches_[r];
         if (!engine_->pending(uint32_t(r)) && l.wasPending) {   // answered now
           l.owed = false;
           l.hold = true;
+        }
+        // Without goals, what a reaction that has answered waits for is
+        // the other answers under way: its next rise is answered once none
+        // is pending (found in review: G (!A -> F A) & G (!B -> F B) on a
+        // line halted MoveTo(B) each time it left A, for ever; now the
+        // answers take turns).
+        bool progressed = mainProgressed;
+        if (!main_node_) {
+          progressed = true;
+          for (size_t o = 0; o < nr; ++o) progressed = progressed && (o == r || !engine_->pending(uint32_t(o)));
         }
         if (progressed) l.hold = false;
         if (l.owed && progressed) {
