@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "interpreter/exec/Executor.h"
 
-#include <utility>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "interpreter/model/SimTime.h"
 #include "interpreter/winning/Fixpoints.h"

@@ -78,20 +78,15 @@ void SessionState::addAnswerEffects(const MissionRecord& m, AnswerEffects& into)
   else addAnswerEffects(m, m.name, into);
 }
 
-void SessionState::addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
-                                    AnswerEffects& into) const {
-  for (const auto& r : synth.reactions) {
-    const std::string who = name + "'s " + spec.items[r.item].text;
+void SessionState::addAnswerEffects(const MissionPlan& p, const std::string& name, AnswerEffects& into) const {
+  for (const auto& r : p.synth.reactions) {
+    const std::string who = name + "'s " + p.spec.items[r.item].text;
     for (size_t i = r.steps.begin; i < r.steps.end; ++i) {
-      const GroundAction& a = synth.plan.actions[synth.plan.steps[i].action];
+      const GroundAction& a = p.synth.plan.actions[p.synth.plan.steps[i].action];
       for (const auto& [fact, value] : a.factEffects) into.facts.try_emplace(fact, who);
       if (!a.objectEffects.empty() && into.objects.empty()) into.objects = who;
     }
   }
-}
-
-void SessionState::addAnswerEffects(const MissionPlan& p, const std::string& name, AnswerEffects& into) const {
-  addAnswerEffects(name, p.synth, p.spec, into);
   for (const auto& [fact, who] : p.uncertainEndFacts) into.facts.try_emplace(fact, who);
 }
 

@@ -222,9 +222,8 @@ class SessionState {
     std::map<uint32_t, std::string> facts;
     std::string objects;
   };
+  // Of a mission as it will run (its re-plan's when it has one), or of one plan.
   void addAnswerEffects(const MissionRecord& m, AnswerEffects& into) const;
-  void addAnswerEffects(const std::string& name, const SynthesizedMission& synth, const MissionSpec& spec,
-                        AnswerEffects& into) const;
   void addAnswerEffects(const MissionPlan& p, const std::string& name, AnswerEffects& into) const;
   // planMission, then, for a mission that reads what `ahead` may change,
   // from each other value of those facts too: realizable only if it wins

@@ -232,6 +232,18 @@ static CellSet cellsHolding(const PlanState& st, F&& holds) {
   return CellSet(std::move(out));
 }
 
+// Why a plan is not taken for a goal that may hold already (cellsHolding).
+static const char* const kSkippedWhereHeld =
+    " may hold already where the robot may be, and the tree would skip the plan there";
+
+bool BackChainer::oneMoveWhereHeld(const CellSet& heldAt, size_t first, uint32_t condition, PlanState& st) {
+  if (plan_.steps.size() != first + 1 || !plan_.actions[plan_.steps.back().action].isMotion()) return false;
+  plan_.stops.push_back({condition, plan_.steps.size() - 1});
+  st.robot = st.robot.unite(heldAt);
+  st.robotTerm.reset();
+  return true;
+}
+
 BackChainer::Status BackChainer::applyAction(uint32_t action, PlanState& st) {
   const GroundAction& a = plan_.actions[action];
   PlanStep step{action, st, {}};
@@ -367,16 +379,10 @@ BackChainer::Status BackChainer::expandLiteral(const Literal& goal, PlanState& s
       reasons += (reasons.empty() ? "" : "; ") + pre.label + ": its plan makes " + text + " hold before it ends";
       continue;
     }
-    if (!heldAt.empty()) {
-      if (plan_.steps.size() != snap.steps + 1 || !plan_.actions[plan_.steps.back().action].isMotion()) {
-        restore(snap, st);
-        reasons += (reasons.empty() ? "" : "; ") + pre.label + ": " + text +
-                   " may hold already where the robot may be, and the tree would skip the plan there";
-        continue;
-      }
-      plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
-      st.robot = st.robot.unite(heldAt);
-      st.robotTerm.reset();
+    if (!heldAt.empty() && !oneMoveWhereHeld(heldAt, snap.steps, plan_.condition(goal), st)) {
+      restore(snap, st);
+      reasons += (reasons.empty() ? "" : "; ") + pre.label + ": " + text + kSkippedWhereHeld;
+      continue;
     }
     if (place && movesFirst) {
       if (round == 0) {
@@ -529,14 +535,9 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
     Status s = expandSequence(goals, st, 0, kids, goal.text);
     if (s.outcome != Outcome::Ok) { r.error = s.error; return r; }
     // As for one literal: where it may already hold, one move only.
-    if (!heldAt.empty()) {
-      if (plan_.steps.size() != first + 1 || !plan_.actions[plan_.steps.back().action].isMotion()) {
-        r.error = goal.text + " may hold already where the robot may be, and the tree would skip its plan there";
-        return r;
-      }
-      plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
-      st.robot = st.robot.unite(heldAt);
-      st.robotTerm.reset();
+    if (!heldAt.empty() && !oneMoveWhereHeld(heldAt, first, plan_.condition(goal), st)) {
+      r.error = goal.text + kSkippedWhereHeld;
+      return r;
     }
     // As for one literal (expandLiteral): the conjunction's fallback stops
     // the plan where all of it holds before the last step.
@@ -628,11 +629,9 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         reasons += (reasons.empty() ? "" : "; ") + d.text + ": its plan makes another alternative hold before it ends";
         continue;
       }
-      if (sub.node && !heldAt.empty() &&
-          (plan_.steps.size() != snap.steps + 1 || !plan_.actions[plan_.steps.back().action].isMotion())) {
+      if (sub.node && !heldAt.empty() && !oneMoveWhereHeld(heldAt, snap.steps, plan_.condition(goal), st)) {
         restore(snap, st);
-        reasons += (reasons.empty() ? "" : "; ") + d.text + ": " + goal.text +
-                   " may hold already where the robot may be, and the tree would skip the plan there";
+        reasons += (reasons.empty() ? "" : "; ") + d.text + ": " + goal.text + kSkippedWhereHeld;
         continue;
       }
       if (sub.node) {
@@ -640,12 +639,9 @@ BackChainer::Result BackChainer::expand(const StateFormula& goal, PlanState& st)
         // and the fallback ends there: where the robot then is, the
         // prediction no longer knows (found in review: F (A | P) & F A
         // stopped in P, and F A was a bare Condition A).
-        if (moves && (otherPlace || !heldAt.empty()) && plan_.actions[plan_.steps.back().action].isMotion())
+        // (Where it may hold already, oneMoveWhereHeld made the stop.)
+        if (moves && otherPlace && heldAt.empty() && plan_.actions[plan_.steps.back().action].isMotion())
           plan_.stops.push_back({plan_.condition(goal), plan_.steps.size() - 1});
-        if (!heldAt.empty()) {
-          st.robot = st.robot.unite(heldAt);
-          st.robotTerm.reset();
-        }
         // An alternative that reads a place under a negation holds as soon
         // as the move leaves it, wherever that is: the robot's place is
         // then unknown (found in review: F (!Q | S) from Q stopped at the

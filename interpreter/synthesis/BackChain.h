@@ -59,8 +59,9 @@ struct Plan {
     size_t first = 0, last = 0;
   };
   std::vector<Guard> guards;
-  // A disjunction's last move (step `step`), which may stop wherever the
-  // whole goal (`condition`) holds on its way: the winning region walks on
+  // A move (step `step`) that may end wherever its goal (`condition`)
+  // holds on its way or at its start: a disjunction's last move, or the
+  // one move of a goal that may hold already. The winning region walks on
   // from those cells too.
   struct Stop {
     uint32_t condition = 0;
@@ -69,7 +70,7 @@ struct Plan {
   std::vector<Stop> stops;
   uint32_t condition(StateFormula f);
   uint32_t condition(const Literal& l);
-  // Forgets steps [n, end) and the guards over them.
+  // Forgets steps [n, end) and the guards and stops over them.
   void dropStepsFrom(size_t n);
 };
 
@@ -139,6 +140,11 @@ class BackChainer {
   std::optional<uint32_t> groundAction(size_t schema, Binding binding,
                                        const PlanState& st, std::string& why);
   std::vector<std::pair<size_t, Binding>> achievers(const Literal& goal) const;
+  // A goal that may hold already at `heldAt` (some of the robot's cells):
+  // the plan made since step `first` must be one move, which the tree
+  // skips there; then the robot may end at those cells too (a Plan::stops
+  // entry). False, changing nothing, when the plan is longer.
+  bool oneMoveWhereHeld(const CellSet& heldAt, size_t first, uint32_t condition, PlanState& st);
   Snapshot snapshot(const PlanState& st) const { return {st, plan_.steps.size(), protected_.size()}; }
   void restore(const Snapshot& s, PlanState& st);
   PlanNode conditionNode(const Literal& l);

@@ -856,9 +856,7 @@ class Solver {
       CellBits hit = cellsWhere(g_, f, step.before, false);
       hit &= leg;
       if (!hit.any()) continue;
-      CellIndex at = 0;
-      bool found = false;
-      hit.forEach([&](CellIndex c) { if (!found) { at = c; found = true; } });
+      const CellIndex at = *hit.toCellSet().begin();
       res_.undecided = true;
       return fail(m_.plan.actions[step.action].label + " may pass " + cellName(grid_, at) + ", where " + f.text +
                   " holds, and the tree would stop the plan of " + m_.plan.actions[m_.plan.steps[gd.last].action].label +
