@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cassert>
+#include <cstdlib>
 #include <deque>
 #include <stdexcept>
 #include <thread>
@@ -150,19 +151,6 @@ ProductGame::ProductGame(ProductSpec spec) : spec_(std::move(spec)) {
       const int zc = col <= ac - 2 ? 0 : col >= ac + 2 ? 2 : 1;
       setBit(colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_, c);
     }
-  // The chase zones' robot cells per agent cell, kept where they fit
-  // (kZoneCacheBytes); else made at each use.
-  if (spec_.behaviour == ProductSpec::Behaviour::Chase && n * 9 * wpb_ * 8 <= kZoneCacheBytes) {
-    zoneMasks_.assign(n * 9 * wpb_, 0);
-    zoneUsed_.assign(n * 9, 0);
-    for (uint32_t a = 0; a < n; ++a)
-      for (size_t r = 0; r < n; ++r)
-        if (spec_.robotFree[r]) {
-          const size_t z = size_t(a) * 9 + size_t(zoneOf(a, uint32_t(r)));
-          setBit(zoneMasks_.data() + z * wpb_, r);
-          zoneUsed_[z] = 1;
-        }
-  }
   // The agent's answers by zone.
   answers_.assign(n, AgentAnswers{});
   from_.assign(n, {});
@@ -241,35 +229,60 @@ template <class F> void ProductGame::forEachReader(size_t b, F&& f) const {
     f(blockOf(a2, phase));
 }
 
-// A worklist of blocks, every block (all its words) at first: `step(b, w)`
-// recomputes words w of block b and returns the words that changed; the
-// blocks that read it come again, for the words near those. Sound because
-// a CPre word reads only the answers' words within reach_ of it: a word
-// not asked for again is still what its inputs give.
+// A worklist of blocks, every block (all its words) at first, or only the
+// readers of changedFrom's words: `step(b, w)` recomputes words w of block
+// b and returns the words that changed; the blocks that read it come
+// again, for the words near those. Sound because a CPre word reads only
+// the answers' words within reach_ of it: a word not asked for again is
+// still what its inputs give (and from changedFrom, a least fixpoint's
+// start, a CPre word none of whose inputs has a state is empty: the agent
+// always has an answer).
 template <class Step> void ProductGame::untilStable(Step&& step) const {
+  untilStable(step, [] { return false; }, nullptr);
+}
+
+template <class Step, class Stop>
+void ProductGame::untilStable(Step&& step, Stop&& stop, const ProductSet* changedFrom) const {
   // Each queued block with the words to recompute (the union of what its
   // readers' changes asked for).
-  std::vector<uint8_t> queued(blocks(), 1);
-  std::vector<Words> pending(blocks(), Words{0, wpb_});
+  std::vector<uint8_t> queued(blocks(), 0);
+  std::vector<Words> pending(blocks(), Words{wpb_, 0});
   std::deque<size_t> work;
-  for (size_t b = 0; b < blocks(); ++b) work.push_back(b);
+  auto ask = [&](size_t r, Words near) {
+    if (!queued[r]) {
+      queued[r] = 1;
+      pending[r] = near;
+      work.push_back(r);
+    } else {
+      pending[r].lo = std::min(pending[r].lo, near.lo);
+      pending[r].hi = std::max(pending[r].hi, near.hi);
+    }
+  };
+  if (!changedFrom) {
+    for (size_t b = 0; b < blocks(); ++b) ask(b, Words{0, wpb_});
+  } else {
+    // As if each block of *changedFrom had just changed from empty in its
+    // words that are not: only their readers, only near those words.
+    for (size_t b = 0; b < blocks(); ++b) {
+      const uint64_t* w = changedFrom->block(b);
+      Words set{wpb_, 0};
+      for (size_t i = 0; i < wpb_; ++i)
+        if (w[i]) {
+          set.lo = std::min(set.lo, i);
+          set.hi = i + 1;
+        }
+      if (!set.empty()) forEachReader(b, [&](size_t r) { ask(r, readersWords(set)); });
+    }
+  }
   while (!work.empty()) {
     const size_t b = work.front();
     work.pop_front();
     queued[b] = 0;
     const Words changed = step(b, pending[b]);
     if (changed.empty()) continue;
+    if (stop()) return;
     const Words near = readersWords(changed);
-    forEachReader(b, [&](size_t r) {
-      if (!queued[r]) {
-        queued[r] = 1;
-        pending[r] = near;
-        work.push_back(r);
-      } else {
-        pending[r].lo = std::min(pending[r].lo, near.lo);
-        pending[r].hi = std::max(pending[r].hi, near.hi);
-      }
-    });
+    forEachReader(b, [&](size_t r) { ask(r, near); });
   }
 }
 
@@ -381,31 +394,52 @@ void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64
     const int32_t ar = int32_t(a / uint32_t(spec_.cols)), ac = int32_t(a % uint32_t(spec_.cols));
     const int32_t rlo[3] = {0, std::max(0, ar - 1), ar + 2}, rhi[3] = {ar - 2, std::min(spec_.rows - 1, ar + 1), spec_.rows - 1};
     const int32_t clo[3] = {0, std::max(0, ac - 1), ac + 2}, chi[3] = {ac - 2, std::min(spec_.cols - 1, ac + 1), spec_.cols - 1};
-    uint64_t* mask = scratch + 2 * wpb_;
-    for (int z = 0; z < 9; ++z) {
-      const int zr = z / 3, zc = z % 3;
-      if (rlo[zr] > rhi[zr] || clo[zc] > chi[zc]) continue;
-      if (!zoneMasks_.empty()) {
-        if (zoneUsed_[size_t(a) * 9 + size_t(z)])
-          answerSet(answers_[a].zone[z], zoneMasks_.data() + (size_t(a) * 9 + size_t(z)) * wpb_,
-                    size_t(rlo[zr]) * size_t(spec_.cols) / 64, (size_t(rhi[zr] + 1) * size_t(spec_.cols) + 63) / 64);
-        continue;
-      }
-      // Rows [rlo, rhi] are one run of bits; the columns a mask per (ac, zc).
+    // One pass over each band of rows (zr), for its three column zones at
+    // once: good |= the zone's columns ∩ every answer's block, with the
+    // zones' masks disjoint, so a robot cell takes its own zone's answers.
+    for (int zr = 0; zr < 3; ++zr) {
+      if (rlo[zr] > rhi[zr]) continue;
       const size_t from = size_t(rlo[zr]) * size_t(spec_.cols), to = size_t(rhi[zr] + 1) * size_t(spec_.cols);
-      const uint64_t* cm = colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_;
-      for (size_t i = g.lo; i < g.hi; ++i) {
-        const size_t lo = i * 64, hi = lo + 64;
-        uint64_t run = 0;
-        if (hi > from && lo < to) {
-          run = ~uint64_t{0};
-          if (from > lo) run &= ~uint64_t{0} << (from - lo);
-          if (to < hi) run &= ~uint64_t{0} >> (hi - to);
-        }
-        mask[i] = run & cm[i] & robotFree_[i];
+      const size_t lo = std::max(from / 64, g.lo), hi = std::min((to + 63) / 64, g.hi);
+      if (lo >= hi) continue;
+      const uint64_t* cm[3];
+      const uint64_t* ans[3][9];
+      uint8_t count[3];
+      int zones = 0;
+      for (int zc = 0; zc < 3; ++zc) {
+        if (clo[zc] > chi[zc]) continue;
+        const Answers& z = answers_[a].zone[zr * 3 + zc];
+        cm[zones] = colZone_.data() + (size_t(ac) * 3 + size_t(zc)) * wpb_;
+        count[zones] = z.count;
+        for (uint8_t k = 0; k < z.count; ++k) ans[zones][k] = x.block(blockOf(z.cell[k], next));
+        ++zones;
       }
-      answerSet(answers_[a].zone[z], mask, from / 64, (to + 63) / 64);
+      for (size_t i = lo; i < hi; ++i) {
+        uint64_t any = 0;
+        for (int q = 0; q < zones; ++q) {
+          uint64_t v = cm[q][i];
+          for (uint8_t k = 0; k < count[q]; ++k) v &= ans[q][k][i];
+          any |= v;
+        }
+        // The band's rows only: its first and last words may hold others.
+        uint64_t run = ~uint64_t{0};
+        if (from > i * 64) run &= ~uint64_t{0} << (from - i * 64);
+        if (to < (i + 1) * 64) run &= ~uint64_t{0} >> ((i + 1) * 64 - to);
+        good[i] |= any & run & robotFree_[i];
+      }
     }
+    // The agent would move onto the robot: a cell c among the answers of
+    // c's own zone (only the agent's neighbours can be).
+    for (int32_t dr = -1; dr <= 1; ++dr)
+      for (int32_t dc = -1; dc <= 1; ++dc) {
+        const int32_t r = ar + dr, c = ac + dc;
+        if (r < 0 || c < 0 || r >= spec_.rows || c >= spec_.cols) continue;
+        const uint32_t cell = uint32_t(r * spec_.cols + c);
+        if ((cell >> 6) < g.lo || (cell >> 6) >= g.hi) continue;
+        const Answers& z = answers_[a].zone[zoneOf(a, cell)];
+        for (uint8_t k = 0; k < z.count; ++k)
+          if (z.cell[k] == cell) clearBit(good, cell);
+      }
   }
   if ((a >> 6) >= g.lo && (a >> 6) < g.hi) clearBit(good, a);   // the robot would move onto the agent
   // Pulled back through the robot's moves. With 8 the moves are a row's
@@ -436,19 +470,21 @@ ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
 }
 
 ProductSet ProductGame::attractor(const ProductSet& target, const ProductSet& within, ProductStats* stats) const {
-  return attractorImpl(target, within, stats, nullptr);
+  return attractorImpl(target, within, stats, nullptr, nullptr);
 }
 
 ProductSet ProductGame::rankedAttractor(const ProductSet& target, const ProductSet& within,
                                         std::vector<uint32_t>& rank) const {
-  return attractorImpl(target, within, nullptr, &rank);
+  return attractorImpl(target, within, nullptr, &rank, nullptr);
 }
 
 ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet& within, ProductStats* stats,
-                                      std::vector<uint32_t>* rank) const {
+                                      std::vector<uint32_t>* rank, const ProductSet* until, bool* reached) const {
   ProductSet y(blocks(), wpb_);
   const size_t n = cells();
   if (rank) rank->assign(blocks() * n, kNoRank);
+  // The states of `until` not yet in y: the search stops when none is left.
+  size_t missing = 0;
   for (size_t b = 0; b < blocks(); ++b) {
     const uint64_t* t = target.block(b);
     const uint64_t* s = within.block(b);
@@ -457,8 +493,11 @@ ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet
       w[i] = t[i] & s[i];
       if (rank)
         for (uint64_t f = w[i]; f; f &= f - 1) (*rank)[b * n + i * 64 + size_t(std::countr_zero(f))] = 0;
+      if (until) missing += size_t(std::popcount(until->block(b)[i] & ~w[i]));
     }
   }
+  if (reached) *reached = missing == 0;
+  if (until && missing == 0) return y;
   // Chaotic iteration from the target: monotone, so it reaches the least
   // fixpoint. A block already holding all of `within` cannot grow.
   std::vector<uint64_t> scratch(3 * wpb_), next(wpb_), care(wpb_);
@@ -482,12 +521,14 @@ ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet
         if (updates >= kNoRank) throw std::length_error("an attractor needs more than 2^32 block updates");
         for (uint64_t f = v & ~w[i]; f; f &= f - 1) (*rank)[b * n + i * 64 + size_t(std::countr_zero(f))] = uint32_t(updates);
       }
+      if (until) missing -= size_t(std::popcount(v & ~w[i] & until->block(b)[i]));
       grew.lo = std::min(grew.lo, i);
       grew.hi = i + 1;
       w[i] = v;
     }
     return grew;
-  });
+  }, [&] { return until && missing == 0; }, &y);
+  if (reached) *reached = missing == 0;
   if (stats) stats->blockUpdates += updates;
   return y;
 }
@@ -507,38 +548,87 @@ ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, Pr
       if (g[c]) setBit(w.data(), c);
     goalWords.push_back(std::move(w));
   }
+  // The goals in a tour, each the nearest (its first cell's) to the one
+  // before: a goal's attractor that reaches the previous one's target needs
+  // few waves (below).
+  std::vector<size_t> tour;
+  {
+    std::vector<int64_t> row(goals.size(), 0), col(goals.size(), 0);
+    for (size_t k = 0; k < goals.size(); ++k)
+      for (size_t c = 0; c < cells(); ++c)
+        if (goals[k][c]) {
+          row[k] = int64_t(c) / spec_.cols;
+          col[k] = int64_t(c) % spec_.cols;
+          break;
+        }
+    std::vector<uint8_t> taken(goals.size(), 0);
+    for (size_t k = 0; k < goals.size(); ++k) {
+      size_t best = SIZE_MAX;
+      int64_t bestDistance = 0;
+      for (size_t j = 0; j < goals.size(); ++j) {
+        if (taken[j]) continue;
+        const int64_t d = tour.empty() ? int64_t(j)
+                                       : std::max(std::abs(row[j] - row[tour.back()]), std::abs(col[j] - col[tour.back()]));
+        if (best == SIZE_MAX || d < bestDistance) best = j, bestDistance = d;
+      }
+      taken[best] = 1;
+      tour.push_back(best);
+    }
+  }
   for (;;) {
     if (stats) ++stats->outerRounds;
     const ProductSet cz = cpre(z, stats);
     // Each goal's attractor inside z (the same greatest fixpoint as inside
     // the safe set: the winning region is a fixpoint of both, and this one
     // is below), their intersection the next z.
+    //
+    // A shortcut where an attractor fills z: once goal j's attractor A_j is
+    // all of z, goal k's attractor A_k is all of z as soon as it holds j's
+    // target T_j (then A_k ⊇ Attr(T_j) = A_j = z, attractors being
+    // monotone and idempotent in the target). So A_k's search stops there,
+    // a few waves from goal k when j came just before it in the tour, where
+    // the whole attractor would need as many waves as z is wide. A search
+    // that does not reach T_j runs to the end and is A_k itself.
+    //
     // The goals' attractors are independent: two threads (the machine's
-    // two cores) take every other goal, each into its own intersection;
-    // the result is the same in any order.
-    auto half = [&](size_t first, ProductSet& into, ProductStats& counts) {
-      for (size_t k = first; k < goalWords.size(); k += 2) {
-        const auto& g = goalWords[k];
+    // two cores) take a half of the tour each, each into its own
+    // intersection; the result is the same in any order.
+    auto half = [&](size_t from, size_t to, ProductSet& into, ProductStats& counts) {
+      ProductSet filled;   // the target of the last goal whose attractor is all of z
+      bool haveFilled = false;
+      for (size_t t = from; t < to; ++t) {
+        const auto& g = goalWords[tour[t]];
         ProductSet target(blocks(), wpb_);
         for (size_t b = 0; b < blocks(); ++b) {
           const uint64_t* c = cz.block(b);
           const uint64_t* s = z.block(b);
-          uint64_t* t = target.block(b);
-          for (size_t i = 0; i < wpb_; ++i) t[i] = c[i] & s[i] & g[i];
+          uint64_t* w = target.block(b);
+          for (size_t i = 0; i < wpb_; ++i) w[i] = c[i] & s[i] & g[i];
         }
-        const ProductSet y = attractor(target, z, &counts);
+        bool reached = false;
+        const ProductSet y = attractorImpl(target, z, &counts, nullptr, haveFilled ? &filled : nullptr, &reached);
+        if (haveFilled && reached) {
+          ++counts.shortcuts;
+          filled = std::move(target);   // A_k is all of z too
+          continue;
+        }
         for (size_t b = 0; b < blocks(); ++b) {
           uint64_t* w = into.block(b);
           const uint64_t* v = y.block(b);
           for (size_t i = 0; i < wpb_; ++i) w[i] &= v[i];
         }
+        if (y == z) {
+          filled = std::move(target);
+          haveFilled = true;
+        }
       }
     };
     ProductSet next = z, other = z;
     ProductStats mine, theirs;
-    if (goalWords.size() >= 2 && states() >= kParallelStates) {
-      std::thread helper([&] { half(1, other, theirs); });
-      half(0, next, mine);
+    const size_t k = goalWords.size();
+    if (k >= 2 && states() >= kParallelStates) {
+      std::thread helper([&] { half(k / 2, k, other, theirs); });
+      half(0, k / 2, next, mine);
       helper.join();
       for (size_t b = 0; b < blocks(); ++b) {
         uint64_t* w = next.block(b);
@@ -546,10 +636,12 @@ ProductSet ProductGame::buchi(const std::vector<std::vector<uint8_t>>& goals, Pr
         for (size_t i = 0; i < wpb_; ++i) w[i] &= v[i];
       }
     } else {
-      half(0, next, mine);
-      half(1, next, mine);
+      half(0, k, next, mine);
     }
-    if (stats) stats->blockUpdates += mine.blockUpdates + theirs.blockUpdates;
+    if (stats) {
+      stats->blockUpdates += mine.blockUpdates + theirs.blockUpdates;
+      stats->shortcuts += mine.shortcuts + theirs.shortcuts;
+    }
     if (next == z) return z;
     z = std::move(next);
   }

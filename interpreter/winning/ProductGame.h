@@ -81,6 +81,7 @@ class ProductSet {
 struct ProductStats {
   size_t outerRounds = 0;       // of the generalized Büchi game's greatest fixpoint
   size_t blockUpdates = 0;      // block CPre computations, over all fixpoints
+  size_t shortcuts = 0;         // goals' attractors stopped at a target whose attractor fills z (buchi())
 };
 
 class ProductGame {
@@ -185,12 +186,21 @@ class ProductGame {
   Words readersWords(Words w) const { return {w.lo > reach_ ? w.lo - reach_ : 0, std::min(wpb_, w.hi + reach_)}; }
   // The blocks whose CPre reads block b.
   template <class F> void forEachReader(size_t b, F&& f) const;
+  // `until` (optional): stop as soon as y holds every state of it, and
+  // say in `reached` whether it did; y is then below the attractor.
   ProductSet attractorImpl(const ProductSet& target, const ProductSet& within, ProductStats* stats,
-                           std::vector<uint32_t>* rank) const;
+                           std::vector<uint32_t>* rank, const ProductSet* until = nullptr,
+                           bool* reached = nullptr) const;
   // Runs `step(b, words)` over a worklist of blocks until no block
   // changes: step recomputes those words of block b and returns the range
   // of its words that changed (empty: none).
   template <class Step> void untilStable(Step&& step) const;
+  // ... or until stop() says so (asked after each block that changed);
+  // with `changedFrom`, the first blocks asked are only those that read
+  // its non-empty words, only near them (a least fixpoint from it: no
+  // other state's CPre can hold yet).
+  template <class Step, class Stop>
+  void untilStable(Step&& step, Stop&& stop, const ProductSet* changedFrom) const;
 
   ProductSpec spec_;
   size_t wpb_ = 0;
@@ -199,10 +209,7 @@ class ProductGame {
   std::vector<uint64_t> notLastCol_, notFirstCol_;   // masks for moves across a row's end
   std::vector<uint64_t> allCells_;           // every cell's bit (the mask of a move along a column)
   std::vector<uint64_t> colZone_;            // per (agent column, zone column): robot cells, wpb_ words
-  static constexpr size_t kZoneCacheBytes = size_t(64) << 20;
   static constexpr uint64_t kParallelStates = uint64_t(1) << 16;   // below, one thread
-  std::vector<uint64_t> zoneMasks_;          // per (agent cell, zone): its robot cells (free), if kept
-  std::vector<uint8_t> zoneUsed_;            // ... and whether it has any
   std::vector<uint32_t> irregular_;          // robot cells whose moves spec_.robotMoves restricts
   // touches() by the agent's offset from the robot (each coordinate -2..2)
   // and both moves (-1..1 each): [((oy+2)*5 + ox+2)*81 + robot move*9 + agent move]

@@ -239,7 +239,7 @@ void forbidSomeMoves(ProductSpec& s, std::mt19937& rng, uint32_t oneIn) {
 uint32_t gameCount() { return caseCount("BTSYNTH_PRODUCT_GAMES", 300); }
 
 TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
-  size_t winning = 0, states = 0, chase = 0, waits = 0;
+  size_t winning = 0, states = 0, chase = 0, waits = 0, shortcuts = 0;
   for (uint32_t seed = 1; seed <= gameCount(); ++seed) {
     std::mt19937 rng(seed);
     // One game in 25 spans two words a block (8×9: 72 cells).
@@ -260,7 +260,9 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
     const double touches[4] = {0, 0.3, 0.5, 0.75};
     s.touch = touches[rng() % 4];
     if (rng() % 3 == 0) forbidSomeMoves(s, rng, 4);
-    std::vector<std::vector<uint8_t>> goals(1 + rng() % 3, std::vector<uint8_t>(n, 0));
+    // Up to five goals: buchi()'s shortcut (an attractor stopped once it
+    // holds the target of a goal whose attractor fills z) needs two.
+    std::vector<std::vector<uint8_t>> goals(1 + rng() % 5, std::vector<uint8_t>(n, 0));
     for (auto& g : goals) g[rng() % n] = 1;
     SCOPED_TRACE("seed " + std::to_string(seed));
     ProductGame game(s);
@@ -294,7 +296,9 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
       ASSERT_EQ(flags(game, game.safety(game.safe())), sx);
     }
     const auto expect = brute.buchi(goals);
-    ASSERT_EQ(flags(game, game.buchi(goals)), expect);
+    ProductStats stats;
+    ASSERT_EQ(flags(game, game.buchi(goals, &stats)), expect);
+    shortcuts += stats.shortcuts;
     ASSERT_EQ(flags(game, game.reach(goals[0])), brute.attractor([&] {
       std::vector<bool> t(brute.states());
       for (uint32_t st = 0; st < brute.states(); ++st) t[st] = brute.safe(st) && goals[0][st % n];
@@ -309,9 +313,10 @@ TEST(ProductGame, MatchesThePlainSolverOnRandomGames) {
     chase += s.behaviour == ProductSpec::Behaviour::Chase;
     waits += s.every > 1;
   }
-  std::printf("product games: %u compared (%zu chase, %zu with waits), %zu of %zu states winning\n", gameCount(),
-              chase, waits, winning, states);
+  std::printf("product games: %u compared (%zu chase, %zu with waits), %zu of %zu states winning, %zu goals' "
+              "attractors cut short\n", gameCount(), chase, waits, winning, states, shortcuts);
   EXPECT_GT(winning, states / 20);
+  EXPECT_GT(shortcuts, gameCount() / 10);
   EXPECT_LT(winning, states);
 }
 
@@ -369,7 +374,7 @@ ProductSet kleeneBuchi(const ProductGame& game, const std::vector<std::vector<ui
 }
 
 TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
-  size_t games = 0, ranked = 0, widest = 0;
+  size_t games = 0, ranked = 0, widest = 0, shortcuts = 0;
   for (uint32_t seed = 1; seed <= gameCount() / 20 + 3; ++seed) {
     std::mt19937 rng(seed * 7717u);
     // Blocks of 6 to 24 words: long rows (the pull-back crosses a word per
@@ -389,7 +394,7 @@ TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
     const double radii[3] = {0, 0.3, 0.6};
     s.touch = radii[rng() % 3];
     if (rng() % 3 == 0) forbidSomeMoves(s, rng, 5);
-    std::vector<std::vector<uint8_t>> goals(1 + rng() % 2, std::vector<uint8_t>(n, 0));
+    std::vector<std::vector<uint8_t>> goals(1 + rng() % 4, std::vector<uint8_t>(n, 0));
     for (auto& g : goals)
       for (int k = 0; k < 3; ++k) g[rng() % n] = 1;
     SCOPED_TRACE("seed " + std::to_string(seed) + ", " + std::to_string(rows) + " by " + std::to_string(cols));
@@ -405,7 +410,9 @@ TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
     std::vector<uint32_t> rank;
     ASSERT_EQ(game.rankedAttractor(target, safe, rank), want);
     ASSERT_EQ(game.reach(goals[0]), want);
-    ASSERT_EQ(game.buchi(goals), kleeneBuchi(game, goals));
+    ProductStats stats;
+    ASSERT_EQ(game.buchi(goals, &stats), kleeneBuchi(game, goals));
+    shortcuts += stats.shortcuts;
     // Every ranked state has a move whose every answer ranks lower (checked
     // with the public move and answer lists and touches(), not the CPre).
     for (uint32_t ph = 0; ph < s.every; ++ph)
@@ -429,8 +436,10 @@ TEST(ProductGame, TheWorklistOverWordRangesMatchesWholeSweeps) {
         }
     ++games;
   }
-  std::printf("word ranges: %zu games (blocks up to %zu words), %zu ranks checked\n", games, widest, ranked);
+  std::printf("word ranges: %zu games (blocks up to %zu words), %zu ranks checked, %zu goals' attractors cut "
+              "short\n", games, widest, ranked, shortcuts);
   EXPECT_GE(widest, 10u);
+  EXPECT_GT(shortcuts, 0u);
 }
 
 }  // namespace
