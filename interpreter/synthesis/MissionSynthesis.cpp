@@ -134,6 +134,12 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
       default: break;
     }
   }
+  // An environment agent, too, in a patrol: between cycles the robot keeps
+  // to the cycle's region while the agent moves, off the place it ended in
+  // (found in review: GF A & GF P & GF A from A, Condition A failed at the
+  // second cycle).
+  const bool agentMoves = !model.agents.empty() && !gfs.empty();
+  keepPlaces = keepPlaces || agentMoves;
 
   // The whole first pass and the cycles, planned again (at most
   // kMaxHintRounds times) when a cycle orders some preconditions otherwise.
@@ -337,15 +343,18 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // push, every later one (and every cycle) after some (found in review:
   // G (b -> X A) & GF !A was called realizable; the shield kept the robot
   // in A, and the cycle's Condition !A failed).
-  if (!rs.empty() || pushes)
+  // With an agent, every cycle after the first is read after such steps.
+  if (!rs.empty() || pushes || agentMoves)
     for (size_t k = 0; k < order.size(); ++k) {
       const bool readFirst = rs.empty() && k < fs.size() && pass.ranges[k].begin == 0 && pass.ranges[k].end == 0;
       if (readFirst) continue;
       const PlanNode& node = k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k];
       if (std::string l = barePlaceCondition(node, m.plan); !l.empty()) {
         m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but " +
-                  (rs.empty() ? "a next-step response's shield may move the robot before it is read"
-                              : "a reaction may move the robot first") +
+                  (!rs.empty() ? "a reaction may move the robot first"
+                   : pushes    ? "a next-step response's shield may move the robot before it is read"
+                               : "the robot may have to step off it between cycles, away from the agent " +
+                                     model.agents.front().name) +
                   " and no action makes it hold again";
         return m;
       }

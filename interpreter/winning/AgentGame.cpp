@@ -236,6 +236,7 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   struct Goal {
     uint32_t action;
     bool recurring;
+    size_t item = 0;   // an F goal's conjunct
   };
   std::vector<Goal> goals;
   for (const auto& goal : synth.goals) {
@@ -243,8 +244,17 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     if (goal.steps.end - goal.steps.begin > 1)
       return undecided("the goal " + spec.items[goal.item].text + " needs several moves");
     if (goal.steps.end > goal.steps.begin)
-      goals.push_back({synth.plan.steps[goal.steps.begin].action, false});
+      goals.push_back({synth.plan.steps[goal.steps.begin].action, false, goal.item});
   }
+  // Where a goal's formula holds: for every input (the tree then takes it
+  // as reached), or for some (it may). Facts and objects stay as predicted
+  // (moves only).
+  auto goalCells = [&](size_t item, bool surely) {
+    const CellBits bits = cellsWhere(grid, spec.items[item].body, req.startState, surely);
+    std::vector<uint8_t> cells(n, 0);
+    for (CellIndex c = 0; c < n; ++c) cells[c] = bits.test(c);
+    return cells;
+  };
   // The cycle's moves: those of its first pass (a goal that holds at the
   // start has none) and of the cycles after it, each once. Every one is a
   // leg of the same generalized Büchi game, whose region is one for all.
@@ -256,6 +266,14 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     if (goal.recurring)
       for (size_t i = goal.steps.begin; i < goal.steps.end; ++i) addRecurring(synth.plan.steps[i].action);
   for (size_t i = synth.cycleSteps.begin; i < synth.cycleSteps.end; ++i) addRecurring(synth.plan.steps[i].action);
+  // A G F goal that held where it was planned is guarded by its move
+  // (plan.standby; MissionSynthesis keeps places in a patrol with an agent,
+  // whose cycles may begin off the place the last one ended in): a leg of
+  // the cycle too, its cells a G F goal. An F goal's guard, if any, counts
+  // as one (sound: a smaller region).
+  if (std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; }))
+    for (uint32_t a : synth.plan.standby)
+      if (synth.plan.actions[a].isMotion()) addRecurring(a);
   if (std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; }) &&
       std::none_of(goals.begin(), goals.end(), [](const Goal& g) { return g.recurring; }))
     return undecided("the plan takes its G F goals as held where the cycle starts and moves to none of them "
@@ -279,17 +297,18 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   ProductSet terminal = cycle.empty() ? safe : game.buchi(cycle);
   for (size_t k = 0; k < goals.size(); ++k)
     if (goals[k].recurring) legs[k] = {goals[k].action, true, cellsAsStates(game, cellsOf(goals[k].action), terminal), terminal};
-  // The F goals backwards: goal k's target is where goal k + 1 (or the
-  // cycle) wins; on the way the robot keeps out of its other cells (the
-  // tree would take the goal as reached there).
+  // The F goals backwards: goal k's target is where its formula holds and
+  // goal k + 1 (or the cycle) wins; on the way the robot keeps out of the
+  // other cells where the formula may hold, the move's own target or not
+  // (the tree would take the goal as reached there; found in review:
+  // F (Q | Z) planned MoveTo(Q), passed Z and stopped there).
   ProductSet next = terminal;
   size_t fLegs = 0;
   while (fLegs < goals.size() && !goals[fLegs].recurring) ++fLegs;
   for (size_t k = fLegs; k-- > 0;) {
-    const std::vector<uint8_t> cells = cellsOf(goals[k].action);
-    ProductSet target = cellsAsStates(game, cells, next);
+    ProductSet target = cellsAsStates(game, goalCells(goals[k].item, true), next);
     ProductSet within = safe;
-    const ProductSet inCells = cellsAsStates(game, cells, safe);
+    const ProductSet inCells = cellsAsStates(game, goalCells(goals[k].item, false), safe);
     for (size_t b = 0; b < within.blocks(); ++b) {
       uint64_t* w = within.block(b);
       const uint64_t* in = inCells.block(b);
@@ -340,13 +359,20 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     break;
   }
   for (size_t k = 0; k < legs.size(); ++k) w.attractorLabels.push_back(synth.plan.actions[legs[k].action].label);
-  // Where the robot may be when the mission gives way.
+  // Where the robot may be when the mission gives way: where a pass ends,
+  // which is where the tree's last goal may hold, in states the run keeps
+  // to (the cycle's region, or the last F leg's target) for any place of
+  // the agent (found in review: a patrol's hand-over was taken from its
+  // winning cells for the agent's start, and GF Q ends in Q).
   std::vector<CellIndex> ends;
-  if (!goals.empty() && !goals.back().recurring) {
-    for (CellIndex c : *synth.plan.actions[goals.back().action].motionTarget) ends.push_back(c);
-  } else {
-    for (CellIndex c = 0; c < n; ++c)
-      if (w.winning.test(c)) ends.push_back(c);
+  if (!synth.goals.empty()) {
+    const std::vector<uint8_t> last = goalCells(synth.goals.back().item, false);
+    const ProductSet& kept = !cycle.empty() ? terminal : fLegs > 0 ? legs[fLegs - 1].target : safe;
+    for (CellIndex c = 0; c < n; ++c) {
+      bool in = false;
+      for (size_t b = 0; b < kept.blocks() && !in && last[c]; ++b) in = (kept.block(b)[c >> 6] >> (c & 63)) & 1;
+      if (in) ends.push_back(c);
+    }
   }
   w.endCells = CellSet(std::move(ends));
   if (!w.realizable) w.counterNote = "no counter-run is made in a world with an agent yet";
