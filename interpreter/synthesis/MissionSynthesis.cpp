@@ -343,22 +343,28 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // push, every later one (and every cycle) after some (found in review:
   // G (b -> X A) & GF !A was called realizable; the shield kept the robot
   // in A, and the cycle's Condition !A failed).
-  // With an agent, every cycle after the first is read after such steps.
-  if (!rs.empty() || pushes || agentMoves)
+  if (!rs.empty() || pushes)
     for (size_t k = 0; k < order.size(); ++k) {
       const bool readFirst = rs.empty() && k < fs.size() && pass.ranges[k].begin == 0 && pass.ranges[k].end == 0;
       if (readFirst) continue;
       const PlanNode& node = k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k];
       if (std::string l = barePlaceCondition(node, m.plan); !l.empty()) {
         m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but " +
-                  (!rs.empty() ? "a reaction may move the robot first"
-                   : pushes    ? "a next-step response's shield may move the robot before it is read"
-                               : "the robot may have to step off it between cycles, away from the agent " +
-                                     model.agents.front().name) +
+                  (rs.empty() ? "a next-step response's shield may move the robot before it is read"
+                              : "a reaction may move the robot first") +
                   " and no action makes it hold again";
         return m;
       }
     }
+  // With an agent, every cycle after the first is read after the steps
+  // between cycles: the agent's game refuses such a patrol (UNDECIDED; the
+  // first pass, F goals included, is read before any).
+  if (agentMoves && rs.empty() && !pushes)
+    for (size_t k = fs.size(); k < order.size() && m.heldPlaceBetweenCycles.empty(); ++k)
+      if (std::string l = barePlaceCondition(gfNodes[k - fs.size()], m.plan); !l.empty())
+        m.heldPlaceBetweenCycles = spec.items[order[k]].text + ": " + l +
+                                   " holds when planned, and nothing makes it hold again once the robot has "
+                                   "stepped away from the agent " + model.agents.front().name + " between cycles";
 
   // Compose (Algorithm 3's Selector(OneTime, ...) and Algorithm 2's Sequence).
   std::vector<PlanNode> subs;

@@ -59,6 +59,10 @@ struct SynthesizedMission {
   };
   std::vector<Reaction> reactions;
   PlanState endState;          // the prediction once every sub-tree has succeeded once
+  // With an agent, a patrol's place condition that held when planned and
+  // has no move to make it hold again (the steps between cycles may leave
+  // it): the reason the agent's game refuses the mission, or empty.
+  std::string heldPlaceBetweenCycles;
   std::string error;           // non-empty: synthesis failed, with the reason
   bool cancelled = false;      // by the control's cancel flag (error says "interrupted")
   bool ok() const { return error.empty(); }

@@ -158,6 +158,7 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
     if (!a.isMotion()) return undecided("the action " + a.label + " is not a move");
   if (!model.slippery.empty()) return undecided("slippery cells in a world with the agent " + agent.name);
   if (!synth.reactions.empty()) return undecided("reactions in a world with the agent " + agent.name);
+  if (!synth.heldPlaceBetweenCycles.empty()) return undecided(synth.heldPlaceBetweenCycles);
 
   const size_t n = grid.cellCount();
   const auto& g = model.grid;
@@ -363,15 +364,21 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   // which is where the tree's last goal may hold, in states the run keeps
   // to (the cycle's region, or the last F leg's target) for any place of
   // the agent (found in review: a patrol's hand-over was taken from its
-  // winning cells for the agent's start, and GF Q ends in Q).
+  // winning cells for the agent's start, and GF Q ends in Q). The next
+  // mission is decided for the agent where it stands then (and again when
+  // it starts), so not on the agent's cell.
   std::vector<CellIndex> ends;
-  if (!synth.goals.empty()) {
+  if (synth.goals.empty()) {
+    // Nothing to do: the robot stays where it starts (found in review: a
+    // re-plan whose goals all held gave the next mission no start cell).
+    for (CellIndex c : req.startCells) ends.push_back(c);
+  } else {
     const std::vector<uint8_t> last = goalCells(synth.goals.back().item, false);
     const ProductSet& kept = !cycle.empty() ? terminal : fLegs > 0 ? legs[fLegs - 1].target : safe;
     for (CellIndex c = 0; c < n; ++c) {
       bool in = false;
       for (size_t b = 0; b < kept.blocks() && !in && last[c]; ++b) in = (kept.block(b)[c >> 6] >> (c & 63)) & 1;
-      if (in) ends.push_back(c);
+      if (in && c != CellIndex(a0.cell)) ends.push_back(c);
     }
   }
   w.endCells = CellSet(std::move(ends));
