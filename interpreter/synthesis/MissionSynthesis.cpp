@@ -352,7 +352,7 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
         m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but " +
                   (rs.empty() ? "a next-step response's shield may move the robot before it is read"
                               : "a reaction may move the robot first") +
-                  " and no action makes it hold again";
+                  ", and it has no move of its own to make it hold again";
         return m;
       }
     }
@@ -363,8 +363,9 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
     for (size_t k = fs.size(); k < order.size() && m.heldPlaceBetweenCycles.empty(); ++k)
       if (std::string l = barePlaceCondition(gfNodes[k - fs.size()], m.plan); !l.empty())
         m.heldPlaceBetweenCycles = spec.items[order[k]].text + ": " + l +
-                                   " holds when planned, and nothing makes it hold again once the robot has "
-                                   "stepped away from the agent " + model.agents.front().name + " between cycles";
+                                   " holds when planned, but the robot may step off it, away from the agent " +
+                                   model.agents.front().name + ", between cycles, and it has no move of "
+                                   "its own to make it hold again";
 
   // Compose (Algorithm 3's Selector(OneTime, ...) and Algorithm 2's Sequence).
   std::vector<PlanNode> subs;
