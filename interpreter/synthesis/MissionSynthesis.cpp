@@ -61,14 +61,78 @@ void collectOrders(const PlanNode& n, BackChainer::OrderHints& out, const std::s
   for (const auto& k : n.kids) collectOrders(k, out, here);
 }
 
+// The cells where a condition on the robot's place holds, when it is one
+// place or a disjunction of places; else nothing known.
+std::optional<CellSet> placeCells(const StateFormula& f) {
+  if (const AtomRef* a = f.singleAtom()) return a->kind == AtomRef::Kind::RobotIn ? std::optional(a->cells) : std::nullopt;
+  const auto ds = f.disjuncts();
+  if (ds.size() < 2) return std::nullopt;
+  CellSet cells;
+  for (const auto& d : ds) {
+    const AtomRef* a = d.singleAtom();
+    if (!a || a->kind != AtomRef::Kind::RobotIn) return std::nullopt;
+    cells = cells.unite(a->cells);
+  }
+  return cells;
+}
+
+// Where a sequence's child leaves the robot at the tick it succeeds: for a
+// fallback of a place and a move into it (or a fallback of a smaller place
+// and its move, as a disjunction's), the place's cells; else nothing known.
+std::optional<CellSet> placeAfter(const PlanNode& n, const Plan& plan) {
+  if (n.kind != bt::NodeKind::ReactiveFallback || n.kids.size() != 2 || n.kids[0].kind != bt::NodeKind::Condition)
+    return std::nullopt;
+  const auto cells = placeCells(plan.conditions[n.kids[0].payload]);
+  if (!cells) return std::nullopt;
+  const PlanNode& second = n.kids[1];
+  if (second.kind == bt::NodeKind::Action) {
+    const auto& move = plan.actions[second.payload].motionTarget;
+    return move && move->subsetOf(*cells) ? cells : std::nullopt;
+  }
+  const auto inner = placeAfter(second, plan);
+  return inner && inner->subsetOf(*cells) ? cells : std::nullopt;
+}
+
+// Whether a condition of place literals holds wherever the robot is in
+// `cells`.
+bool holdsThroughout(const StateFormula& f, const CellSet& cells) {
+  if (const auto any = placeCells(f); any && f.singleAtom() == nullptr) return cells.subsetOf(*any);
+  const auto lits = f.asConjunctionOfLiterals();
+  if (!lits) return false;
+  for (const auto& l : *lits) {
+    if (l.atom->kind != AtomRef::Kind::RobotIn) return false;
+    if (l.negated ? !cells.disjointFrom(l.atom->cells) : !cells.subsetOf(l.atom->cells)) return false;
+  }
+  return true;
+}
+
 // A condition on the robot's place with nothing to make it hold again
-// (not the condition of a fallback): the label, or empty.
+// (not the condition of a fallback): the label, or empty. A condition a
+// sequence reads at the tick its siblings before it succeed, where they
+// leave the robot where it holds, is made to hold by their moves (found in
+// review: the !S of GF (A & !S) read after A's fallback, A and S apart;
+// the second P | A of GF (A | P) & GF (P | A)). A ReactiveSequence ticks
+// every child again at every tick, so all of them count; a sequence with
+// memory goes on to the next child at the tick one succeeds, so only the
+// one just before (and conditions read with it).
 std::string barePlaceCondition(const PlanNode& n, const Plan& plan) {
   if (n.kind == bt::NodeKind::Condition)
     return plan.conditions[n.payload].mentions(AtomRef::Kind::RobotIn) ? n.label : "";
+  const bool reactive = n.kind == bt::NodeKind::ReactiveSequence;
+  const bool memory = n.kind == bt::NodeKind::Sequence || n.kind == bt::NodeKind::SequenceWithMemory;
+  std::optional<CellSet> where;   // where the children read so far leave the robot
   for (size_t i = 0; i < n.kids.size(); ++i) {
     if (i == 0 && n.kind == bt::NodeKind::ReactiveFallback) continue;
-    if (std::string l = barePlaceCondition(n.kids[i], plan); !l.empty()) return l;
+    const PlanNode& k = n.kids[i];
+    if ((reactive || memory) && where && k.kind == bt::NodeKind::Condition &&
+        holdsThroughout(plan.conditions[k.payload], *where))
+      continue;
+    if (std::string l = barePlaceCondition(k, plan); !l.empty()) return l;
+    if (reactive) {
+      if (auto cells = placeAfter(k, plan)) where = where ? where->intersect(*cells) : *cells;
+    } else if (memory) {
+      where = placeAfter(k, plan);
+    }
   }
   return "";
 }
@@ -343,11 +407,24 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // push, every later one (and every cycle) after some (found in review:
   // G (b -> X A) & GF !A was called realizable; the shield kept the robot
   // in A, and the cycle's Condition !A failed).
+  //
+  // A goal that is a bare condition, read at the tick the goal before it
+  // succeeds (the root's sequence goes on within the tick), where that goal
+  // leaves the robot where it holds, is made to hold by that goal's move.
+  // Not the first of the F goals or of the cycle: in a later pass the
+  // cycle's first goal comes after the F goals' OneTime flags.
+  auto goalNode = [&](size_t k) -> const PlanNode& { return k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k]; };
+  auto heldByTheGoalBefore = [&](size_t k) {
+    const PlanNode& node = goalNode(k);
+    if (k == 0 || k == fs.size() || node.kind != bt::NodeKind::Condition) return false;
+    const auto where = placeAfter(goalNode(k - 1), m.plan);
+    return where && holdsThroughout(m.plan.conditions[node.payload], *where);
+  };
   if (!rs.empty() || pushes)
     for (size_t k = 0; k < order.size(); ++k) {
       const bool readFirst = rs.empty() && k < fs.size() && pass.ranges[k].begin == 0 && pass.ranges[k].end == 0;
-      if (readFirst) continue;
-      const PlanNode& node = k >= fs.size() ? gfNodes[k - fs.size()] : pass.nodes[k];
+      if (readFirst || heldByTheGoalBefore(k)) continue;
+      const PlanNode& node = goalNode(k);
       if (std::string l = barePlaceCondition(node, m.plan); !l.empty()) {
         m.error = spec.items[order[k]].text + ": " + l + " holds when planned, but " +
                   (rs.empty() ? "a next-step response's shield may move the robot before it is read"
@@ -361,11 +438,11 @@ SynthesizedMission synthesizeMission(const MissionSpec& spec, const Model& model
   // first pass, F goals included, is read before any).
   if (agentMoves && rs.empty() && !pushes)
     for (size_t k = fs.size(); k < order.size() && m.heldPlaceBetweenCycles.empty(); ++k)
-      if (std::string l = barePlaceCondition(gfNodes[k - fs.size()], m.plan); !l.empty())
+      if (std::string l = heldByTheGoalBefore(k) ? "" : barePlaceCondition(goalNode(k), m.plan); !l.empty())
         m.heldPlaceBetweenCycles = spec.items[order[k]].text + ": " + l +
-                                   " holds when planned, but the robot may step off it, away from the agent " +
-                                   model.agents.front().name + ", between cycles, and it has no move of "
-                                   "its own to make it hold again";
+                                   " holds when planned, but the steps between cycles (away from the agent " +
+                                   model.agents.front().name + ") may end where it does not, and it has no "
+                                   "move of its own to make it hold again";
 
   // Compose (Algorithm 3's Selector(OneTime, ...) and Algorithm 2's Sequence).
   std::vector<PlanNode> subs;
