@@ -424,6 +424,14 @@ BackChainer::Status BackChainer::expandSequence(const std::vector<Literal>& pres
   std::stable_partition(order.begin(), order.end(), [&](size_t i) {
     return !(pres[i].atom.kind == AtomRef::Kind::RobotIn && holdsIn(pres[i], st));
   });
+  // Where held places keep their move (keepPlaces), a held negated place,
+  // which has none, goes after them: read at the tick they succeed, where
+  // they leave the robot (MissionSynthesis accepts it there; found in
+  // review: F (!P & S) re-planned from S read !P first and was refused).
+  if (keep_places_)
+    std::stable_partition(order.begin(), order.end(), [&](size_t i) {
+      return !(pres[i].atom.kind == AtomRef::Kind::RobotIn && pres[i].negated && holdsIn(pres[i], st));
+    });
   // An event holds only at the instant it happens: it goes last, and no
   // step may follow the one that makes it (checked below; found in review:
   // F (image(A) & Q) planned Snap(A), MoveTo(Q), and the tree re-ran Snap(A)
