@@ -96,7 +96,7 @@ std::optional<CellSet> placeAfter(const PlanNode& n, const Plan& plan) {
 // Whether a condition of place literals holds wherever the robot is in
 // `cells`.
 bool holdsThroughout(const StateFormula& f, const CellSet& cells) {
-  if (const auto any = placeCells(f); any && f.singleAtom() == nullptr) return cells.subsetOf(*any);
+  if (const auto any = placeCells(f)) return cells.subsetOf(*any);   // a place, or places in a disjunction
   const auto lits = f.asConjunctionOfLiterals();
   if (!lits) return false;
   for (const auto& l : *lits) {

@@ -272,11 +272,11 @@ WinningResult getAgentWinningRegion(const AgentRequest& request) {
   // whose cycles may begin off the place the last one ended in): a leg of
   // the cycle too, its cells a G F goal. An F goal's guard, if any, counts
   // as one (sound: a smaller region).
-  if (std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; }))
+  const bool patrol = std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; });
+  if (patrol)
     for (uint32_t a : synth.plan.standby)
       if (synth.plan.actions[a].isMotion()) addRecurring(a);
-  if (std::any_of(synth.goals.begin(), synth.goals.end(), [](const auto& g) { return g.recurring; }) &&
-      std::none_of(goals.begin(), goals.end(), [](const Goal& g) { return g.recurring; }))
+  if (patrol && std::none_of(goals.begin(), goals.end(), [](const Goal& g) { return g.recurring; }))
     return undecided("the plan takes its G F goals as held where the cycle starts and moves to none of them "
                      "(with an agent the robot may have to leave them)");
   for (size_t i = 0; i < goals.size(); ++i)

@@ -463,7 +463,7 @@ void ProductGame::cpreWords(const ProductSet& x, size_t b, uint64_t* out, uint64
 
 ProductSet ProductGame::cpre(const ProductSet& x, ProductStats* stats) const {
   ProductSet out(blocks(), wpb_);
-  std::vector<uint64_t> scratch(3 * wpb_);
+  std::vector<uint64_t> scratch(kScratchBlocks * wpb_);
   for (size_t b = 0; b < blocks(); ++b) cpreBlock(x, b, out.block(b), scratch.data(), Words{0, wpb_});
   if (stats) stats->blockUpdates += blocks();
   return out;
@@ -500,7 +500,7 @@ ProductSet ProductGame::attractorImpl(const ProductSet& target, const ProductSet
   if (until && missing == 0) return y;
   // Chaotic iteration from the target: monotone, so it reaches the least
   // fixpoint. A block already holding all of `within` cannot grow.
-  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_), care(wpb_);
+  std::vector<uint64_t> scratch(kScratchBlocks * wpb_), next(wpb_), care(wpb_);
   size_t updates = 0;
   untilStable([&](size_t b, Words words) {
     uint64_t* w = y.block(b);
@@ -651,7 +651,7 @@ ProductSet ProductGame::safety(const ProductSet& good, ProductStats* stats) cons
   // As the attractor, from above: a block shrinks only after a block it
   // reads shrank.
   ProductSet x = good;
-  std::vector<uint64_t> scratch(3 * wpb_), next(wpb_);
+  std::vector<uint64_t> scratch(kScratchBlocks * wpb_), next(wpb_);
   size_t updates = 0;
   untilStable([&](size_t b, Words words) {
     // A state already out stays out: its CPre is not asked for.

@@ -169,8 +169,11 @@ class ProductGame {
     size_t lo = 0, hi = 0;
     bool empty() const { return lo >= hi; }
   };
+  // cpreBlock's scratch, in blocks of wpb_ words: where the robot may move
+  // to, and one working block.
+  static constexpr size_t kScratchBlocks = 2;
   // CPre of block b into out's words w (out has wpb_ words; the others are
-  // left undefined): word-parallel, then the robot cells near the agent
+  // left undefined; scratch has kScratchBlocks * wpb_): word-parallel, then the robot cells near the agent
   // (touch > 0) and the irregular ones state by state — only those in
   // `care` (wpb_ words, or all): a fixpoint asks only for the states whose
   // answer can change it (the attractor: those not yet in it).
